@@ -1,0 +1,52 @@
+AC_PREREQ([2.69])
+AC_INIT([adhcoef], [0.1.0], [], [adhcoef])
+AC_CONFIG_SRCDIR([include/adhcoef.h])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([1.15 foreign subdir-objects parallel-tests color-tests -Wall -Werror])
+AM_SILENT_RULES([yes])
+AM_PROG_AR
+LT_INIT
+AC_PROG_CC
+AC_PROG_CXX
+
+dnl --with-gmp / --with-mpfr (and -include / -lib), as in MPC.
+AC_DEFUN([ADH_WITH_LIB], [
+  AC_ARG_WITH([$1],
+    [AS_HELP_STRING([--with-$1=DIR], [$1 install directory])],
+    [CPPFLAGS="$CPPFLAGS -I$withval/include"; LDFLAGS="$LDFLAGS -L$withval/lib"])
+  AC_ARG_WITH([$1-include],
+    [AS_HELP_STRING([--with-$1-include=DIR], [$1 include directory])],
+    [CPPFLAGS="$CPPFLAGS -I$withval"])
+  AC_ARG_WITH([$1-lib],
+    [AS_HELP_STRING([--with-$1-lib=DIR], [$1 lib directory])],
+    [LDFLAGS="$LDFLAGS -L$withval"])
+])
+ADH_WITH_LIB([gmp])
+ADH_WITH_LIB([mpfr])
+
+AC_CHECK_HEADER([gmp.h], [],
+  [AC_MSG_ERROR([gmp.h not found: install GMP (Debian: apt-get install libgmp-dev) or use --with-gmp=DIR])])
+AC_CHECK_LIB([gmp], [__gmpz_init], [],
+  [AC_MSG_ERROR([libgmp not found: install GMP (Debian: apt-get install libgmp-dev) or use --with-gmp=DIR])])
+AC_CHECK_HEADER([mpfr.h], [],
+  [AC_MSG_ERROR([mpfr.h not found: install MPFR >= 4.1 (Debian: apt-get install libmpfr-dev) or use --with-mpfr=DIR])])
+AC_MSG_CHECKING([for MPFR >= 4.1])
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#include <mpfr.h>
+#if MPFR_VERSION < MPFR_VERSION_NUM (4, 1, 0)
+# error MPFR too old
+#endif
+]], [])], [AC_MSG_RESULT([yes])],
+  [AC_MSG_RESULT([no])
+   AC_MSG_ERROR([MPFR 4.1 or later is required (Debian: apt-get install libmpfr-dev) or use --with-mpfr=DIR])])
+AC_CHECK_LIB([mpfr], [mpfr_fms], [],
+  [AC_MSG_ERROR([libmpfr not found: install MPFR >= 4.1 (Debian: apt-get install libmpfr-dev) or use --with-mpfr=DIR])])
+AC_SEARCH_LIBS([log2], [m])
+
+dnl Optional tools for the tests and benchmarks.
+AC_PATH_PROG([VALGRIND], [valgrind])
+AC_SUBST([ADH_LIBS], ["-lmpfr -lgmp -lm"])
+
+AC_CONFIG_FILES([Makefile adhcoef.pc])
+AC_OUTPUT

@@ -1,0 +1,185 @@
+/* adhcoef.h -- verified coefficients of the adhesive thick-strip punch problem.
+
+   The solution of the contact problem of a rigid punch pressed with
+   adhesion into a thick elastic strip (Prikl. Mat. Mekh. 67(5), 2003) is a
+   series whose coefficients A_n^0, r_k, A_k^+ are built from the integrals
+
+       gamma_n = int_0^oo th^n(s) sin(tau s) / ch(s) ds,
+       delta_n = int_0^oo th^n(s) cos(tau s) / ch(s) ds.
+
+   This library evaluates them with MPFR, to any number of bits or decimal
+   digits, and proves every result it hands out correctly rounded.
+
+   Conventions (see also README.md, "Conventions"):
+   - Functions return an int status, ADH_OK (0) or one of enum adh_status.
+     Nothing is ever returned silently wrong.
+   - A value leaves the library as an adh_ball: an MPFR midpoint and a
+     rigorous bound on its distance to the exact value.  adh_ball_get_fr and
+     adh_ball_get_str round a ball correctly or answer ADH_EROUND, in which
+     case the caller asks the engine to refine (Ziv's strategy); adh_run
+     does that loop for you.
+   - No global state beyond MPFR's own: distinct engines may be used from
+     distinct threads.  The engine uses MPFR's current exponent range.
+*/
+#ifndef ADHCOEF_H
+#define ADHCOEF_H
+
+#include <stddef.h>
+#include <gmp.h>
+#include <mpfr.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define ADH_VERSION_MAJOR 0
+#define ADH_VERSION_MINOR 1
+#define ADH_VERSION_PATCH 0
+
+/* The library's version, "MAJOR.MINOR.PATCH". */
+const char *adh_version (void);
+
+enum adh_status
+{
+  ADH_OK = 0,
+  ADH_EPARSE,  /* a number is malformed */
+  ADH_ERANGE,  /* a parameter is out of its mathematical range */
+  ADH_ELIMIT,  /* a size or parameter is beyond the documented limits */
+  ADH_EROUND,  /* cannot round at the current precision: refine and retry */
+  ADH_EPREC,   /* cannot verify within the precision cap */
+  ADH_EOVERFLOW, /* a value left MPFR's current exponent range */
+  ADH_ENOMEM,
+  ADH_EIO
+};
+
+/* A short English description of a status. */
+const char *adh_strerror (int status);
+
+/* Documented limits. */
+#define ADH_NMAX_LIMIT 100000000L   /* largest nmax accepted */
+#define ADH_DIGITS_LIMIT 100000     /* largest decimal target */
+#define ADH_BITS_LIMIT 332200L      /* largest binary target */
+#define ADH_KAPPA_LIMIT 100000000L  /* largest kappa (given or derived) */
+#define ADH_TAU_LIMIT 6             /* largest tau given directly */
+#define ADH_NUMBER_LENGTH_LIMIT 1000 /* longest accepted number string */
+
+/* ---------------------------------------------------------------- */
+/* Exact material parameters.                                       */
+
+typedef enum { ADH_PLANE_STRAIN = 0, ADH_PLANE_STRESS = 1 } adh_plane;
+typedef enum { ADH_INPUT_NU = 0, ADH_INPUT_KAPPA = 1, ADH_INPUT_TAU = 2 } adh_input;
+
+typedef struct
+{
+  adh_input input;  /* which parameter was given */
+  adh_plane plane;  /* with ADH_INPUT_NU: plane strain or plane stress */
+  mpq_t given;      /* the value as given, exactly */
+  int kappa_exact;  /* kappa and chi below are exact (nu or kappa given) */
+  mpq_t kappa;      /* kappa, exactly, when kappa_exact */
+  mpq_t chi;        /* chi = (kappa - 1)/(kappa + 1), when kappa_exact */
+  int tau_exact;    /* tau below is exact (tau given, or kappa = 1) */
+  mpq_t tau;        /* tau, exactly, when tau_exact */
+} adh_material;
+
+void adh_material_init (adh_material *m);
+void adh_material_clear (adh_material *m);
+void adh_material_set (adh_material *rop, const adh_material *op);
+
+/* Parse a decimal ("0.3", "-5e-1", "12") or a fraction ("3/10") into an
+   exact rational.  No binary rounding ever happens.  ADH_EPARSE if s is not
+   such a number or is longer than ADH_NUMBER_LENGTH_LIMIT. */
+int adh_parse_rational (mpq_t rop, const char *s);
+
+/* Set the material from Poisson's ratio (-1 < nu <= 1/2), from kappa
+   (1 <= kappa <= ADH_KAPPA_LIMIT) or from tau (0 <= tau <= ADH_TAU_LIMIT).
+   ADH_EPARSE, ADH_ERANGE (outside the mathematical range) or ADH_ELIMIT
+   (inside it but beyond the documented limits); m is unchanged on error. */
+int adh_material_set_nu (adh_material *m, const char *nu, adh_plane plane);
+int adh_material_set_kappa (adh_material *m, const char *kappa);
+int adh_material_set_tau (adh_material *m, const char *tau);
+
+/* tau == 0 exactly (nu = 1/2 in plane strain, kappa = 1, or tau = 0). */
+int adh_material_tau_is_zero (const adh_material *m);
+
+/* ---------------------------------------------------------------- */
+/* Balls and their verified rounding.                                */
+
+/* |exact - mid| <= rad * 2^rad_exp.  rad == 0 means mid is exact. */
+typedef struct
+{
+  mpfr_t mid;
+  double rad;
+  mpfr_exp_t rad_exp;
+} adh_ball;
+
+/* Round b to the precision of rop in direction rnd.  ADH_OK when rop is
+   then the correctly rounded exact value; ADH_EROUND when b is too wide to
+   decide (rop is unspecified then). */
+int adh_ball_get_fr (mpfr_t rop, const adh_ball *b, mpfr_rnd_t rnd);
+
+/* The exact value of b rounded to nearest with `digits` significant
+   decimal digits, written as "-1.760251559e-01" (printf %e style, at least
+   two exponent digits); an exact zero is "0".  buf must hold
+   ADH_STR_SIZE(digits) bytes.  ADH_OK or ADH_EROUND. */
+#define ADH_STR_SIZE(digits) ((size_t) (digits) + 48)
+int adh_ball_get_str (char *buf, const adh_ball *b, int digits);
+
+/* Bits needed to carry `digits` decimal digits, ceil(digits log2 10). */
+mpfr_prec_t adh_digits_to_bits (int digits);
+
+/* The target precision to give the engine when its values are to be
+   printed with adh_ball_get_str at `digits` digits (it covers the guard
+   digits of the rounding test). */
+mpfr_prec_t adh_target_bits_for_digits (int digits);
+
+/* ---------------------------------------------------------------- */
+/* The engine: a stream of rows n = 0..nmax.                         */
+
+typedef struct
+{
+  long n;
+  adh_ball gamma, delta;   /* gamma_n, delta_n */
+  int has_A0;              /* n >= 1 */
+  adh_ball A0;             /* A_n^0 */
+  int has_rk;              /* n odd and n >= 3 */
+  adh_ball r, Aplus;       /* r_n and A_n^+ */
+  const adh_ball *tau;     /* tau, the same for every row */
+  const adh_ball *delta0;  /* delta_0 */
+  const adh_ball *gamma0;  /* gamma_0 */
+} adh_row;
+
+typedef struct adh_engine adh_engine;
+
+/* A new engine that will deliver rows 0..nmax aiming at target_bits
+   correct bits per value (it chooses its working precision from that and
+   nmax).  ADH_ELIMIT for nmax or target_bits beyond the limits. */
+int adh_engine_new (adh_engine **e, const adh_material *m, long nmax,
+                    mpfr_prec_t target_bits);
+void adh_engine_free (adh_engine *e);
+
+/* Advance to the next row; *row is NULL after row nmax.  The row stays
+   valid until the next call on e.  ADH_EROUND: the working precision is
+   exhausted, call adh_engine_refine. */
+int adh_engine_next (adh_engine *e, const adh_row **row);
+
+/* Restart at a higher working precision and deliver the current row again
+   (Ziv's loop).  ADH_EPREC once the cap is reached. */
+int adh_engine_refine (adh_engine *e, const adh_row **row);
+
+mpfr_prec_t adh_engine_prec (const adh_engine *e);     /* working precision */
+mpfr_prec_t adh_engine_prec_cap (const adh_engine *e); /* its cap */
+long adh_engine_restarts (const adh_engine *e);        /* refinements so far */
+
+/* Drive an engine and hand each row to fn.  fn returns ADH_OK, ADH_EROUND
+   (the row could not be rounded: it is delivered again at a higher
+   precision, so fn must not have emitted anything of it), or any other
+   status, which stops the run and is returned. */
+typedef int (*adh_row_fn) (void *ctx, const adh_row *row);
+int adh_run (const adh_material *m, long nmax, mpfr_prec_t target_bits,
+             adh_row_fn fn, void *ctx);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ADHCOEF_H */

@@ -1,0 +1,56 @@
+/* cli.h -- shared pieces of the adhcoef command-line tool. */
+#ifndef ADH_CLI_H
+#define ADH_CLI_H
+
+#include <stdio.h>
+#include "adhcoef.h"
+
+/* Exit statuses: 2 for usage errors, 1 for runtime failures. */
+#define CLI_OK 0
+#define CLI_RUNTIME 1
+#define CLI_USAGE 2
+
+/* Largest nmax * digits accepted by the table commands (bytes of output
+   are about 2.5 times that). */
+#define CLI_TABLE_LIMIT 10000000000.0
+
+void cli_error (const char *fmt, ...);
+
+/* Parse a decimal integer in [min, max] given to `flag`; prints the error
+   and returns CLI_USAGE on failure. */
+int cli_parse_long (long *rop, const char *flag, const char *s, long min,
+                    long max);
+
+/* The material flags shared by the subcommands. */
+typedef struct
+{
+  const char *nu, *kappa, *tau;
+  int plane_stress;
+} cli_material;
+
+/* Exactly one of --nu, --kappa, --tau; prints the error and returns
+   CLI_USAGE on failure. */
+int cli_material_resolve (adh_material *m, const cli_material *flags);
+
+/* "nu = 3/10 (plane strain)" and the like, for banners. */
+void cli_material_describe (FILE *fp, const adh_material *m);
+
+/* Output to stdout or atomically to a file: written to a temporary file
+   beside it and renamed into place only when complete. */
+typedef struct
+{
+  FILE *fp;
+  char *tmp;
+  const char *path;
+} cli_out;
+
+int cli_out_open (cli_out *o, const char *path);
+int cli_out_commit (cli_out *o);
+void cli_out_abort (cli_out *o);
+
+/* Report a library failure at row n (n < 0: before any row). */
+int cli_report_status (int status, long n, const char *what);
+
+int cli_values (int argc, char **argv);
+
+#endif

@@ -1,0 +1,134 @@
+/* common.c -- option parsing and messages shared by the subcommands. */
+#include <errno.h>
+#include <limits.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+
+void
+cli_error (const char *fmt, ...)
+{
+  va_list ap;
+  fputs ("adhcoef: ", stderr);
+  va_start (ap, fmt);
+  vfprintf (stderr, fmt, ap);
+  va_end (ap);
+  fputc ('\n', stderr);
+}
+
+int
+cli_parse_long (long *rop, const char *flag, const char *s, long min,
+                long max)
+{
+  const char *q = s;
+  long v = 0;
+
+  if (*q == '+')
+    q++;
+  if (*q == '\0')
+    goto bad;
+  for (; *q; q++)
+    {
+      if (*q < '0' || *q > '9')
+        goto bad;
+      if (v > (LONG_MAX - 9) / 10)
+        goto range;
+      v = 10 * v + (*q - '0');
+    }
+  if (v < min || v > max)
+    goto range;
+  *rop = v;
+  return CLI_OK;
+bad:
+  cli_error ("%s: '%s' is not a whole number", flag, s);
+  return CLI_USAGE;
+range:
+  cli_error ("%s: '%s' is out of range (%ld to %ld)", flag, s, min, max);
+  return CLI_USAGE;
+}
+
+static int
+material_error (int st, const char *flag, const char *s, const char *range)
+{
+  if (st == ADH_EPARSE)
+    cli_error ("%s: '%s' is not a number (a decimal like 0.3 or a fraction "
+               "like 3/10)", flag, s);
+  else if (st == ADH_ERANGE)
+    cli_error ("%s: '%s' is out of range (%s)", flag, s, range);
+  else
+    cli_error ("%s: '%s' is beyond the supported limit (%s)", flag, s, range);
+  return CLI_USAGE;
+}
+
+int
+cli_material_resolve (adh_material *m, const cli_material *f)
+{
+  int given = (f->nu != NULL) + (f->kappa != NULL) + (f->tau != NULL), st;
+
+  if (given != 1)
+    {
+      cli_error (given ? "give only one of --nu, --kappa, --tau"
+                 : "a material is needed: --nu, --kappa or --tau");
+      return CLI_USAGE;
+    }
+  if (f->plane_stress && f->nu == NULL)
+    {
+      cli_error ("--plane-stress goes with --nu");
+      return CLI_USAGE;
+    }
+  if (f->nu)
+    {
+      st = adh_material_set_nu (m, f->nu, f->plane_stress ? ADH_PLANE_STRESS
+                                : ADH_PLANE_STRAIN);
+      if (st != ADH_OK)
+        return material_error (st, "--nu", f->nu,
+                               st == ADH_ELIMIT
+                               ? "plane-stress kappa = (3 - nu)/(1 + nu) "
+                                 "must not exceed 1e8"
+                               : "-1 < nu <= 1/2");
+    }
+  else if (f->kappa)
+    {
+      st = adh_material_set_kappa (m, f->kappa);
+      if (st != ADH_OK)
+        return material_error (st, "--kappa", f->kappa,
+                               st == ADH_ELIMIT ? "kappa <= 1e8"
+                               : "kappa >= 1");
+    }
+  else
+    {
+      st = adh_material_set_tau (m, f->tau);
+      if (st != ADH_OK)
+        return material_error (st, "--tau", f->tau,
+                               st == ADH_ELIMIT ? "tau <= 6" : "tau >= 0");
+    }
+  return CLI_OK;
+}
+
+void
+cli_material_describe (FILE *fp, const adh_material *m)
+{
+  switch (m->input)
+    {
+    case ADH_INPUT_NU:
+      gmp_fprintf (fp, "nu = %Qd (plane %s)", m->given,
+                   m->plane == ADH_PLANE_STRESS ? "stress" : "strain");
+      break;
+    case ADH_INPUT_KAPPA:
+      gmp_fprintf (fp, "kappa = %Qd", m->given);
+      break;
+    default:
+      gmp_fprintf (fp, "tau = %Qd", m->given);
+    }
+}
+
+int
+cli_report_status (int status, long n, const char *what)
+{
+  if (n >= 0)
+    cli_error ("%s at n = %ld: %s", what, n, adh_strerror (status));
+  else
+    cli_error ("%s: %s", what, adh_strerror (status));
+  return CLI_RUNTIME;
+}

@@ -1,0 +1,49 @@
+/* main.c -- adhcoef: dispatch to a subcommand. */
+#include <string.h>
+#include "cli.h"
+
+static void
+usage (FILE *fp)
+{
+  fputs ("Usage: adhcoef COMMAND [OPTIONS]\n"
+         "\n"
+         "Verified coefficients of the adhesive thick-strip punch problem.\n"
+         "\n"
+         "Commands:\n"
+         "  values   gamma_n, delta_n, A_n^0, r_k, A_k^+ correctly rounded\n"
+         "\n"
+         "Run 'adhcoef COMMAND --help' for the options of a command.\n"
+         "Options: --help, --version\n", fp);
+}
+
+int
+main (int argc, char **argv)
+{
+  int st;
+
+  if (argc < 2)
+    {
+      cli_error ("no command given (try 'adhcoef --help')");
+      return CLI_USAGE;
+    }
+  if (strcmp (argv[1], "--help") == 0 || strcmp (argv[1], "-h") == 0)
+    {
+      usage (stdout);
+      return CLI_OK;
+    }
+  if (strcmp (argv[1], "--version") == 0)
+    {
+      printf ("adhcoef %s (MPFR %s, GMP %s)\n", adh_version (),
+              mpfr_get_version (), gmp_version);
+      return CLI_OK;
+    }
+  if (strcmp (argv[1], "values") == 0)
+    st = cli_values (argc - 1, argv + 1);
+  else
+    {
+      cli_error ("unknown command '%s' (try 'adhcoef --help')", argv[1]);
+      st = CLI_USAGE;
+    }
+  mpfr_free_cache ();
+  return st;
+}

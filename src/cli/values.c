@@ -1,0 +1,269 @@
+/* values.c -- adhcoef values: the verified table as CSV, JSON or text. */
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+
+enum { FMT_CSV, FMT_JSON, FMT_TEXT };
+
+typedef struct
+{
+  FILE *fp;
+  const adh_material *m;
+  int digits, format;
+  long nmax, last_n;
+  char *buf[8];  /* gamma, delta, A0, r, Aplus, tau, delta0, gamma0 */
+} values_ctx;
+
+static void
+values_usage (FILE *fp)
+{
+  fputs ("Usage: adhcoef values (--nu X [--plane-stress] | --kappa K | --tau T)\n"
+         "                      --nmax N --digits D [--format csv|json|text] [-o FILE]\n"
+         "\n"
+         "Print gamma_n, delta_n (n = 0..N), A_n^0 (n >= 1), r_k and A_k^+ (odd\n"
+         "k >= 3), each correctly rounded to nearest with D significant digits\n"
+         "and verified.  Numbers are exact: 0.3 and 3/10 both mean 3/10.\n"
+         "\n"
+         "  --nu X          Poisson's ratio, -1 < X <= 1/2 (plane strain)\n"
+         "  --plane-stress  with --nu: kappa = (3 - nu)/(1 + nu)\n"
+         "  --kappa K       1 <= K <= 1e8\n"
+         "  --tau T         0 <= T <= 6\n"
+         "  --nmax N        0 <= N <= 100000000\n"
+         "  --digits D      1 <= D <= 100000 (and N * D <= 1e10)\n"
+         "  --format F      csv (default), json or text\n"
+         "  -o FILE         write FILE atomically instead of standard output\n",
+         fp);
+}
+
+/* Format every value of a row; ADH_EROUND if any cannot be decided yet,
+   before anything of the row is written. */
+static int
+format_row (values_ctx *c, const adh_row *row)
+{
+  int st = ADH_OK, D = c->digits;
+
+  st |= adh_ball_get_str (c->buf[0], &row->gamma, D);
+  st = st ? st : adh_ball_get_str (c->buf[1], &row->delta, D);
+  c->buf[2][0] = c->buf[3][0] = c->buf[4][0] = '\0';
+  if (!st && row->has_A0)
+    st = adh_ball_get_str (c->buf[2], &row->A0, D);
+  if (!st && row->has_rk)
+    st = adh_ball_get_str (c->buf[3], &row->r, D);
+  if (!st && row->has_rk)
+    st = adh_ball_get_str (c->buf[4], &row->Aplus, D);
+  if (!st && row->n == 0)
+    {
+      st = adh_ball_get_str (c->buf[5], row->tau, D);
+      st = st ? st : adh_ball_get_str (c->buf[6], row->delta0, D);
+      st = st ? st : adh_ball_get_str (c->buf[7], row->gamma0, D);
+    }
+  return st;
+}
+
+static void
+json_value (FILE *fp, const char *name, const char *v, int last)
+{
+  if (*v)
+    fprintf (fp, "\"%s\": \"%s\"%s", name, v, last ? "" : ", ");
+  else
+    fprintf (fp, "\"%s\": null%s", name, last ? "" : ", ");
+}
+
+static void
+write_header (values_ctx *c)
+{
+  FILE *fp = c->fp;
+  const adh_material *m = c->m;
+
+  if (c->format == FMT_CSV)
+    {
+      fputs ("n,gamma,delta,A0,r,Aplus\n", fp);
+      return;
+    }
+  if (c->format == FMT_TEXT)
+    {
+      fputs ("# adhcoef values: ", fp);
+      cli_material_describe (fp, m);
+      fprintf (fp, ", %d digits, verified and correctly rounded\n", c->digits);
+      fprintf (fp, "tau     = %s\ndelta_0 = %s\ngamma_0 = %s\n", c->buf[5],
+               c->buf[6], c->buf[7]);
+      return;
+    }
+  fprintf (fp, "{\n  \"adhcoef\": \"%s\", \"mpfr\": \"%s\", \"gmp\": \"%s\",\n",
+           adh_version (), mpfr_get_version (), gmp_version);
+  gmp_fprintf (fp, "  \"input\": \"%s\", \"value\": \"%Qd\", \"plane\": \"%s\",\n",
+               m->input == ADH_INPUT_NU ? "nu"
+               : m->input == ADH_INPUT_KAPPA ? "kappa" : "tau", m->given,
+               m->plane == ADH_PLANE_STRESS ? "stress" : "strain");
+  if (m->kappa_exact)
+    gmp_fprintf (fp, "  \"kappa\": \"%Qd\", \"chi\": \"%Qd\",\n", m->kappa,
+                 m->chi);
+  else
+    fputs ("  \"kappa\": null, \"chi\": null,\n", fp);
+  fprintf (fp, "  \"digits\": %d, \"nmax\": %ld,\n", c->digits, c->nmax);
+  fprintf (fp, "  \"tau\": \"%s\", \"delta0\": \"%s\", \"gamma0\": \"%s\",\n",
+           c->buf[5], c->buf[6], c->buf[7]);
+  fputs ("  \"rows\": [\n", fp);
+}
+
+static void
+write_row (values_ctx *c, long n)
+{
+  FILE *fp = c->fp;
+  char **b = c->buf;
+
+  if (c->format == FMT_CSV)
+    fprintf (fp, "%ld,%s,%s,%s,%s,%s\n", n, b[0], b[1], b[2], b[3], b[4]);
+  else if (c->format == FMT_TEXT)
+    {
+      fprintf (fp, "n = %ld\n  gamma = %s\n  delta = %s\n", n, b[0], b[1]);
+      if (*b[2])
+        fprintf (fp, "  A0    = %s\n", b[2]);
+      if (*b[3])
+        fprintf (fp, "  r     = %s\n  Aplus = %s\n", b[3], b[4]);
+    }
+  else
+    {
+      fprintf (fp, "    {\"n\": %ld, ", n);
+      json_value (fp, "gamma", b[0], 0);
+      json_value (fp, "delta", b[1], 0);
+      json_value (fp, "A0", b[2], 0);
+      json_value (fp, "r", b[3], 0);
+      json_value (fp, "Aplus", b[4], 1);
+      fputs (n == c->nmax ? "}\n  ]\n}\n" : "},\n", fp);
+    }
+}
+
+static int
+values_row (void *ctx, const adh_row *row)
+{
+  values_ctx *c = (values_ctx *) ctx;
+  int st;
+
+  c->last_n = row->n;
+  st = format_row (c, row);
+  if (st != ADH_OK)
+    return st;
+  if (row->n == 0)
+    write_header (c);
+  write_row (c, row->n);
+  return ferror (c->fp) ? ADH_EIO : ADH_OK;
+}
+
+static int
+parse_format (int *fmt, const char *s)
+{
+  if (strcmp (s, "csv") == 0)
+    *fmt = FMT_CSV;
+  else if (strcmp (s, "json") == 0)
+    *fmt = FMT_JSON;
+  else if (strcmp (s, "text") == 0)
+    *fmt = FMT_TEXT;
+  else
+    {
+      cli_error ("--format: '%s' is not one of csv, json, text", s);
+      return CLI_USAGE;
+    }
+  return CLI_OK;
+}
+
+int
+cli_values (int argc, char **argv)
+{
+  static const struct option opts[] = {
+    {"nu", required_argument, NULL, 'n'},
+    {"kappa", required_argument, NULL, 'k'},
+    {"tau", required_argument, NULL, 't'},
+    {"plane-stress", no_argument, NULL, 's'},
+    {"nmax", required_argument, NULL, 'N'},
+    {"digits", required_argument, NULL, 'D'},
+    {"format", required_argument, NULL, 'f'},
+    {"output", required_argument, NULL, 'o'},
+    {"help", no_argument, NULL, 'h'},
+    {NULL, 0, NULL, 0}
+  };
+  cli_material flags = {NULL, NULL, NULL, 0};
+  const char *nmax_s = NULL, *digits_s = NULL, *out_path = NULL;
+  values_ctx c;
+  adh_material m;
+  cli_out out;
+  long nmax, digits;
+  int ch, st, i;
+
+  memset (&c, 0, sizeof c);
+  c.format = FMT_CSV;
+  opterr = 0;
+  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+    switch (ch)
+      {
+      case 'n': flags.nu = optarg; break;
+      case 'k': flags.kappa = optarg; break;
+      case 't': flags.tau = optarg; break;
+      case 's': flags.plane_stress = 1; break;
+      case 'N': nmax_s = optarg; break;
+      case 'D': digits_s = optarg; break;
+      case 'o': out_path = optarg; break;
+      case 'f':
+        if (parse_format (&c.format, optarg) != CLI_OK)
+          return CLI_USAGE;
+        break;
+      case 'h': values_usage (stdout); return CLI_OK;
+      case ':':
+        cli_error ("values: option '%s' needs a value", argv[optind - 1]);
+        return CLI_USAGE;
+      default:
+        cli_error ("values: unknown option '%s' (try 'adhcoef values --help')",
+                   argv[optind - 1]);
+        return CLI_USAGE;
+      }
+  if (optind < argc)
+    {
+      cli_error ("values: unexpected argument '%s'", argv[optind]);
+      return CLI_USAGE;
+    }
+  if (nmax_s == NULL || digits_s == NULL)
+    {
+      cli_error ("values: %s is required", nmax_s ? "--digits" : "--nmax");
+      return CLI_USAGE;
+    }
+  if (cli_parse_long (&nmax, "--nmax", nmax_s, 0, ADH_NMAX_LIMIT)
+      || cli_parse_long (&digits, "--digits", digits_s, 1, ADH_DIGITS_LIMIT))
+    return CLI_USAGE;
+  if ((double) nmax * (double) digits > CLI_TABLE_LIMIT)
+    {
+      cli_error ("values: --nmax %ld with --digits %ld is too large a table "
+                 "(N * D must not exceed 1e10)", nmax, digits);
+      return CLI_USAGE;
+    }
+  adh_material_init (&m);
+  if (cli_material_resolve (&m, &flags) != CLI_OK)
+    {
+      adh_material_clear (&m);
+      return CLI_USAGE;
+    }
+  if (cli_out_open (&out, out_path) != CLI_OK)
+    {
+      adh_material_clear (&m);
+      return CLI_RUNTIME;
+    }
+
+  c.fp = out.fp;
+  c.m = &m;
+  c.digits = (int) digits;
+  c.nmax = nmax;
+  c.last_n = -1;
+  for (i = 0; i < 8; i++)
+    c.buf[i] = (char *) malloc (ADH_STR_SIZE (digits));
+  st = adh_run (&m, nmax, adh_target_bits_for_digits ((int) digits),
+                values_row, &c);
+  for (i = 0; i < 8; i++)
+    free (c.buf[i]);
+  adh_material_clear (&m);
+  if (st != ADH_OK)
+    {
+      cli_out_abort (&out);
+      return cli_report_status (st, c.last_n, "values");
+    }
+  return cli_out_commit (&out);
+}

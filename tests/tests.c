@@ -1,0 +1,195 @@
+/* tests.c -- helpers shared by the test programs. */
+#include <stdarg.h>
+#include <string.h>
+#include "tests.h"
+
+const char *const test_nus[] = { "-1/2", "0", "1/4", "3/10", "1/3",
+                                 "49/100", "1/2" };
+const int test_nnus = 7;
+
+static int failures;
+
+void
+test_fail (const char *fmt, ...)
+{
+  va_list ap;
+  fputs ("FAIL ", stdout);
+  va_start (ap, fmt);
+  vprintf (fmt, ap);
+  va_end (ap);
+  fputc ('\n', stdout);
+  failures++;
+}
+
+int
+test_failures (void)
+{
+  return failures;
+}
+
+int
+test_exit (void)
+{
+  mpfr_free_cache ();
+  if (failures)
+    printf ("%d failure(s)\n", failures);
+  return failures ? 1 : 0;
+}
+
+void
+test_material_nu (adh_material *m, const char *nu)
+{
+  if (adh_material_set_nu (m, nu, ADH_PLANE_STRAIN) != ADH_OK)
+    {
+      printf ("bad test material nu = %s\n", nu);
+      exit (1);
+    }
+}
+
+
+typedef struct
+{
+  test_table *t;
+  mpfr_prec_t check_bits;
+} table_ctx;
+
+static void
+ball_store (adh_ball *dst, const adh_ball *src)
+{
+  if (mpfr_get_prec (dst->mid) != mpfr_get_prec (src->mid))
+    mpfr_set_prec (dst->mid, mpfr_get_prec (src->mid));
+  mpfr_set (dst->mid, src->mid, MPFR_RNDN);
+  dst->rad = src->rad;
+  dst->rad_exp = src->rad_exp;
+}
+
+static int
+check_ball (const adh_ball *b, mpfr_prec_t bits)
+{
+  mpfr_t x;
+  int st;
+  mpfr_init2 (x, bits);
+  st = adh_ball_get_fr (x, b, MPFR_RNDN);
+  mpfr_clear (x);
+  return st;
+}
+
+static int
+table_row (void *ctx, const adh_row *row)
+{
+  table_ctx *c = (table_ctx *) ctx;
+  test_table *t = c->t;
+  long n = row->n;
+
+  if (c->check_bits)
+    {
+      int st = check_ball (&row->gamma, c->check_bits);
+      st = st ? st : check_ball (&row->delta, c->check_bits);
+      if (!st && row->has_A0)
+        st = check_ball (&row->A0, c->check_bits);
+      if (!st && row->has_rk)
+        st = check_ball (&row->r, c->check_bits);
+      if (!st && row->has_rk)
+        st = check_ball (&row->Aplus, c->check_bits);
+      if (st)
+        return st;
+    }
+  if (n == 0)
+    {
+      ball_store (&t->tau, row->tau);
+      ball_store (&t->delta0, row->delta0);
+      ball_store (&t->gamma0, row->gamma0);
+    }
+  ball_store (&t->gamma[n], &row->gamma);
+  ball_store (&t->delta[n], &row->delta);
+  if (row->has_A0)
+    ball_store (&t->A0[n], &row->A0);
+  if (row->has_rk)
+    {
+      ball_store (&t->r[n], &row->r);
+      ball_store (&t->Aplus[n], &row->Aplus);
+    }
+  t->prec = mpfr_get_prec (row->gamma.mid);
+  return ADH_OK;
+}
+
+static adh_ball *
+balls_new (long n)
+{
+  adh_ball *b = (adh_ball *) calloc ((size_t) n + 2, sizeof *b);
+  for (long i = 0; i < n + 2; i++)
+    {
+      mpfr_init2 (b[i].mid, 2);
+      mpfr_set_nan (b[i].mid);
+    }
+  return b;
+}
+
+static void
+balls_free (adh_ball *b, long n)
+{
+  for (long i = 0; i < n + 2; i++)
+    mpfr_clear (b[i].mid);
+  free (b);
+}
+
+int
+test_table_compute (test_table *t, const adh_material *m, long nmax,
+                    mpfr_prec_t target_bits, mpfr_prec_t check_bits)
+{
+  table_ctx c;
+  t->nmax = nmax;
+  t->gamma = balls_new (nmax);
+  t->delta = balls_new (nmax);
+  t->A0 = balls_new (nmax);
+  t->r = balls_new (nmax);
+  t->Aplus = balls_new (nmax);
+  mpfr_init2 (t->tau.mid, 2);
+  mpfr_init2 (t->delta0.mid, 2);
+  mpfr_init2 (t->gamma0.mid, 2);
+  c.t = t;
+  c.check_bits = check_bits;
+  return adh_run (m, nmax, target_bits, table_row, &c);
+}
+
+void
+test_table_clear (test_table *t)
+{
+  balls_free (t->gamma, t->nmax);
+  balls_free (t->delta, t->nmax);
+  balls_free (t->A0, t->nmax);
+  balls_free (t->r, t->nmax);
+  balls_free (t->Aplus, t->nmax);
+  mpfr_clears (t->tau.mid, t->delta0.mid, t->gamma0.mid, NULL);
+}
+
+int
+test_close_rel (const mpfr_t a, const mpfr_t b, mpfr_prec_t bits)
+{
+  mpfr_t d, s;
+  int ok;
+  mpfr_inits2 (64, d, s, NULL);
+  mpfr_sub (d, a, b, MPFR_RNDA);
+  mpfr_abs (d, d, MPFR_RNDN);
+  mpfr_abs (s, b, MPFR_RNDN);
+  mpfr_div_2si (s, s, bits, MPFR_RNDN);
+  ok = mpfr_lessequal_p (d, s);
+  mpfr_clears (d, s, NULL);
+  return ok;
+}
+
+int
+test_ball_contains (const adh_ball *b, const mpfr_t x, const mpfr_t slack)
+{
+  mpfr_t d, r;
+  int ok;
+  mpfr_inits2 (64, d, r, NULL);
+  mpfr_sub (d, b->mid, x, MPFR_RNDA);
+  mpfr_abs (d, d, MPFR_RNDN);
+  mpfr_set_d (r, b->rad, MPFR_RNDU);
+  mpfr_mul_2si (r, r, b->rad_exp, MPFR_RNDU);
+  mpfr_add (r, r, slack, MPFR_RNDU);
+  ok = mpfr_lessequal_p (d, r);
+  mpfr_clears (d, r, NULL);
+  return ok;
+}

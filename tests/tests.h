@@ -1,0 +1,54 @@
+/* tests.h -- helpers shared by the test programs.
+
+   Exit statuses follow Automake: 0 pass, 77 skip, 1 fail.  A failure
+   prints every input needed to reproduce it. */
+#ifndef ADH_TESTS_H
+#define ADH_TESTS_H
+
+#include <stdio.h>
+#include <stdlib.h>
+#include "adhcoef.h"
+
+#define TEST_SKIP 77
+
+/* The materials every engine test runs through (plane strain nu). */
+extern const char *const test_nus[];
+extern const int test_nnus;
+
+/* Count a failure; print the message with "FAIL " in front. */
+void test_fail (const char *fmt, ...);
+int test_failures (void);
+/* Exit status for main. */
+int test_exit (void);
+
+/* Set m from plane-strain nu; abort on error (the tests' inputs are
+   valid). */
+void test_material_nu (adh_material *m, const char *nu);
+
+/* A whole table of rows held in memory (tests only: the library streams).
+   Each value is the midpoint with its ball radius, as delivered. */
+typedef struct
+{
+  long nmax;
+  mpfr_prec_t prec;           /* working precision reached */
+  long restarts;
+  adh_ball *gamma, *delta, *A0, *r, *Aplus;   /* index n */
+  adh_ball tau, delta0, gamma0;
+} test_table;
+
+/* Run the engine on m for rows 0..nmax at target_bits, keeping every
+   ball.  Values are taken as delivered, so the table reflects the final
+   working precision only if no refinement happened after a row; the
+   run uses adh_ball_get_fr at `check_bits` (0: none) to force Ziv's loop
+   exactly as a consumer would. */
+int test_table_compute (test_table *t, const adh_material *m, long nmax,
+                        mpfr_prec_t target_bits, mpfr_prec_t check_bits);
+void test_table_clear (test_table *t);
+
+/* |a - b| <= 2^-bits max(|b|, tiny)? */
+int test_close_rel (const mpfr_t a, const mpfr_t b, mpfr_prec_t bits);
+
+/* Does the ball contain x, allowing extra absolute slack (>= 0)? */
+int test_ball_contains (const adh_ball *b, const mpfr_t x, const mpfr_t slack);
+
+#endif
