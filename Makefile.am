@@ -41,7 +41,8 @@ tests_t_invariant_LDADD = $(TESTLIBS)
 tests_t_rounding_LDADD = $(TESTLIBS)
 tests_t_bounds_LDADD = $(TESTLIBS)
 tests_t_residual_LDADD = $(TESTLIBS)
-EXTRA_DIST = bootstrap README.md .ci/run tests/t-cli.sh bench/run-bench.sh
+EXTRA_DIST = bootstrap README.md .ci/run tests/t-cli.sh bench/run-bench.sh \
+  bench/runstat.c
 
 # Sanitizer and valgrind runs of the whole suite (.ci/run uses one).
 check-valgrind:
@@ -53,8 +54,9 @@ check-valgrind:
 EXTRA_PROGRAMS = bench/plain
 bench_plain_SOURCES = bench/plain.c
 bench_plain_LDADD = -lmpfr -lgmp -lm
-CLEANFILES = bench/plain
+CLEANFILES = bench/plain bench/runstat
 bench: src/adhcoef bench/plain
-	$(SHELL) $(top_srcdir)/bench/run-bench.sh
+	top_builddir='$(top_builddir)' top_srcdir='$(top_srcdir)' \
+	  $(SHELL) $(top_srcdir)/bench/run-bench.sh
 
 .PHONY: bench check-valgrind

@@ -22,7 +22,7 @@
 
 #define QUAD_TAIL 12   /* the neglected tails are below 2^-(prec+QUAD_TAIL) */
 #define QUAD_FN_ULPS 4096.0   /* ulps of error allowed to a term w f_j */
-#define QUAD_LN2 0.69314718055994530942   /* C99 has no QUAD_LN2, QUAD_PI */
+#define QUAD_LN2 0.69314718055994530942   /* C99 lacks M_LN2 and M_PI */
 #define QUAD_PI 3.14159265358979323846
 
 typedef struct quad_rule quad_rule;
@@ -59,7 +59,7 @@ halfline_node (mpfr_t s, mpfr_t w, const mpfr_t t, quad_rule *r)
 static void
 finite_node (mpfr_t s, mpfr_t w, const mpfr_t t, quad_rule *r)
 {
-  /* u = pi |sinh t| is 2|u| of the header comment. */
+  /* r->u holds 2|u| = pi |sinh t|, then q, then 1 - q. */
   mpfr_sinh (r->u, t, MPFR_RNDN);
   mpfr_abs (r->u, r->u, MPFR_RNDN);
   mpfr_mul (r->u, r->u, r->pi, MPFR_RNDN);
@@ -103,7 +103,8 @@ finite_range (quad_rule *r, mpfr_prec_t prec)
     + log (QUAD_PI * ADH_QUAD_BOUND) + (double) (prec + QUAD_TAIL) * QUAD_LN2;
   long k = 1;
 
-  while (log (cosh (0.5 * k)) - QUAD_PI * sinh (0.5 * k) + l > 0.0)
+  while (log (cosh (0.5 * (double) k)) - QUAD_PI * sinh (0.5 * (double) k)
+         + l > 0.0)
     k++;
   r->khi = k;
   r->klo = -k;
@@ -245,10 +246,26 @@ quad_free (quad_state *st)
   mpfr_clears (st->s, st->w, st->t, st->absum, st->edge, (mpfr_ptr) 0);
 }
 
+/* rnd = max(rnd, the error of a rounding to v with ternary value inex):
+   half an ulp of v. */
+static void
+quad_max_rounding (mpfr_t rnd, const mpfr_t v, int inex)
+{
+  mpfr_t half;
+
+  if (inex == 0 || !mpfr_regular_p (v))
+    return;
+  mpfr_init2 (half, 2);
+  mpfr_set_ui_2exp (half, 1, mpfr_get_exp (v) - mpfr_get_prec (v) - 1,
+                    MPFR_RNDU);
+  mpfr_max (rnd, rnd, half, MPFR_RNDU);
+  mpfr_clear (half);
+}
+
 /* result[j] = h tot[j]; err = est + the largest rounding error. */
 static void
 quad_output (mpfr_t *result, mpfr_t err, quad_state *st, int level,
-             const mpfr_t est, mpfr_t big)
+             const mpfr_t est)
 {
   mpfr_t rnd;
   size_t j;
@@ -259,12 +276,7 @@ quad_output (mpfr_t *result, mpfr_t err, quad_state *st, int level,
   for (j = 0; j < st->m; j++)
     {
       inex = mpfr_mul_2si (result[j], st->tot[j], -(level + 1), MPFR_RNDN);
-      if (inex != 0)
-        {
-          mpfr_set_ui_2exp (big, 1, mpfr_get_exp (result[j])
-                            - mpfr_get_prec (result[j]) - 1, MPFR_RNDU);
-          mpfr_max (rnd, rnd, big, MPFR_RNDU);
-        }
+      quad_max_rounding (rnd, result[j], inex);
     }
   mpfr_add (err, est, rnd, MPFR_RNDU);
   mpfr_clear (rnd);
@@ -310,7 +322,7 @@ quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
         ret = ADH_EPREC;
     }
   if (ret == 0 || ret == ADH_EPREC)
-    quad_output (result, err, &st, level, est, big);
+    quad_output (result, err, &st, level, est);
   mpfr_clears (diff, big, est, (mpfr_ptr) 0);
   quad_free (&st);
   return ret;
@@ -345,6 +357,8 @@ adh_quad_finite (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
   size_t j;
   int ret;
 
+  if (!mpfr_number_p (a) || !mpfr_number_p (b))
+    return ADH_ERANGE;
   if (m == 0 || mpfr_equal_p (a, b))
     {
       for (j = 0; j < m; j++)
@@ -432,6 +446,29 @@ gd_extra (long nmax)
   return extra;
 }
 
+/* gamma[n], delta[n] from res (gamma_0..nmax then delta_0..nmax); the
+   largest rounding error is added to err. */
+static void
+gd_round_out (mpfr_t *gamma, mpfr_t *delta, long nmax, mpfr_t *res,
+              mpfr_t err)
+{
+  mpfr_t rnd;
+  long n;
+  int inex;
+
+  mpfr_init2 (rnd, 53);
+  mpfr_set_zero (rnd, 1);
+  for (n = 0; n <= nmax; n++)
+    {
+      inex = mpfr_set (gamma[n], res[n], MPFR_RNDN);
+      quad_max_rounding (rnd, gamma[n], inex);
+      inex = mpfr_set (delta[n], res[nmax + 1 + n], MPFR_RNDN);
+      quad_max_rounding (rnd, delta[n], inex);
+    }
+  mpfr_add (err, err, rnd, MPFR_RNDU);
+  mpfr_clear (rnd);
+}
+
 int
 adh_quad_gamma_delta (mpfr_t *gamma, mpfr_t *delta, long nmax,
                       const mpfr_t tau, mpfr_prec_t prec, mpfr_t err)
@@ -440,9 +477,9 @@ adh_quad_gamma_delta (mpfr_t *gamma, mpfr_t *delta, long nmax,
      rounding at prec. */
   mpfr_prec_t qp = prec + 2 + gd_extra (nmax);
   size_t m, j;
-  mpfr_t *res, rnd, big;
+  mpfr_t *res;
   gd_ctx c;
-  int ret, inex;
+  int ret;
 
   if (nmax < 0)
     return ADH_ERANGE;
@@ -457,23 +494,7 @@ adh_quad_gamma_delta (mpfr_t *gamma, mpfr_t *delta, long nmax,
   mpfr_inits2 (qp + ADH_QUAD_GUARD, c.th, c.sn, c.cs, c.p, (mpfr_ptr) 0);
   ret = adh_quad_halfline (res, err, m, gd_fn, &c, qp);
   if (ret == ADH_OK || ret == ADH_EPREC)
-    {
-      mpfr_inits2 (53, rnd, big, (mpfr_ptr) 0);
-      mpfr_set_zero (rnd, 1);
-      for (j = 0; j < m; j++)
-        {
-          mpfr_ptr out = j <= (size_t) nmax ? gamma[j] : delta[j - nmax - 1];
-          inex = mpfr_set (out, res[j], MPFR_RNDN);
-          if (inex != 0)
-            {
-              mpfr_set_ui_2exp (big, 1, mpfr_get_exp (out)
-                                - mpfr_get_prec (out) - 1, MPFR_RNDU);
-              mpfr_max (rnd, rnd, big, MPFR_RNDU);
-            }
-        }
-      mpfr_add (err, err, rnd, MPFR_RNDU);
-      mpfr_clears (rnd, big, (mpfr_ptr) 0);
-    }
+    gd_round_out (gamma, delta, nmax, res, err);
   mpfr_clears (c.th, c.sn, c.cs, c.p, (mpfr_ptr) 0);
   for (j = 0; j < m; j++)
     mpfr_clear (res[j]);

@@ -37,11 +37,16 @@
      except when a node rounds to an endpoint at the working precision.
    - the error is absolute: prec is meant for integrals of size about 1.
 
-   Cost.  For an analytic integrand whose strip of analyticity around the
-   (mapped) real axis has half-width d, the final step is about
-   pi d / (prec ln 2), the node range about 2 ln(prec) wide on the half
-   line (2 asinh(prec ln 2 / pi) on a finite interval), hence about
-   (2/3) prec ln(prec) / d evaluations of fn over all levels.
+   Cost.  For an integrand analytic in a strip of half-width d around
+   the mapped real axis, the error of a level falls like exp(-2 pi d / h)
+   (up to the log factor of the double-exponential theory), each halving
+   about doubles the bits, and the last halving only confirms the one
+   before: the final step is about pi d / (prec ln 2), within a factor 2.
+   The range is about 2 ln(prec ln 2) wide on the half line and
+   2 asinh(prec ln 2 / pi) on [a, b].  Every node is evaluated once over
+   all levels.  Measured for gamma_delta (0 <= tau <= 0.62): 3073 nodes at
+   prec 400 (h = 2^-8), 16385 at prec 3400 (h = 2^-10); tau = 6 needs
+   12289 at prec 400.
 
    All functions are thread-safe (no global state, only MPFR's own cache of
    pi) and free what they allocate on every path. */
@@ -67,11 +72,12 @@ typedef int (*adh_quad_fn) (mpfr_t *f, const mpfr_t s, void *ctx);
    their own precision), ADH_EPREC when that is not reached within
    ceil(log2 prec) + 3 halvings (result and err are then the best values
    found, and err may exceed 2^-prec), ADH_ENOMEM, or the non-zero value
-   returned by fn. */
+   returned by fn (result and err are then unspecified). */
 int adh_quad_halfline (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
                        void *ctx, mpfr_prec_t prec);
 
-/* The same for int_a^b f_j(s) ds (a > b gives the oriented integral). */
+/* The same for int_a^b f_j(s) ds, a and b finite (a > b gives the
+   oriented integral; ADH_ERANGE for an infinite or NaN end). */
 int adh_quad_finite (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
                      void *ctx, const mpfr_t a, const mpfr_t b,
                      mpfr_prec_t prec);
@@ -79,11 +85,15 @@ int adh_quad_finite (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
 /* gamma[n] = gamma_n and delta[n] = delta_n for n = 0..nmax, by one
    adh_quad_halfline for all of them, each rounded to the precision of its
    (caller-initialised) variable; err = an estimate of the largest absolute
-   error.  tau is taken as exact.  Status as adh_quad_halfline, or
-   ADH_ERANGE for nmax < 0.  Cost: about 5 (nmax + 1) multiplications at
-   prec + 40 bits per node, and (2/3) prec ln(prec) / d nodes, where
-   d = min(0.7, atan(1/|tau|)) roughly (the oscillation e^{i tau s} narrows
-   the usable strip). */
+   error, final roundings included.  tau is taken as exact.  Status as
+   adh_quad_halfline (ADH_OK means err <= 2^-(prec+2) before the final
+   roundings), or ADH_ERANGE for nmax < 0.
+   Cost: th, sech, sin and cos once per node, then 4 multiplications and
+   2 additions per n at prec + 34 bits (more beyond nmax = 4096); nodes as
+   above, more for large tau (the oscillation e^{i tau s} narrows the
+   strip to about atan(1/|tau|)) and slightly more for large n.  Measured,
+   nmax = 200: 0.13 s at prec 400, 12 to 15 s at prec 3400 (tau = ln 3/pi),
+   on one core of a 2020s x86-64. */
 int adh_quad_gamma_delta (mpfr_t *gamma, mpfr_t *delta, long nmax,
                           const mpfr_t tau, mpfr_prec_t prec, mpfr_t err);
 

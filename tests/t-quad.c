@@ -29,7 +29,7 @@
 #define NMAX 51
 #define CPREC(tc) ((tc)->prec + 128)   /* the checks' arithmetic */
 
-static int failures;
+static int failures, checks;
 
 typedef struct
 {
@@ -50,6 +50,7 @@ expect (const char *what, const tcase *tc, long n, const mpfr_t lhs,
 
   mpfr_inits2 (CPREC (tc), diff, tol, (mpfr_ptr) 0);
   mpfr_init2 (small, 53);
+  checks++;
   mpfr_sub (diff, lhs, rhs, MPFR_RNDN);
   mpfr_abs (diff, diff, MPFR_RNDN);
   mpfr_mul_d (tol, tc->err, c, MPFR_RNDU);
@@ -501,7 +502,6 @@ main (void)
 
   mpfr_clears (tau, pi, (mpfr_ptr) 0);
   mpfr_free_cache ();
-  if (failures)
-    printf ("%d failure(s)\n", failures);
+  printf ("t-quad: %d comparisons, %d failure(s)\n", checks, failures);
   return failures ? 1 : 0;
 }

@@ -1,4 +1,5 @@
 /* values.c -- adhcoef values: the verified table as CSV, JSON or text. */
+#include <errno.h>
 #include <getopt.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +13,7 @@ typedef struct
   const adh_material *m;
   int digits, format;
   long nmax, last_n;
+  int io_errno;  /* errno of a failed write */
   char *buf[8];  /* gamma, delta, A0, r, Aplus, tau, delta0, gamma0 */
 } values_ctx;
 
@@ -148,7 +150,12 @@ values_row (void *ctx, const adh_row *row)
   if (row->n == 0)
     write_header (c);
   write_row (c, row->n);
-  return ferror (c->fp) ? ADH_EIO : ADH_OK;
+  if (ferror (c->fp))
+    {
+      c->io_errno = errno;
+      return ADH_EIO;
+    }
+  return ADH_OK;
 }
 
 static int
@@ -249,6 +256,8 @@ cli_values (int argc, char **argv)
     }
 
   c.fp = out.fp;
+  /* Tables are large: write them in big pieces. */
+  setvbuf (c.fp, NULL, _IOFBF, 1 << 20);
   c.m = &m;
   c.digits = (int) digits;
   c.nmax = nmax;
@@ -262,7 +271,13 @@ cli_values (int argc, char **argv)
   adh_material_clear (&m);
   if (st != ADH_OK)
     {
+      const char *dest = out.tmp == NULL ? "standard output" : out_path;
       cli_out_abort (&out);
+      if (st == ADH_EIO)
+        {
+          cli_error ("cannot write '%s': %s", dest, strerror (c.io_errno));
+          return CLI_RUNTIME;
+        }
       return cli_report_status (st, c.last_n, "values");
     }
   return cli_out_commit (&out);
