@@ -28,7 +28,8 @@ SH_LOG_COMPILER = $(SHELL)
 AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)'; \
   export top_srcdir top_builddir;
 check_PROGRAMS = tests/t-parse tests/t-quad tests/t-engine-quad \
-  tests/t-invariant tests/t-rounding tests/t-bounds tests/t-residual
+  tests/t-invariant tests/t-rounding tests/t-bounds tests/t-residual \
+  tests/t-decimal
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 TESTS = $(check_PROGRAMS) tests/t-cli.sh
 TESTLIBS = tests/libtests.la src/libadhcoef.la -lmpfr -lgmp -lm
@@ -41,6 +42,7 @@ tests_t_invariant_LDADD = $(TESTLIBS)
 tests_t_rounding_LDADD = $(TESTLIBS)
 tests_t_bounds_LDADD = $(TESTLIBS)
 tests_t_residual_LDADD = $(TESTLIBS)
+tests_t_decimal_LDADD = $(TESTLIBS)
 EXTRA_DIST = bootstrap README.md .ci/run tests/t-cli.sh bench/run-bench.sh \
   bench/runstat.c
 

@@ -124,6 +124,14 @@ int adh_ball_get_fr (mpfr_t rop, const adh_ball *b, mpfr_rnd_t rnd);
 #define ADH_STR_SIZE(digits) ((size_t) (digits) + 48)
 int adh_ball_get_str (char *buf, const adh_ball *b, int digits);
 
+/* The same, faster for a column of values: the cache keeps the last power
+   of ten between calls.  One cache per column and thread. */
+typedef struct adh_pow10 adh_pow10;
+adh_pow10 *adh_pow10_new (void);
+void adh_pow10_free (adh_pow10 *cache);
+int adh_ball_get_str_cached (char *buf, const adh_ball *b, int digits,
+                             adh_pow10 *cache);
+
 /* Bits needed to carry `digits` decimal digits, ceil(digits log2 10). */
 mpfr_prec_t adh_digits_to_bits (int digits);
 

@@ -122,4 +122,8 @@ double adh_coef_F (mpfr_t F, long k, const mpfr_t dk, double rho_dk,
 double adh_coef_times (mpfr_t rop, int sign, const mpfr_t F, double rho_F,
                        const mpfr_t x, double rho_x);
 
+/* adh_ball_get_str by mpfr_get_str alone: the fallback of the fast
+   conversion, and its reference in the tests (rad > 0, mid != 0). */
+int adh_ball_get_str_mpfr (char *buf, const adh_ball *b, int digits);
+
 #endif /* ADH_IMPL_H */

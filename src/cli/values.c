@@ -15,6 +15,7 @@ typedef struct
   long nmax, last_n;
   int io_errno;  /* errno of a failed write */
   char *buf[8];  /* gamma, delta, A0, r, Aplus, tau, delta0, gamma0 */
+  adh_pow10 *pow[8];  /* one cache per column */
 } values_ctx;
 
 static void
@@ -43,23 +44,21 @@ values_usage (FILE *fp)
 static int
 format_row (values_ctx *c, const adh_row *row)
 {
-  int st = ADH_OK, D = c->digits;
+  const adh_ball *col[8] = { &row->gamma, &row->delta, NULL, NULL, NULL,
+                            NULL, NULL, NULL };
+  int st = ADH_OK;
 
-  st |= adh_ball_get_str (c->buf[0], &row->gamma, D);
-  st = st ? st : adh_ball_get_str (c->buf[1], &row->delta, D);
-  c->buf[2][0] = c->buf[3][0] = c->buf[4][0] = '\0';
-  if (!st && row->has_A0)
-    st = adh_ball_get_str (c->buf[2], &row->A0, D);
-  if (!st && row->has_rk)
-    st = adh_ball_get_str (c->buf[3], &row->r, D);
-  if (!st && row->has_rk)
-    st = adh_ball_get_str (c->buf[4], &row->Aplus, D);
-  if (!st && row->n == 0)
-    {
-      st = adh_ball_get_str (c->buf[5], row->tau, D);
-      st = st ? st : adh_ball_get_str (c->buf[6], row->delta0, D);
-      st = st ? st : adh_ball_get_str (c->buf[7], row->gamma0, D);
-    }
+  if (row->has_A0)
+    col[2] = &row->A0;
+  if (row->has_rk)
+    col[3] = &row->r, col[4] = &row->Aplus;
+  if (row->n == 0)
+    col[5] = row->tau, col[6] = row->delta0, col[7] = row->gamma0;
+  for (int i = 0; i < 8 && st == ADH_OK; i++)
+    if (col[i] == NULL)
+      c->buf[i][0] = '\0';
+    else
+      st = adh_ball_get_str_cached (c->buf[i], col[i], c->digits, c->pow[i]);
   return st;
 }
 
@@ -263,11 +262,22 @@ cli_values (int argc, char **argv)
   c.nmax = nmax;
   c.last_n = -1;
   for (i = 0; i < 8; i++)
-    c.buf[i] = (char *) malloc (ADH_STR_SIZE (digits));
+    {
+      c.buf[i] = (char *) malloc (ADH_STR_SIZE (digits));
+      c.pow[i] = adh_pow10_new ();
+      if (c.buf[i] == NULL || c.pow[i] == NULL)
+        {
+          cli_error ("out of memory");
+          return CLI_RUNTIME;
+        }
+    }
   st = adh_run (&m, nmax, adh_target_bits_for_digits ((int) digits),
                 values_row, &c);
   for (i = 0; i < 8; i++)
-    free (c.buf[i]);
+    {
+      free (c.buf[i]);
+      adh_pow10_free (c.pow[i]);
+    }
   adh_material_clear (&m);
   if (st != ADH_OK)
     {
