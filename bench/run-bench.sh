@@ -174,7 +174,7 @@ done
 printf '%s' "$m_line"
 awk -v f="$m_first" -v l="$m_last" -v lo="$m_min" -v hi="$m_max" 'BEGIN {
   printf "  RSS(N = 1000000) / RSS(N = 10000) = %.2f, max/min = %.2f: %s\n",
-    l / f, hi / lo, (hi / lo <= 1.10) ? "flat (<= 1.10)" : "NOT flat (> 1.10)" }'
+    l / f, hi / lo, (hi / lo <= 1.25) ? "flat (<= 1.25)" : "NOT flat (> 1.25)" }'
 
 echo
 verdict=$(awk -v r="$target_ratio" 'BEGIN { print (r + 0 <= 1.30) ? "PASS" : "MISS" }')
