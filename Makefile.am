@@ -29,7 +29,7 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
   export top_srcdir top_builddir;
 check_PROGRAMS = tests/t-parse tests/t-quad tests/t-engine-quad \
   tests/t-invariant tests/t-rounding tests/t-bounds tests/t-residual \
-  tests/t-decimal
+  tests/t-decimal tests/t-engine-api
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 TESTS = $(check_PROGRAMS) tests/t-cli.sh
 TESTLIBS = tests/libtests.la src/libadhcoef.la -lmpfr -lgmp -lm
@@ -43,6 +43,8 @@ tests_t_rounding_LDADD = $(TESTLIBS)
 tests_t_bounds_LDADD = $(TESTLIBS)
 tests_t_residual_LDADD = $(TESTLIBS)
 tests_t_decimal_LDADD = $(TESTLIBS)
+tests_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
+tests_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run tests/t-cli.sh bench/run-bench.sh \
   bench/runstat.c
 

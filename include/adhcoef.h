@@ -61,6 +61,7 @@ const char *adh_strerror (int status);
 #define ADH_BITS_LIMIT 332200L      /* largest binary target */
 #define ADH_KAPPA_LIMIT 100000000L  /* largest kappa (given or derived) */
 #define ADH_TAU_LIMIT 6             /* largest tau given directly */
+/* tau is 0 or at least about 1e-200 (kappa - 1 >= 1e-200, tau >= 1e-200) */
 #define ADH_NUMBER_LENGTH_LIMIT 1000 /* longest accepted number string */
 
 /* ---------------------------------------------------------------- */
@@ -91,7 +92,8 @@ void adh_material_set (adh_material *rop, const adh_material *op);
 int adh_parse_rational (mpq_t rop, const char *s);
 
 /* Set the material from Poisson's ratio (-1 < nu <= 1/2), from kappa
-   (1 <= kappa <= ADH_KAPPA_LIMIT) or from tau (0 <= tau <= ADH_TAU_LIMIT).
+   (1 <= kappa <= ADH_KAPPA_LIMIT) or from tau (0 <= tau <= ADH_TAU_LIMIT);
+   a tau that is not 0 but below about 1e-200 is beyond the limits.
    ADH_EPARSE, ADH_ERANGE (outside the mathematical range) or ADH_ELIMIT
    (inside it but beyond the documented limits); m is unchanged on error. */
 int adh_material_set_nu (adh_material *m, const char *nu, adh_plane plane);

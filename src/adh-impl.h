@@ -51,11 +51,11 @@ adh_abs_up (const mpfr_t v)
 }
 
 /* |a b - A B| for |a - A| <= ea, |b - B| <= eb, all in units of 2^-p,
-   when both bounds are usable (ea eb 2^-p is then below 2^-64 of each). */
+   when both bounds are usable: ea eb 2^-p <= min(ea, eb) 2^-64 then. */
 static inline double
 adh_err_mul (const mpfr_t a, double ea, const mpfr_t b, double eb)
 {
-  return adh_abs_up (a) * eb + adh_abs_up (b) * ea + (ea + eb) * 0x1p-60;
+  return adh_abs_up (a) * eb + adh_abs_up (b) * ea + fmin (ea, eb) * 0x1p-60;
 }
 
 /* A bound is usable while its second-order terms are negligible. */

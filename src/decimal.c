@@ -9,6 +9,7 @@
    table, so the conversion is done here by exact fixed-point expansion
    rather than by mpfr_get_str (which is kept as the fallback). */
 #include <stdio.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 #include "adh-impl.h"
@@ -102,6 +103,14 @@ adh_pow10_free (adh_pow10 *c)
 }
 
 #define ADH_POW10_LIMB 10000000000000000000UL   /* 10^19 */
+
+/* The fast path needs 64-bit limbs and an unsigned long that holds 10^19;
+   elsewhere everything goes through mpfr_get_str. */
+#if GMP_NUMB_BITS == 64 && ULONG_MAX >= 10000000000000000000UL
+#define ADH_FAST_DECIMAL 1
+#else
+#define ADH_FAST_DECIMAL 0
+#endif
 
 static unsigned long
 pow10_ul (unsigned d)
@@ -310,7 +319,7 @@ adh_ball_get_str_cached (char *buf, const adh_ball *b, int digits,
   adh_pow10 *c = cache;
   int st;
 
-  if (!mpfr_number_p (b->mid))
+  if (!mpfr_number_p (b->mid) || !isfinite (b->rad) || b->rad < 0)
     return ADH_EOVERFLOW;
   if (mpfr_zero_p (b->mid))
     {
@@ -321,6 +330,8 @@ adh_ball_get_str_cached (char *buf, const adh_ball *b, int digits,
     }
   if (b->rad == 0.0)
     return get_str_exact (buf, b, digits);
+  if (!ADH_FAST_DECIMAL)
+    return adh_ball_get_str_mpfr (buf, b, digits);
   if (c == NULL && (c = adh_pow10_new ()) == NULL)
     return ADH_ENOMEM;
   st = get_str_fast (buf, b, digits, c);

@@ -292,10 +292,12 @@ step_row (adh_engine *e)
   adh_row *r = &e->row;
   int st;
 
-  if (n >= 1 && (st = advance_index (e, n + 1)) != ADH_OK)
-    return st;
+  /* Row n is current from here on, so that a refinement replays up to
+     it even when advancing fails. */
   e->n = n;
   r->n = n;
+  if (n >= 1 && (st = advance_index (e, n + 1)) != ADH_OK)
+    return st;
   r->has_A0 = n >= 1;
   r->has_rk = n >= 3 && (n & 1);
   ball_set_abs (&r->delta, e->d[n & 1].x, e->d[n & 1].ex, e->prec);
@@ -303,14 +305,25 @@ step_row (adh_engine *e)
     fill_exact_tau_zero (e, n);
   else
     {
+      /* A result that underflows is rounded to a power of two that may be
+         off by 100 %, which no relative bound covers: watch the flag. */
+      mpfr_flags_t saved = mpfr_flags_save ();
+      mpfr_clear_underflow ();
       ball_set_abs (&r->gamma, e->g[n & 1].x, e->g[n & 1].ex, e->prec);
-      if (r->has_A0 && (st = fill_coefficients (e, n)) != ADH_OK)
+      st = r->has_A0 ? fill_coefficients (e, n) : ADH_OK;
+      if (st == ADH_OK && mpfr_underflow_p ())
+        st = ADH_EOVERFLOW;
+      mpfr_flags_restore (saved, MPFR_FLAGS_UNDERFLOW);
+      if (st != ADH_OK)
         return st;
     }
-  /* Past MPFR's exponent range A_n^0 would be an infinity or a spurious
-     zero (it is never 0 for tau > 0). */
+  /* Past MPFR's exponent range a coefficient would be an infinity or a
+     spurious zero (none is 0 for tau > 0). */
   if (!row_is_finite (r)
-      || (r->has_A0 && !e->s.tau_zero && mpfr_zero_p (r->A0.mid)))
+      || (!e->s.tau_zero
+          && ((r->has_A0 && mpfr_zero_p (r->A0.mid))
+              || (r->has_rk && (mpfr_zero_p (r->r.mid)
+                                || mpfr_zero_p (r->Aplus.mid))))))
     return ADH_EOVERFLOW;
   return ADH_OK;
 }

@@ -98,14 +98,15 @@ adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
   mpfr_mul_2ui (rop, rop, 1, MPFR_RNDN);
   /* |2 tau| bound / d, in units of 2^-p, plus the rounding of the division
      (relative 2^-w of |s|) and of the product (half an ulp of rop),
-     plus the truncation 2/d <= 2^-(p+1). */
+     plus the truncation 2 min(tau, 1)/d <= min(tau, 1) 2^-(p+1). */
   mpfr_abs (tmp, tau, MPFR_RNDU);
   mpfr_mul (bound, bound, tmp, MPFR_RNDU);
   mpfr_mul_2ui (bound, bound, 1, MPFR_RNDU);
   mpfr_div_z (bound, bound, d, MPFR_RNDU);
   mpfr_mul_2ui (bound, bound, p, MPFR_RNDU);
   e = mpfr_get_d (bound, MPFR_RNDU);
-  e += ldexp (adh_abs_up (rop), (int) (p - w)) + adh_round_abs (rop, inex) + 0.5;
+  e += ldexp (adh_abs_up (rop), (int) (p - w)) + adh_round_abs (rop, inex)
+    + 0.5 * fmin (adh_abs_up (tau), 1.0);
 
   mpz_clears (d, b, c, t0, t1, NULL);
   mpfr_clears (tau2, a, term, s, bound, tmp, NULL);

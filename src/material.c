@@ -63,10 +63,45 @@ set_from_kappa (adh_material *m, const mpq_t kappa)
   mpq_clear (one);
 }
 
+/* 1e-200 exactly. */
+static void
+tiny (mpq_t q)
+{
+  mpz_t d;
+  mpz_init (d);
+  mpz_ui_pow_ui (d, 10, 200);
+  mpq_set_ui (q, 1, 1);
+  mpq_set_den (q, d);
+  mpz_clear (d);
+}
+
+/* tau must be 0 or at least about 1e-200: the engine's bounds are
+   absolute for gamma_n, which are proportional to tau. */
+static int
+tau_within_limit (const mpq_t tau_or_kappa_minus_1)
+{
+  mpq_t t;
+  int ok;
+  if (mpq_sgn (tau_or_kappa_minus_1) == 0)
+    return 1;
+  mpq_init (t);
+  tiny (t);
+  ok = mpq_cmp (tau_or_kappa_minus_1, t) >= 0;
+  mpq_clear (t);
+  return ok;
+}
+
 static int
 kappa_within_limit (const mpq_t kappa)
 {
-  return cmp_si (kappa, ADH_KAPPA_LIMIT, 1) <= 0;
+  mpq_t x;
+  int ok;
+  mpq_init (x);
+  mpq_set_ui (x, 1, 1);
+  mpq_sub (x, kappa, x);
+  ok = cmp_si (kappa, ADH_KAPPA_LIMIT, 1) <= 0 && tau_within_limit (x);
+  mpq_clear (x);
+  return ok;
 }
 
 int
@@ -150,7 +185,7 @@ adh_material_set_tau (adh_material *m, const char *s)
     st = ADH_EPARSE;
   else if (mpq_sgn (tau) < 0)
     st = ADH_ERANGE;
-  else if (cmp_si (tau, ADH_TAU_LIMIT, 1) > 0)
+  else if (cmp_si (tau, ADH_TAU_LIMIT, 1) > 0 || !tau_within_limit (tau))
     st = ADH_ELIMIT;
   if (st == ADH_OK)
     {

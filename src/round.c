@@ -8,7 +8,7 @@ adh_ball_get_fr (mpfr_t rop, const adh_ball *b, mpfr_rnd_t rnd)
   mpfr_exp_t err;
   int k;
 
-  if (!mpfr_number_p (b->mid))
+  if (!mpfr_number_p (b->mid) || !isfinite (b->rad) || b->rad < 0)
     return ADH_EOVERFLOW;
   if (b->rad == 0.0)
     {

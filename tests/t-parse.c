@@ -118,6 +118,9 @@ main (void)
         || adh_material_set_tau (&m, "6.0000001") != ADH_ELIMIT
         || adh_material_set_tau (&m, "5") != ADH_OK
         || adh_material_tau_is_zero (&m)
+        || adh_material_set_tau (&m, "1e-201") != ADH_ELIMIT
+        || adh_material_set_kappa (&m, "1.00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001") != ADH_ELIMIT
+        || adh_material_set_tau (&m, "1e-200") != ADH_OK
         || adh_material_set_tau (&m, "0") != ADH_OK
         || !adh_material_tau_is_zero (&m))
       test_fail ("kappa/tau ranges");

@@ -84,8 +84,9 @@ cli_material_resolve (adh_material *m, const cli_material *f)
       if (st != ADH_OK)
         return material_error (st, "--nu", f->nu,
                                st == ADH_ELIMIT
-                               ? "plane-stress kappa = (3 - nu)/(1 + nu) "
-                                 "must not exceed 1e8"
+                               ? "kappa must not exceed 1e8 (plane stress, "
+                                 "nu near -1) and 1/2 - nu must be 0 or at "
+                                 "least about 1e-200"
                                : "-1 < nu <= 1/2");
     }
   else if (f->kappa)
@@ -93,7 +94,9 @@ cli_material_resolve (adh_material *m, const cli_material *f)
       st = adh_material_set_kappa (m, f->kappa);
       if (st != ADH_OK)
         return material_error (st, "--kappa", f->kappa,
-                               st == ADH_ELIMIT ? "kappa <= 1e8"
+                               st == ADH_ELIMIT
+                               ? "kappa <= 1e8, and kappa = 1 or kappa - 1 "
+                                 ">= 1e-200"
                                : "kappa >= 1");
     }
   else
@@ -101,7 +104,9 @@ cli_material_resolve (adh_material *m, const cli_material *f)
       st = adh_material_set_tau (m, f->tau);
       if (st != ADH_OK)
         return material_error (st, "--tau", f->tau,
-                               st == ADH_ELIMIT ? "tau <= 6" : "tau >= 0");
+                               st == ADH_ELIMIT
+                               ? "tau <= 6, and tau = 0 or tau >= 1e-200"
+                               : "tau >= 0");
     }
   return CLI_OK;
 }
