@@ -52,5 +52,6 @@ void cli_out_abort (cli_out *o);
 int cli_report_status (int status, long n, const char *what);
 
 int cli_values (int argc, char **argv);
+int cli_header (int argc, char **argv);
 
 #endif

@@ -11,6 +11,8 @@ usage (FILE *fp)
          "\n"
          "Commands:\n"
          "  values   gamma_n, delta_n, A_n^0, r_k, A_k^+ correctly rounded\n"
+         "  header   the same as C header tables (float ... binary128, strings)\n"
+
          "\n"
          "Run 'adhcoef COMMAND --help' for the options of a command.\n"
          "Options: --help, --version\n", fp);
@@ -39,6 +41,9 @@ main (int argc, char **argv)
     }
   if (strcmp (argv[1], "values") == 0)
     st = cli_values (argc - 1, argv + 1);
+  else if (strcmp (argv[1], "header") == 0)
+    st = cli_header (argc - 1, argv + 1);
+
   else
     {
       cli_error ("unknown command '%s' (try 'adhcoef --help')", argv[1]);

@@ -1,0 +1,123 @@
+#!/bin/sh
+# t-gen.sh -- the shipped headers in gen/ are what `make gen` writes.
+#
+# Run by `make check` with top_srcdir and top_builddir exported, and
+# ADH_GEN_NUS and ADH_GEN_OPTIONS from Makefile.am (the materials and the
+# options of `make gen`; the defaults below are the same, for running this
+# by hand).  For each material it regenerates the header with the built
+# $top_builddir/src/adhcoef (ADHCOEF overrides it) into a temporary
+# directory and compares it byte for byte with $top_srcdir/gen/adh_nu_*.h;
+# it also checks that gen/ holds no other header and that each banner
+# names the command that wrote it.  A stale file fails with its name and
+# the command that refreshes it, `make gen`.
+#
+# The banner names the MPFR and GMP versions.  Against other versions than
+# those the files were made with, the values must still agree (they are
+# correctly rounded), so that one line is then left out of the comparison,
+# with a note.  (tests/t-header.sh compiles the consumer against these
+# headers.)
+# shellcheck disable=SC2086
+
+set -u
+
+LC_ALL=C
+export LC_ALL
+
+: "${top_srcdir:=.}"
+: "${top_builddir:=.}"
+NUS=${ADH_GEN_NUS:-0 1/4 3/10 1/3 49/100}
+OPTIONS=${ADH_GEN_OPTIONS:---nmax 64 --type double --type long-double --type float128 --type decimal --digits 100}
+if [ -n "${ADHCOEF-}" ]; then
+  ADH=$ADHCOEF
+else
+  ADH=$top_builddir/src/adhcoef
+fi
+if [ ! -f "$ADH" ] || [ ! -x "$ADH" ]; then
+  echo "FAIL t-gen.sh: '$ADH' is not an executable file"
+  exit 1
+fi
+
+T=$(mktemp -d "${TMPDIR:-/tmp}/t-gen.XXXXXX" 2>/dev/null) || T=
+if [ -z "$T" ] || [ ! -d "$T" ]; then
+  T=${TMPDIR:-/tmp}/t-gen.$$
+  if ! mkdir "$T"; then
+    echo "FAIL t-gen.sh: cannot create a scratch directory"
+    exit 1
+  fi
+fi
+trap 'rm -rf "$T"' 0
+trap 'exit 1' HUP INT PIPE TERM
+
+npass=0
+nfail=0
+stale=
+expected=
+
+for nu in $NUS; do
+  p=adh_nu_$(printf '%s' "$nu" | sed 's|/|_|')
+  f=gen/$p.h
+  expected="$expected $p.h"
+  cmdline="adhcoef header --nu $nu $OPTIONS --prefix $p"
+  if [ ! -f "$top_srcdir/$f" ]; then
+    echo "FAIL $f: missing; make it with: make gen"
+    nfail=$((nfail + 1))
+    stale="$stale $f"
+    continue
+  fi
+  if ! "$ADH" header --nu "$nu" $OPTIONS --prefix "$p" -o "$T/$p.h" 2>"$T/err"; then
+    echo "FAIL $f: '$cmdline' failed: $(cat "$T/err")"
+    nfail=$((nfail + 1))
+    continue
+  fi
+  why=
+  if [ "$(sed -n 3p "$top_srcdir/$f")" != "     $cmdline" ]; then
+    why="its banner names '$(sed -n 3p "$top_srcdir/$f" | sed 's/^ *//')', not '$cmdline'"
+  fi
+  if cmp -s "$T/$p.h" "$top_srcdir/$f"; then
+    note=
+  else
+    # the same but for the versions line?
+    vnew=$(grep '^   MPFR .*, GMP .*\.$' "$T/$p.h" | head -n 1)
+    vold=$(grep '^   MPFR .*, GMP .*\.$' "$top_srcdir/$f" | head -n 1)
+    grep -v '^   MPFR .*, GMP .*\.$' "$T/$p.h" >"$T/a"
+    grep -v '^   MPFR .*, GMP .*\.$' "$top_srcdir/$f" >"$T/b"
+    if [ "$vnew" != "$vold" ] && cmp -s "$T/a" "$T/b"; then
+      note=" (made with $(echo "$vold" | sed "s/^ *//; s/\\.$//"); this build has $(echo "$vnew" | sed "s/^ *//; s/\\.$//"): compared without that line)"
+    else
+      d=$(cmp "$T/$p.h" "$top_srcdir/$f" 2>&1 | sed "s|$T/$p.h|regenerated|; s|$top_srcdir/$f|shipped|")
+      l=$(cmp "$T/$p.h" "$top_srcdir/$f" 2>/dev/null | sed -n 's/.* line \([0-9]*\).*/\1/p')
+      why="${why:+$why; }it differs from what '$cmdline' writes now: $d"
+      if [ -n "$l" ]; then
+        why="$why
+  shipped:     $(sed -n "${l}p" "$top_srcdir/$f" | cut -c 1-120)
+  regenerated: $(sed -n "${l}p" "$T/$p.h" | cut -c 1-120)"
+      fi
+    fi
+  fi
+  if [ -z "$why" ]; then
+    echo "ok $f is up to date$note"
+    npass=$((npass + 1))
+  else
+    echo "FAIL $f is stale: $why"
+    nfail=$((nfail + 1))
+    stale="$stale $f"
+  fi
+done
+
+# no other shipped header
+for g in "$top_srcdir"/gen/*.h; do
+  [ -f "$g" ] || continue
+  case " $expected " in
+    *" $(basename "$g") "*) ;;
+    *)
+      echo "FAIL gen/$(basename "$g"): not a header that make gen writes (GEN_NUS in Makefile.am)"
+      nfail=$((nfail + 1)) ;;
+  esac
+done
+
+if [ -n "$stale" ]; then
+  echo "stale:$stale; regenerate with: make gen"
+fi
+echo "t-gen.sh: $npass passed, $nfail failed"
+[ "$nfail" -eq 0 ] || exit 1
+exit 0
