@@ -43,6 +43,9 @@ AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#include <mpfr.h>
 AC_CHECK_LIB([mpfr], [mpfr_fms], [],
   [AC_MSG_ERROR([libmpfr not found: install MPFR >= 4.1 (Debian: apt-get install libmpfr-dev) or use --with-mpfr=DIR])])
 AC_SEARCH_LIBS([log2], [m])
+dnl binary128 in the stability study needs an MPFR built with _Float128.
+AC_CHECK_LIB([mpfr], [mpfr_set_float128],
+  [AC_DEFINE([HAVE_MPFR_FLOAT128], [1], [MPFR has mpfr_set_float128])])
 
 dnl Optional tools for the tests and benchmarks.
 AC_PATH_PROG([VALGRIND], [valgrind])

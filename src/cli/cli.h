@@ -53,5 +53,8 @@ int cli_report_status (int status, long n, const char *what);
 
 int cli_values (int argc, char **argv);
 int cli_header (int argc, char **argv);
+int cli_symbolic (int argc, char **argv);
+int cli_check (int argc, char **argv);
+int cli_stability (int argc, char **argv);
 
 #endif

@@ -12,7 +12,9 @@ usage (FILE *fp)
          "Commands:\n"
          "  values   gamma_n, delta_n, A_n^0, r_k, A_k^+ correctly rounded\n"
          "  header   the same as C header tables (float ... binary128, strings)\n"
-
+         "  symbolic gamma_n, delta_n as exact polynomials in tau\n"
+         "  check    audit the values with methods independent of the engine\n"
+         "  stability digits lost by the recurrences in float ... MPFR\n"
          "\n"
          "Run 'adhcoef COMMAND --help' for the options of a command.\n"
          "Options: --help, --version\n", fp);
@@ -43,7 +45,12 @@ main (int argc, char **argv)
     st = cli_values (argc - 1, argv + 1);
   else if (strcmp (argv[1], "header") == 0)
     st = cli_header (argc - 1, argv + 1);
-
+  else if (strcmp (argv[1], "symbolic") == 0)
+    st = cli_symbolic (argc - 1, argv + 1);
+  else if (strcmp (argv[1], "check") == 0)
+    st = cli_check (argc - 1, argv + 1);
+  else if (strcmp (argv[1], "stability") == 0)
+    st = cli_stability (argc - 1, argv + 1);
   else
     {
       cli_error ("unknown command '%s' (try 'adhcoef --help')", argv[1]);
