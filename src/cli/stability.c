@@ -31,6 +31,7 @@ typedef struct
   double sx, sy, sxx, sxy;  /* least squares of log10 err on log10 n */
   long nfit;
   double last_digits;
+  double bucket_dig, bucket_drift;  /* the plot: worst of each K rows */
 } run_t;
 
 typedef struct
@@ -39,7 +40,7 @@ typedef struct
   int nruns;
   long nmax, every, last_n;
   FILE *csv, *plot;        /* the CSV, and gnuplot's data */
-  mpfr_t t, u, ref_d0;
+  mpfr_t t, u, w, ref_d0;   /* w: exact-enough products for the drift */
   int guard_bits;          /* the engine's guard at this N */
 } stab_ctx;
 
@@ -111,10 +112,11 @@ parse_types (stab_ctx *c, const char *s, const int *forms, int nforms)
           r->half_at = r->range_at = -1;
         }
       p += n;
-      if (*p == ',')
-        p++;
+      if (*p == ',' && *++p == '\0')
+        goto bad;
     }
-  return CLI_OK;
+  if (c->nruns > 0)
+    return CLI_OK;
 bad:
   cli_error ("--types: '%s' is not a list of float, double, long-double, "
              "float128, mpfr:BITS", s);
@@ -152,10 +154,10 @@ drift (stab_ctx *c, const adh_stepper_values *v, long n)
   if (!mpfr_number_p (v->gamma) || !mpfr_number_p (v->gamma1)
       || !mpfr_number_p (v->delta) || !mpfr_number_p (v->delta1))
     return INFINITY;
-  mpfr_mul (c->t, v->gamma, v->gamma1, MPFR_RNDN);
-  mpfr_fma (c->t, v->delta, v->delta1, c->t, MPFR_RNDN);
-  mpfr_mul_ui (c->t, c->t, (unsigned long) n + 1, MPFR_RNDN);
-  return rel_err (c, c->t, c->ref_d0);
+  mpfr_mul (c->w, v->gamma, v->gamma1, MPFR_RNDN);
+  mpfr_fma (c->w, v->delta, v->delta1, c->w, MPFR_RNDN);
+  mpfr_mul_ui (c->w, c->w, (unsigned long) n + 1, MPFR_RNDN);
+  return rel_err (c, c->w, c->ref_d0);
 }
 
 /* O: A_n^0 overflowed, U: underflowed to 0 or a subnormal, N: not a
@@ -252,11 +254,21 @@ stab_row (void *ctx, const adh_row *row)
           r->nfit++;
         }
       r->last_digits = dig;
+      if (n % c->every == 1 % c->every || c->every == 1 || n == 0)
+        r->bucket_dig = dig, r->bucket_drift = dr;
+      else
+        {
+          if (dig < r->bucket_dig)
+            r->bucket_dig = dig;
+          if (dr > r->bucket_drift || !(dr == dr))
+            r->bucket_drift = dr;
+        }
       if (write && c->csv)
         fprintf (c->csv, ",%.3e,%.3e,%.3e,%.2f,%.2f,%.2f,%.3e,%s", eg, ed,
                  row->has_A0 ? ea : 0.0, dig, adig, lost, dr, flag);
       if (write && c->plot)
-        fprintf (c->plot, " %.3f %.3e", dig, dr > 0 ? dr : 1e-300);
+        fprintf (c->plot, " %.3f %.3e", r->bucket_dig,
+                 r->bucket_drift > 0 ? r->bucket_drift : 1e-300);
     }
   if (write && c->csv)
     fputc ('\n', c->csv);
@@ -311,6 +323,38 @@ summary (stab_ctx *c, const adh_material *m, FILE *fp)
   fputc ('\n', fp);
 }
 
+/* The plotter: $ADH_GNUPLOT if set, else gnuplot from PATH. */
+static const char *
+gnuplot_command (void)
+{
+  const char *g = getenv ("ADH_GNUPLOT");
+  return g && *g ? g : "gnuplot";
+}
+
+static int
+have_gnuplot (void)
+{
+  const char *path = getenv ("PATH");
+  char buf[4096];
+  if (getenv ("ADH_GNUPLOT") && *getenv ("ADH_GNUPLOT"))
+    return access (getenv ("ADH_GNUPLOT"), X_OK) == 0;
+  if (path == NULL)
+    return 0;
+  while (*path)
+    {
+      size_t n = strcspn (path, ":");
+      if (n > 0 && n < sizeof buf - 16)
+        {
+          memcpy (buf, path, n);
+          strcpy (buf + n, "/gnuplot");
+          if (access (buf, X_OK) == 0)
+            return 1;
+        }
+      path += n + (path[n] == ':');
+    }
+  return 0;
+}
+
 /* Draw the study with gnuplot into path, atomically. */
 static int
 draw (stab_ctx *c, const char *data, const char *path)
@@ -323,7 +367,7 @@ draw (stab_ctx *c, const char *data, const char *path)
   script = (char *) malloc (len);
   sprintf (tmp, "%s.tmp.%ld", path, (long) getpid ());
   snprintf (script, len,
-            "set terminal svg size 900,900 dynamic enhanced\n"
+            "set terminal svg size 900,900 dynamic noenhanced\n"
             "set output '%s'\nset multiplot layout 2,1\nset logscale x\n"
             "set xlabel 'n'\nset ylabel 'correct digits'\nset key outside\n"
             "set grid\nplot ", tmp);
@@ -332,14 +376,14 @@ draw (stab_ctx *c, const char *data, const char *path)
               "%s'%s' using 1:%d with lines title '%s'", i ? ", " : "", data,
               2 + 2 * i, c->run[i].name);
   snprintf (script + strlen (script), len - strlen (script),
-            "\nset logscale y\nset format y '10^{%%L}'\n"
+            "\nset logscale y\nset format y '%%.0e'\n"
             "set ylabel 'invariant drift'\nplot ");
   for (int i = 0; i < c->nruns; i++)
     snprintf (script + strlen (script), len - strlen (script),
               "%s'%s' using 1:%d with lines title '%s'", i ? ", " : "", data,
               3 + 2 * i, c->run[i].name);
   strcat (script, "\nunset multiplot\n");
-  gp = popen ("gnuplot", "w");
+  gp = popen (gnuplot_command (), "w");
   st = gp == NULL;
   if (!st)
     {
@@ -358,28 +402,6 @@ draw (stab_ctx *c, const char *data, const char *path)
   return st ? CLI_RUNTIME : CLI_OK;
 }
 
-static int
-have_gnuplot (void)
-{
-  const char *path = getenv ("PATH");
-  char buf[4096];
-  if (path == NULL)
-    return 0;
-  while (*path)
-    {
-      size_t n = strcspn (path, ":");
-      if (n > 0 && n < sizeof buf - 16)
-        {
-          memcpy (buf, path, n);
-          strcpy (buf + n, "/gnuplot");
-          if (access (buf, X_OK) == 0)
-            return 1;
-        }
-      path += n + (path[n] == ':');
-    }
-  return 0;
-}
-
 static void
 stability_usage (FILE *fp)
 {
@@ -392,7 +414,8 @@ stability_usage (FILE *fp)
          "  --types LIST  comma-separated: float, double, long-double, float128,\n"
          "                mpfr:BITS (default float,double,long-double,float128)\n"
          "  --form F      three-term (as printed), difference, or both (default)\n"
-         "  --every K     write every K-th row to the CSV and the plot (default 1)\n"
+         "  --every K     write every K-th row to the CSV (default 1); the plot\n"
+         "                shows the worst row of each K, so no dip is lost\n"
          "  -o FILE       the per-row CSV (atomically); the summary goes to stdout\n"
          "  --plot FILE   an SVG of correct digits and invariant drift (gnuplot)\n",
          fp);
@@ -503,6 +526,7 @@ cli_stability (int argc, char **argv)
   }
   mpfr_inits2 (64, c->t, c->u, NULL);
   mpfr_init2 (c->ref_d0, ref_bits + 200);
+  mpfr_init2 (c->w, 2 * ref_bits + 64);
   for (int i = 0; i < c->nruns; i++)
     {
       adh_stepper_values *v = &c->run[i].v;
@@ -567,7 +591,7 @@ cli_stability (int argc, char **argv)
       mpfr_clears (v->gamma, v->delta, v->gamma1, v->delta1, v->A0, v->r,
                    v->Aplus, NULL);
     }
-  mpfr_clears (c->t, c->u, c->ref_d0, NULL);
+  mpfr_clears (c->t, c->u, c->w, c->ref_d0, NULL);
   adh_material_clear (&m);
   free (c);
   return rc;
