@@ -532,10 +532,7 @@ int
 cli_check (int argc, char **argv)
 {
   static const struct option opts[] = {
-    {"nu", required_argument, NULL, 'n'},
-    {"kappa", required_argument, NULL, 'k'},
-    {"tau", required_argument, NULL, 't'},
-    {"plane-stress", no_argument, NULL, 's'},
+    CLI_MATERIAL_OPTIONS,
     {"nmax", required_argument, NULL, 'N'},
     {"digits", required_argument, NULL, 'D'},
     {"help", no_argument, NULL, 'h'},
@@ -553,26 +550,15 @@ cli_check (int argc, char **argv)
   while ((ch = getopt_long (argc, argv, ":h", opts, NULL)) != -1)
     switch (ch)
       {
-      case 'n': flags.nu = optarg; break;
-      case 'k': flags.kappa = optarg; break;
-      case 't': flags.tau = optarg; break;
-      case 's': flags.plane_stress = 1; break;
       case 'N': nmax_s = optarg; break;
       case 'D': digits_s = optarg; break;
       case 'h': check_usage (stdout); return CLI_OK;
-      case ':':
-        cli_error ("check: option '%s' needs a value", argv[optind - 1]);
-        return CLI_USAGE;
       default:
-        cli_error ("check: unknown option '%s' (try 'adhcoef check --help')",
-                   argv[optind - 1]);
-        return CLI_USAGE;
+        if (!cli_material_option (&flags, ch, optarg))
+          return cli_option_error ("check", ch, argv);
       }
-  if (optind < argc)
-    {
-      cli_error ("check: unexpected argument '%s'", argv[optind]);
-      return CLI_USAGE;
-    }
+  if (cli_no_operands ("check", argc, argv) != CLI_OK)
+    return CLI_USAGE;
   if (nmax_s == NULL || digits_s == NULL)
     {
       cli_error ("check: %s is required", nmax_s ? "--digits" : "--nmax");

@@ -32,6 +32,24 @@ typedef struct
    CLI_USAGE on failure. */
 int cli_material_resolve (adh_material *m, const cli_material *flags);
 
+/* The getopt_long entries of the material flags, whose codes
+   cli_material_option takes. */
+#define CLI_MATERIAL_OPTIONS                          \
+  {"nu", required_argument, NULL, 'n'},               \
+  {"kappa", required_argument, NULL, 'k'},            \
+  {"tau", required_argument, NULL, 't'},              \
+  {"plane-stress", no_argument, NULL, 's'}
+
+/* Record a material flag; 0 if ch is not one. */
+int cli_material_option (cli_material *flags, int ch, const char *arg);
+
+/* The message and status for getopt's ':' (missing value) and '?'
+   (unknown option) of subcommand cmd. */
+int cli_option_error (const char *cmd, int ch, char **argv);
+
+/* CLI_USAGE with a message if operands follow the options. */
+int cli_no_operands (const char *cmd, int argc, char **argv);
+
 /* "nu = 3/10 (plane strain)" and the like, for banners. */
 void cli_material_describe (FILE *fp, const adh_material *m);
 

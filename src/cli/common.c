@@ -1,5 +1,6 @@
 /* common.c -- option parsing and messages shared by the subcommands. */
 #include <errno.h>
+#include <getopt.h>
 #include <limits.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -109,6 +110,39 @@ cli_material_resolve (adh_material *m, const cli_material *f)
                                : "tau >= 0");
     }
   return CLI_OK;
+}
+
+int
+cli_material_option (cli_material *f, int ch, const char *arg)
+{
+  switch (ch)
+    {
+    case 'n': f->nu = arg; return 1;
+    case 'k': f->kappa = arg; return 1;
+    case 't': f->tau = arg; return 1;
+    case 's': f->plane_stress = 1; return 1;
+    default: return 0;
+    }
+}
+
+int
+cli_option_error (const char *cmd, int ch, char **argv)
+{
+  if (ch == ':')
+    cli_error ("%s: option '%s' needs a value", cmd, argv[optind - 1]);
+  else
+    cli_error ("%s: unknown option '%s' (try 'adhcoef %s --help')", cmd,
+               argv[optind - 1], cmd);
+  return CLI_USAGE;
+}
+
+int
+cli_no_operands (const char *cmd, int argc, char **argv)
+{
+  if (optind >= argc)
+    return CLI_OK;
+  cli_error ("%s: unexpected argument '%s'", cmd, argv[optind]);
+  return CLI_USAGE;
 }
 
 void

@@ -134,10 +134,7 @@ int
 cli_header (int argc, char **argv)
 {
   static const struct option opts[] = {
-    {"nu", required_argument, NULL, 'n'},
-    {"kappa", required_argument, NULL, 'k'},
-    {"tau", required_argument, NULL, 't'},
-    {"plane-stress", no_argument, NULL, 's'},
+    CLI_MATERIAL_OPTIONS,
     {"nmax", required_argument, NULL, 'N'},
     {"digits", required_argument, NULL, 'D'},
     {"type", required_argument, NULL, 'T'},
@@ -163,10 +160,6 @@ cli_header (int argc, char **argv)
   while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
     switch (ch)
       {
-      case 'n': flags.nu = optarg; break;
-      case 'k': flags.kappa = optarg; break;
-      case 't': flags.tau = optarg; break;
-      case 's': flags.plane_stress = 1; break;
       case 'N': nmax_s = optarg; break;
       case 'D': digits_s = optarg; break;
       case 'p': prefix = optarg; break;
@@ -177,19 +170,12 @@ cli_header (int argc, char **argv)
           return CLI_USAGE;
         break;
       case 'h': header_usage (stdout); return CLI_OK;
-      case ':':
-        cli_error ("header: option '%s' needs a value", argv[optind - 1]);
-        return CLI_USAGE;
       default:
-        cli_error ("header: unknown option '%s' (try 'adhcoef header --help')",
-                   argv[optind - 1]);
-        return CLI_USAGE;
+        if (!cli_material_option (&flags, ch, optarg))
+          return cli_option_error ("header", ch, argv);
       }
-  if (optind < argc)
-    {
-      cli_error ("header: unexpected argument '%s'", argv[optind]);
-      return CLI_USAGE;
-    }
+  if (cli_no_operands ("header", argc, argv) != CLI_OK)
+    return CLI_USAGE;
   if (nmax_s == NULL || types == 0)
     {
       cli_error ("header: %s is required", nmax_s ? "--type" : "--nmax");

@@ -425,10 +425,7 @@ int
 cli_stability (int argc, char **argv)
 {
   static const struct option opts[] = {
-    {"nu", required_argument, NULL, 'n'},
-    {"kappa", required_argument, NULL, 'k'},
-    {"tau", required_argument, NULL, 't'},
-    {"plane-stress", no_argument, NULL, 's'},
+    CLI_MATERIAL_OPTIONS,
     {"nmax", required_argument, NULL, 'N'},
     {"types", required_argument, NULL, 'T'},
     {"form", required_argument, NULL, 'f'},
@@ -453,10 +450,6 @@ cli_stability (int argc, char **argv)
   while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
     switch (ch)
       {
-      case 'n': flags.nu = optarg; break;
-      case 'k': flags.kappa = optarg; break;
-      case 't': flags.tau = optarg; break;
-      case 's': flags.plane_stress = 1; break;
       case 'N': nmax_s = optarg; break;
       case 'T': types_s = optarg; break;
       case 'f': form_s = optarg; break;
@@ -464,19 +457,12 @@ cli_stability (int argc, char **argv)
       case 'p': plot_path = optarg; break;
       case 'o': out_path = optarg; break;
       case 'h': stability_usage (stdout); return CLI_OK;
-      case ':':
-        cli_error ("stability: option '%s' needs a value", argv[optind - 1]);
-        return CLI_USAGE;
       default:
-        cli_error ("stability: unknown option '%s' (try 'adhcoef stability "
-                   "--help')", argv[optind - 1]);
-        return CLI_USAGE;
+        if (!cli_material_option (&flags, ch, optarg))
+          return cli_option_error ("stability", ch, argv);
       }
-  if (optind < argc)
-    {
-      cli_error ("stability: unexpected argument '%s'", argv[optind]);
-      return CLI_USAGE;
-    }
+  if (cli_no_operands ("stability", argc, argv) != CLI_OK)
+    return CLI_USAGE;
   if (nmax_s == NULL)
     {
       cli_error ("stability: --nmax is required");

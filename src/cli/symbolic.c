@@ -290,19 +290,11 @@ cli_symbolic (int argc, char **argv)
           break;
         }
       case 'h': symbolic_usage (stdout); return CLI_OK;
-      case ':':
-        cli_error ("symbolic: option '%s' needs a value", argv[optind - 1]);
-        return CLI_USAGE;
       default:
-        cli_error ("symbolic: unknown option '%s' (try 'adhcoef symbolic "
-                   "--help')", argv[optind - 1]);
-        return CLI_USAGE;
+        return cli_option_error ("symbolic", ch, argv);
       }
-  if (optind < argc)
-    {
-      cli_error ("symbolic: unexpected argument '%s'", argv[optind]);
-      return CLI_USAGE;
-    }
+  if (cli_no_operands ("symbolic", argc, argv) != CLI_OK)
+    return CLI_USAGE;
   if (nmax_s == NULL)
     {
       cli_error ("symbolic: --nmax is required");

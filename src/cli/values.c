@@ -178,10 +178,7 @@ int
 cli_values (int argc, char **argv)
 {
   static const struct option opts[] = {
-    {"nu", required_argument, NULL, 'n'},
-    {"kappa", required_argument, NULL, 'k'},
-    {"tau", required_argument, NULL, 't'},
-    {"plane-stress", no_argument, NULL, 's'},
+    CLI_MATERIAL_OPTIONS,
     {"nmax", required_argument, NULL, 'N'},
     {"digits", required_argument, NULL, 'D'},
     {"format", required_argument, NULL, 'f'},
@@ -203,10 +200,6 @@ cli_values (int argc, char **argv)
   while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
     switch (ch)
       {
-      case 'n': flags.nu = optarg; break;
-      case 'k': flags.kappa = optarg; break;
-      case 't': flags.tau = optarg; break;
-      case 's': flags.plane_stress = 1; break;
       case 'N': nmax_s = optarg; break;
       case 'D': digits_s = optarg; break;
       case 'o': out_path = optarg; break;
@@ -215,19 +208,12 @@ cli_values (int argc, char **argv)
           return CLI_USAGE;
         break;
       case 'h': values_usage (stdout); return CLI_OK;
-      case ':':
-        cli_error ("values: option '%s' needs a value", argv[optind - 1]);
-        return CLI_USAGE;
       default:
-        cli_error ("values: unknown option '%s' (try 'adhcoef values --help')",
-                   argv[optind - 1]);
-        return CLI_USAGE;
+        if (!cli_material_option (&flags, ch, optarg))
+          return cli_option_error ("values", ch, argv);
       }
-  if (optind < argc)
-    {
-      cli_error ("values: unexpected argument '%s'", argv[optind]);
-      return CLI_USAGE;
-    }
+  if (cli_no_operands ("values", argc, argv) != CLI_OK)
+    return CLI_USAGE;
   if (nmax_s == NULL || digits_s == NULL)
     {
       cli_error ("values: %s is required", nmax_s ? "--digits" : "--nmax");
