@@ -24,7 +24,7 @@
    "-1.760251559e-01" style (an exact zero is "0"), empty cells where a
    value is undefined (A0 at n = 0; r and Aplus on even rows and at n = 1).
 
-   The mathematics is the project's MATH.md:
+   The mathematics is the project's docs/math.md:
      kappa = 3 - 4 nu, tau = ln(kappa)/pi,
      delta_0 = (pi/2)/ch(pi tau/2),
      gamma_0 = 2 tau sum_k (-1)^k/((2k+1)^2 + tau^2)   (CRVZ Algorithm 1),

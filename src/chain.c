@@ -1,13 +1,13 @@
 /* chain.c -- the Poincare-Perron recurrence in difference form.
 
-   For X = gamma, delta and n >= 2 (MATH.md)
+   For X = gamma, delta and n >= 2 (docs/math.md)
      Delta_{n+2} = [(n-1) n Delta_n - (1 + tau^2) X_n] / ((n+1)(n+2)),
      X_{n+2} = X_n + Delta_{n+2},
    which is the three-term recurrence rewritten exactly.  This form is the
    one whose running error bound stays polynomial in n: the three-term
    form multiplies bounds by up to 1 + sqrt 2 every two steps although the
    true error does not grow so.  Even and odd indices are separate chains;
-   their first step (from m = 0, 1) uses the corrected start of MATH.md,
+   their first step (from m = 0, 1) uses the corrected start of docs/math.md,
    whose boundary terms differ between gamma and delta. */
 #include <limits.h>
 #include "adh-impl.h"

@@ -1,4 +1,4 @@
-/* coef.c -- the solution coefficients A_n^0, r_k, A_k^+ (MATH.md).
+/* coef.c -- the solution coefficients A_n^0, r_k, A_k^+ (docs/math.md).
 
    These span thousands of decades (|A_1000^0| is near 1e+1158 at nu = 0
    and 1e-1390 at nu = 0.49), so their bounds are relative, in units of

@@ -3,7 +3,7 @@
    The recurrence and its corrected start make every gamma_n and delta_n
    an exact combination
        X_n = a_n(tau) + b_n(tau) gamma_0 + c_n(tau) delta_0
-   with a_n, b_n, c_n in Q[tau].  The start (MATH.md):
+   with a_n, b_n, c_n in Q[tau].  The start (docs/math.md):
        gamma_0 = gamma_0, delta_0 = delta_0, gamma_1 = tau delta_0,
        delta_1 = 1 - tau gamma_0, gamma_2 = tau/2 + (1 - tau^2)/2 gamma_0,
        delta_2 = (1 - tau^2)/2 delta_0, gamma_3 = tau (5 - tau^2)/6 delta_0,

@@ -595,7 +595,7 @@ check_rounding "--nu 3/10"
 check_rounding "--kappa 5"
 check_rounding "--tau 2"
 
-# Independent reference values from bc (closed forms of MATH.md):
+# Independent reference values from bc (closed forms of docs/math.md):
 #   delta_0 = (pi/2)/cosh(pi tau/2), tau = ln(9/5)/pi for nu = 3/10,
 #   gamma_1 = tau delta_0, delta_2 = (1 - tau^2)/2 delta_0.
 if command -v bc >/dev/null 2>&1; then

@@ -1,4 +1,4 @@
-/* t-invariant.c -- identities every table must satisfy (MATH.md).
+/* t-invariant.c -- identities every table must satisfy (docs/math.md).
 
    - the Casoratian (k+1)(gamma_k gamma_{k+1} + delta_k delta_{k+1})
      = delta_0 for every k >= 1, here k = 1..5000;

@@ -5,7 +5,7 @@
    - the same at PREC + 64 bits (the returned err must bound the change);
    - delta_0 = (pi/2)/ch(pi tau/2), gamma_1 = tau delta_0,
      delta_1 = 1 - tau gamma_0, and gamma_0 by the digamma function;
-   - the corrected start of the recurrence (MATH.md) and the three-term
+   - the corrected start of the recurrence (docs/math.md) and the three-term
      recurrence for n = 2..30;
    - at tau = 0, gamma_n = 0 and delta_n = the Wallis integrals, exactly;
    - the invariant (k+1)(gamma_k gamma_{k+1} + delta_k delta_{k+1})

@@ -1,11 +1,11 @@
-/* t-residual.c -- the coefficients solve the integral equation (MATH.md).
+/* t-residual.c -- the coefficients solve the integral equation (docs/math.md).
 
    With x = a th s the operators of (2.16) reduce to the integrals,
    L1(a; x^j) = a^j delta_j and L2(a; x^j) = a^{j+1} gamma_{j+1}, so for
    psi(x) = sum_n mu^n A_{n+1}^0 x^{n+1} (R = 1) equation (2.16),
      L1 + mu (tau a L1 - L2) = -tau delta_0 a - mu (1 + tau^2) delta_0 a^2/2,
    must hold order by order: the residual of the series cut after K terms
-   falls geometrically in K.  Reference residuals, from MATH.md's own
+   falls geometrically in K.  Reference residuals, from docs/math.md's own
    independent check (mu = 0.3, a = 0.7, nu = 3/10): 2e-7, 1e-13, 7e-25,
    2e-35 for K = 5, 10, 20, 30.
    For the modified punch (2.27) with odd k, psi = sum_{n<=k-2} mu^n
@@ -103,10 +103,10 @@ check_series (const test_table *t)
         }
       residual (res, scale, t, c, K[i], mu, a, 0);
       double r = mpfr_get_d (res, MPFR_RNDN);
-      printf ("series residual, K = %2ld: %.2e (MATH.md: %.0e)\n", K[i], r,
+      printf ("series residual, K = %2ld: %.2e (docs/math.md: %.0e)\n", K[i], r,
               ref[i]);
       if (!(r < 3 * ref[i] && r > ref[i] / 3))
-        test_fail ("residual at K = %ld is %.3e, MATH.md says %.0e", K[i], r,
+        test_fail ("residual at K = %ld is %.3e, docs/math.md says %.0e", K[i], r,
                    ref[i]);
       if (!(r < prev * 1e-4))
         test_fail ("residual does not fall geometrically at K = %ld", K[i]);
