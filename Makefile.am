@@ -12,7 +12,8 @@ pkgconfig_DATA = adhcoef.pc
 src_libadhcoef_la_SOURCES = src/adh-impl.h src/version.c src/rational.c \
   src/material.c src/bounds.c src/gamma0.c src/scalars.c src/chain.c \
   src/coef.c src/engine.c src/round.c src/decimal.c src/run.c \
-  src/header.c src/symbolic.c src/stability.c src/quad.h src/quad.c
+  src/header.c src/symbolic.c src/stability.c src/quad.h src/quad.c \
+  src/constants.h src/constants.c
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined
 src_libadhcoef_la_LIBADD = -lmpfr -lgmp -lm
 
@@ -20,7 +21,7 @@ src_libadhcoef_la_LIBADD = -lmpfr -lgmp -lm
 bin_PROGRAMS = src/adhcoef
 src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/output.c src/cli/values.c src/cli/header.c src/cli/symbolic.c \
-  src/cli/check.c src/cli/stability.c
+  src/cli/check.c src/cli/stability.c src/cli/constants.c
 src_adhcoef_LDADD = src/libadhcoef.la -lmpfr -lgmp -lm
 
 # Tests.
@@ -30,10 +31,11 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
   export top_srcdir top_builddir;
 check_PROGRAMS = tests/t-parse tests/t-quad tests/t-engine-quad \
   tests/t-invariant tests/t-rounding tests/t-bounds tests/t-residual \
-  tests/t-decimal tests/t-engine-api tests/t-symbolic tests/t-stability
+  tests/t-decimal tests/t-engine-api tests/t-symbolic tests/t-stability \
+  tests/t-constants
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 TESTS = $(check_PROGRAMS) tests/t-cli.sh tests/t-symbolic-syntax.sh tests/t-data.sh \
-  tests/t-check.sh tests/t-stability-cli.sh
+  tests/t-check.sh tests/t-stability-cli.sh tests/t-constants-cli.sh
 TESTLIBS = tests/libtests.la src/libadhcoef.la -lmpfr -lgmp -lm
 noinst_LTLIBRARIES = tests/libtests.la
 tests_libtests_la_SOURCES = tests/tests.c tests/ref-digamma.c
@@ -47,13 +49,15 @@ tests_t_residual_LDADD = $(TESTLIBS)
 tests_t_decimal_LDADD = $(TESTLIBS)
 tests_t_symbolic_LDADD = $(TESTLIBS)
 tests_t_stability_LDADD = $(TESTLIBS)
+tests_t_constants_LDADD = $(TESTLIBS)
 tests_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run tests/t-cli.sh bench/run-bench.sh \
   bench/runstat.c tests/t-symbolic-syntax.sh tests/t-data.sh tests/t-check.sh \
-  tests/t-stability-cli.sh docs/stability.md docs/stability-nu-0.svg \
+  tests/t-stability-cli.sh tests/t-constants-cli.sh docs/stability.md docs/stability-nu-0.svg \
   docs/stability-nu-0.txt docs/stability-nu-3_10.svg \
-  docs/stability-nu-3_10.txt \
+  docs/stability-nu-3_10.txt docs/convergence.md docs/convergence.sh docs/math.md \
+  docs/convergence.svg \
   data/README.md \
   data/make-data.sh $(DATA_SHIPPED)
 

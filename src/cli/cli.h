@@ -74,5 +74,6 @@ int cli_header (int argc, char **argv);
 int cli_symbolic (int argc, char **argv);
 int cli_check (int argc, char **argv);
 int cli_stability (int argc, char **argv);
+int cli_constants (int argc, char **argv);
 
 #endif

@@ -15,6 +15,8 @@ usage (FILE *fp)
          "  symbolic gamma_n, delta_n as exact polynomials in tau\n"
          "  check    audit the values with methods independent of the engine\n"
          "  stability digits lost by the recurrences in float ... MPFR\n"
+         "  constants kappa, chi, tau, delta_0, gamma_0, delta_1, 1/delta_1 and\n"
+         "           the kernel constants c_j, c_12, b_j, b_12 of the strip\n"
          "\n"
          "Run 'adhcoef COMMAND --help' for the options of a command.\n"
          "Options: --help, --version\n", fp);
@@ -51,6 +53,8 @@ main (int argc, char **argv)
     st = cli_check (argc - 1, argv + 1);
   else if (strcmp (argv[1], "stability") == 0)
     st = cli_stability (argc - 1, argv + 1);
+  else if (strcmp (argv[1], "constants") == 0)
+    st = cli_constants (argc - 1, argv + 1);
   else
     {
       cli_error ("unknown command '%s' (try 'adhcoef --help')", argv[1]);

@@ -1,0 +1,269 @@
+/* constants.c -- adhcoef constants: the material's constants.
+
+   kappa and chi exactly (fractions), tau, delta_0, gamma_0, delta_1 and
+   the load factor 1/delta_1 from the engine (rigorous), and the kernel
+   constants c_1, c_2, c_12, chi c_12, b_1, b_2, b_12, chi b_12 by
+   quadrature (verified by two precisions and the error estimate; see
+   src/constants.h). */
+#include <errno.h>
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "constants.h"
+
+enum { FMT_CSV, FMT_JSON, FMT_TEXT };
+
+#define NROWS (2 + ADH_CONST_ENGINE_N + ADH_CONST_N)
+#define UNDEFINED "undefined (kappa = 1)"
+
+static void
+constants_usage (FILE *fp)
+{
+  fprintf (fp,
+    "Usage: adhcoef constants (--nu X [--plane-stress] | --kappa K | --tau T)\n"
+    "                         --digits D [--format csv|json|text] [-o FILE]\n"
+    "\n"
+    "Print the material's constants, each rounded to nearest with D significant\n"
+    "digits:\n"
+    "  kappa, chi        exact fractions (with --tau: kappa = exp(pi tau) and\n"
+    "                    chi = tanh(pi tau/2) as decimals, correctly rounded by\n"
+    "                    interval arithmetic)\n"
+    "  tau, delta0, gamma0, delta1, inv_delta1 (= 1/delta_1, the load factor of\n"
+    "                    the half-plane, P_2 = m a^2/(2 R delta_1))\n"
+    "                    from the engine: verified rigorously, correctly rounded\n"
+    "  c1, c2, c12, chi_c12, b1, b2, b12, chi_b12\n"
+    "                    the kernel constants k_j = -ln|z| + c_j + b_j z^2 + ...,\n"
+    "                    k_12 = (pi/2) sgn z + c_12 z + b_12 z^3 + ..., by\n"
+    "                    double-exponential quadrature, verified by\n"
+    "                    two independent precisions and the quadrature's\n"
+    "                    error estimate -- not a proof: two evaluations (two\n"
+    "                    precisions, two forms of the integrals) must round\n"
+    "                    to the same D digits, and still do with their\n"
+    "                    estimated errors 2^%d times larger\n"
+    "c12 and b12 grow like 1/(kappa - 1) and are not defined at kappa = 1\n"
+    "(nu = 1/2, tau = 0): their rows read \"" UNDEFINED "\" (JSON: null);\n"
+    "chi_c12 = chi c_12 and chi_b12 = chi b_12 stay finite there.\n"
+    "\n"
+    "  --nu X          Poisson's ratio, -1 < X <= 1/2 (plane strain)\n"
+    "  --plane-stress  with --nu: kappa = (3 - nu)/(1 + nu)\n"
+    "  --kappa K       1 <= K <= 1e8\n"
+    "  --tau T         0 <= T <= 6\n"
+    "  --digits D      1 <= D <= %d\n"
+    "  --format F      csv (default: lines name,value), json or text\n"
+    "  -o FILE         write FILE atomically instead of standard output\n",
+    ADH_CONST_SAFETY_BITS, ADH_CONST_DIGITS_LIMIT);
+}
+
+static int
+parse_format (int *fmt, const char *s)
+{
+  if (strcmp (s, "csv") == 0)
+    *fmt = FMT_CSV;
+  else if (strcmp (s, "json") == 0)
+    *fmt = FMT_JSON;
+  else if (strcmp (s, "text") == 0)
+    *fmt = FMT_TEXT;
+  else
+    {
+      cli_error ("--format: '%s' is not one of csv, json, text", s);
+      return CLI_USAGE;
+    }
+  return CLI_OK;
+}
+
+typedef struct
+{
+  const char *name[NROWS];
+  char *value[NROWS];   /* "" for an undefined constant */
+} table;
+
+static void
+write_csv (FILE *fp, const table *t)
+{
+  fputs ("name,value\n", fp);
+  for (int i = 0; i < NROWS; i++)
+    fprintf (fp, "%s,%s\n", t->name[i], *t->value[i] ? t->value[i] : UNDEFINED);
+}
+
+static void
+write_text (FILE *fp, const table *t, const adh_material *m, int digits)
+{
+  fputs ("# adhcoef constants: ", fp);
+  cli_material_describe (fp, m);
+  fprintf (fp, ", %d digits\n", digits);
+  fprintf (fp, "# kappa, chi: %s\n",
+           m->kappa_exact ? "exact"
+           : "correctly rounded (interval arithmetic from tau)");
+  fputs ("# tau ... inv_delta1: verified rigorously by the engine\n"
+         "# c1 ... chi_b12: verified by two independent precisions and the "
+         "quadrature's error estimate\n", fp);
+  for (int i = 0; i < NROWS; i++)
+    fprintf (fp, "%-10s = %s\n", t->name[i],
+             *t->value[i] ? t->value[i] : UNDEFINED);
+}
+
+static void
+write_json (FILE *fp, const table *t, const adh_material *m, int digits,
+            const adh_const_info *info)
+{
+  int kappa_one = adh_material_tau_is_zero (m);
+
+  fprintf (fp, "{\n  \"adhcoef\": \"%s\", \"mpfr\": \"%s\", \"gmp\": \"%s\",\n",
+           adh_version (), mpfr_get_version (), gmp_version);
+  gmp_fprintf (fp, "  \"input\": \"%s\", \"value\": \"%Qd\", \"plane\": \"%s\",\n",
+               m->input == ADH_INPUT_NU ? "nu"
+               : m->input == ADH_INPUT_KAPPA ? "kappa" : "tau", m->given,
+               m->plane == ADH_PLANE_STRESS ? "stress" : "strain");
+  fprintf (fp, "  \"digits\": %d,\n", digits);
+  fprintf (fp, "  \"verification\": {\"kappa_chi\": \"%s\", "
+           "\"engine\": \"rigorous\", \"quadrature\": "
+           "\"two independent precisions (%ld and %ld bits) and the "
+           "quadrature's error estimate\"},\n",
+           m->kappa_exact ? "exact" : "correctly rounded from tau",
+           (long) info->p1, (long) info->p2);
+  if (kappa_one)
+    fputs ("  \"undefined\": {\"c12\": \"kappa = 1\", \"b12\": \"kappa = 1\"},\n",
+           fp);
+  for (int i = 0; i < NROWS; i++)
+    {
+      if (*t->value[i])
+        fprintf (fp, "  \"%s\": \"%s\"", t->name[i], t->value[i]);
+      else
+        fprintf (fp, "  \"%s\": null", t->name[i]);
+      fputs (i + 1 < NROWS ? ",\n" : "\n}\n", fp);
+    }
+}
+
+int
+cli_constants (int argc, char **argv)
+{
+  static const struct option opts[] = {
+    CLI_MATERIAL_OPTIONS,
+    {"digits", required_argument, NULL, 'D'},
+    {"format", required_argument, NULL, 'f'},
+    {"output", required_argument, NULL, 'o'},
+    {"help", no_argument, NULL, 'h'},
+    {NULL, 0, NULL, 0}
+  };
+  cli_material flags = {NULL, NULL, NULL, 0};
+  const char *digits_s = NULL, *out_path = NULL;
+  int format = FMT_CSV, ch, st, i, rc = CLI_RUNTIME;
+  char *buf[NROWS];
+  adh_const_info info = {0, 0, 0};
+  adh_material m;
+  table t;
+  cli_out out;
+  long digits;
+
+  opterr = 0;
+  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+    switch (ch)
+      {
+      case 'D': digits_s = optarg; break;
+      case 'o': out_path = optarg; break;
+      case 'f':
+        if (parse_format (&format, optarg) != CLI_OK)
+          return CLI_USAGE;
+        break;
+      case 'h': constants_usage (stdout); return CLI_OK;
+      default:
+        if (!cli_material_option (&flags, ch, optarg))
+          return cli_option_error ("constants", ch, argv);
+      }
+  if (cli_no_operands ("constants", argc, argv) != CLI_OK)
+    return CLI_USAGE;
+  if (digits_s == NULL)
+    {
+      cli_error ("constants: --digits is required");
+      return CLI_USAGE;
+    }
+  if (cli_parse_long (&digits, "--digits", digits_s, 1, ADH_CONST_DIGITS_LIMIT))
+    return CLI_USAGE;
+  adh_material_init (&m);
+  if (cli_material_resolve (&m, &flags) != CLI_OK)
+    {
+      adh_material_clear (&m);
+      return CLI_USAGE;
+    }
+  if (cli_out_open (&out, out_path) != CLI_OK)
+    {
+      adh_material_clear (&m);
+      return CLI_RUNTIME;
+    }
+
+  for (i = 0; i < NROWS; i++)
+    buf[i] = NULL;
+  for (i = 0; i < NROWS; i++)
+    if ((buf[i] = (char *) malloc (ADH_STR_SIZE (digits) + 32)) == NULL)
+      {
+        cli_error ("out of memory");
+        goto fail;
+      }
+  t.name[0] = "kappa";
+  t.name[1] = "chi";
+  for (i = 0; i < ADH_CONST_ENGINE_N; i++)
+    t.name[2 + i] = adh_const_engine_name (i);
+  for (i = 0; i < ADH_CONST_N; i++)
+    t.name[2 + ADH_CONST_ENGINE_N + i] = adh_const_name (i);
+  for (i = 0; i < NROWS; i++)
+    t.value[i] = buf[i];
+
+  if (m.kappa_exact)
+    {
+      gmp_snprintf (buf[0], ADH_STR_SIZE (digits) + 32, "%Qd", m.kappa);
+      gmp_snprintf (buf[1], ADH_STR_SIZE (digits) + 32, "%Qd", m.chi);
+      st = ADH_OK;
+    }
+  else
+    st = adh_const_kappa_chi_str (buf[0], buf[1], &m, (int) digits);
+  if (st != ADH_OK)
+    {
+      cli_report_status (st, -1, "constants: kappa, chi");
+      goto fail;
+    }
+  st = adh_const_engine_str (buf + 2, &m, (int) digits);
+  if (st != ADH_OK)
+    {
+      cli_report_status (st, -1, "constants: engine");
+      goto fail;
+    }
+  st = adh_const_get_str (buf + 2 + ADH_CONST_ENGINE_N, &m, (int) digits,
+                          &info);
+  if (st != ADH_OK)
+    {
+      if (st == ADH_EPREC)
+        cli_error ("constants: the quadrature constants could not be "
+                   "verified to %ld digits within the precision cap (last "
+                   "attempt at %ld and %ld bits)", digits, (long) info.p1,
+                   (long) info.p2);
+      else
+        cli_report_status (st, -1, "constants: quadrature");
+      goto fail;
+    }
+
+  if (format == FMT_CSV)
+    write_csv (out.fp, &t);
+  else if (format == FMT_TEXT)
+    write_text (out.fp, &t, &m, (int) digits);
+  else
+    write_json (out.fp, &t, &m, (int) digits, &info);
+  if (ferror (out.fp))
+    {
+      cli_error ("cannot write '%s': %s",
+                 out.tmp == NULL ? "standard output" : out_path,
+                 strerror (errno));
+      goto fail;
+    }
+  rc = cli_out_commit (&out);
+  goto done;
+
+fail:
+  cli_out_abort (&out);
+  rc = CLI_RUNTIME;
+done:
+  for (i = 0; i < NROWS; i++)
+    free (buf[i]);
+  adh_material_clear (&m);
+  return rc;
+}
