@@ -21,6 +21,10 @@ void cli_error (const char *fmt, ...);
 int cli_parse_long (long *rop, const char *flag, const char *s, long min,
                     long max);
 
+/* --format csv|json|text, for the table commands. */
+enum { CLI_FMT_CSV, CLI_FMT_JSON, CLI_FMT_TEXT };
+int cli_parse_format (int *fmt, const char *s);
+
 /* The material flags shared by the subcommands. */
 typedef struct
 {

@@ -49,6 +49,23 @@ range:
   return CLI_USAGE;
 }
 
+int
+cli_parse_format (int *fmt, const char *s)
+{
+  if (strcmp (s, "csv") == 0)
+    *fmt = CLI_FMT_CSV;
+  else if (strcmp (s, "json") == 0)
+    *fmt = CLI_FMT_JSON;
+  else if (strcmp (s, "text") == 0)
+    *fmt = CLI_FMT_TEXT;
+  else
+    {
+      cli_error ("--format: '%s' is not one of csv, json, text", s);
+      return CLI_USAGE;
+    }
+  return CLI_OK;
+}
+
 static int
 material_error (int st, const char *flag, const char *s, const char *range)
 {

@@ -12,7 +12,6 @@
 #include "cli.h"
 #include "constants.h"
 
-enum { FMT_CSV, FMT_JSON, FMT_TEXT };
 
 #define NROWS (2 + ADH_CONST_ENGINE_N + ADH_CONST_N)
 #define UNDEFINED "undefined (kappa = 1)"
@@ -53,23 +52,6 @@ constants_usage (FILE *fp)
     "  --format F      csv (default: lines name,value), json or text\n"
     "  -o FILE         write FILE atomically instead of standard output\n",
     ADH_CONST_SAFETY_BITS, ADH_CONST_DIGITS_LIMIT);
-}
-
-static int
-parse_format (int *fmt, const char *s)
-{
-  if (strcmp (s, "csv") == 0)
-    *fmt = FMT_CSV;
-  else if (strcmp (s, "json") == 0)
-    *fmt = FMT_JSON;
-  else if (strcmp (s, "text") == 0)
-    *fmt = FMT_TEXT;
-  else
-    {
-      cli_error ("--format: '%s' is not one of csv, json, text", s);
-      return CLI_USAGE;
-    }
-  return CLI_OK;
 }
 
 typedef struct
@@ -148,7 +130,7 @@ cli_constants (int argc, char **argv)
   };
   cli_material flags = {NULL, NULL, NULL, 0};
   const char *digits_s = NULL, *out_path = NULL;
-  int format = FMT_CSV, ch, st, i, rc = CLI_RUNTIME;
+  int format = CLI_FMT_CSV, ch, st, i, rc = CLI_RUNTIME;
   char *buf[NROWS];
   adh_const_info info = {0, 0, 0};
   adh_material m;
@@ -163,7 +145,7 @@ cli_constants (int argc, char **argv)
       case 'D': digits_s = optarg; break;
       case 'o': out_path = optarg; break;
       case 'f':
-        if (parse_format (&format, optarg) != CLI_OK)
+        if (cli_parse_format (&format, optarg) != CLI_OK)
           return CLI_USAGE;
         break;
       case 'h': constants_usage (stdout); return CLI_OK;
@@ -242,9 +224,9 @@ cli_constants (int argc, char **argv)
       goto fail;
     }
 
-  if (format == FMT_CSV)
+  if (format == CLI_FMT_CSV)
     write_csv (out.fp, &t);
-  else if (format == FMT_TEXT)
+  else if (format == CLI_FMT_TEXT)
     write_text (out.fp, &t, &m, (int) digits);
   else
     write_json (out.fp, &t, &m, (int) digits, &info);

@@ -5,7 +5,6 @@
 #include <string.h>
 #include "cli.h"
 
-enum { FMT_CSV, FMT_JSON, FMT_TEXT };
 
 typedef struct
 {
@@ -77,12 +76,12 @@ write_header (values_ctx *c)
   FILE *fp = c->fp;
   const adh_material *m = c->m;
 
-  if (c->format == FMT_CSV)
+  if (c->format == CLI_FMT_CSV)
     {
       fputs ("n,gamma,delta,A0,r,Aplus\n", fp);
       return;
     }
-  if (c->format == FMT_TEXT)
+  if (c->format == CLI_FMT_TEXT)
     {
       fputs ("# adhcoef values: ", fp);
       cli_material_describe (fp, m);
@@ -114,9 +113,9 @@ write_row (values_ctx *c, long n)
   FILE *fp = c->fp;
   char **b = c->buf;
 
-  if (c->format == FMT_CSV)
+  if (c->format == CLI_FMT_CSV)
     fprintf (fp, "%ld,%s,%s,%s,%s,%s\n", n, b[0], b[1], b[2], b[3], b[4]);
-  else if (c->format == FMT_TEXT)
+  else if (c->format == CLI_FMT_TEXT)
     {
       fprintf (fp, "n = %ld\n  gamma = %s\n  delta = %s\n", n, b[0], b[1]);
       if (*b[2])
@@ -157,23 +156,6 @@ values_row (void *ctx, const adh_row *row)
   return ADH_OK;
 }
 
-static int
-parse_format (int *fmt, const char *s)
-{
-  if (strcmp (s, "csv") == 0)
-    *fmt = FMT_CSV;
-  else if (strcmp (s, "json") == 0)
-    *fmt = FMT_JSON;
-  else if (strcmp (s, "text") == 0)
-    *fmt = FMT_TEXT;
-  else
-    {
-      cli_error ("--format: '%s' is not one of csv, json, text", s);
-      return CLI_USAGE;
-    }
-  return CLI_OK;
-}
-
 int
 cli_values (int argc, char **argv)
 {
@@ -195,7 +177,7 @@ cli_values (int argc, char **argv)
   int ch, st, i;
 
   memset (&c, 0, sizeof c);
-  c.format = FMT_CSV;
+  c.format = CLI_FMT_CSV;
   opterr = 0;
   while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
     switch (ch)
@@ -204,7 +186,7 @@ cli_values (int argc, char **argv)
       case 'D': digits_s = optarg; break;
       case 'o': out_path = optarg; break;
       case 'f':
-        if (parse_format (&c.format, optarg) != CLI_OK)
+        if (cli_parse_format (&c.format, optarg) != CLI_OK)
           return CLI_USAGE;
         break;
       case 'h': values_usage (stdout); return CLI_OK;
