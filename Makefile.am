@@ -53,7 +53,7 @@ tests_t_constants_LDADD = $(TESTLIBS)
 tests_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run tests/t-cli.sh bench/run-bench.sh \
-  bench/runstat.c tests/t-symbolic-syntax.sh tests/t-data.sh tests/t-check.sh \
+  bench/runstat.c tests/clilib.sh tests/t-symbolic-syntax.sh tests/t-data.sh tests/t-check.sh \
   tests/t-stability-cli.sh tests/t-constants-cli.sh docs/stability.md docs/stability-nu-0.svg \
   docs/stability-nu-0.txt docs/stability-nu-3_10.svg \
   docs/stability-nu-3_10.txt docs/convergence.md docs/convergence.sh docs/math.md \

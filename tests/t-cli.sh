@@ -65,121 +65,13 @@ else
   TIMEOUT=
 fi
 
-npass=0
-nfail=0
-nskip=0
-rc=0
-cmd=
-why=
-
 # ---------------------------------------------------------------------------
 # Helpers.
 
+# The shared harness: run, bad, verdict, expect_*, no_tmp, AWKLIB.
+. "$(dirname "$0")/clilib.sh"
+
 # quote ARG: ARG as a shell word, for messages.
-quote ()
-{
-  case $1 in
-    '' | *[!A-Za-z0-9_./=+,:@%-]*)
-      printf "'%s'" "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")" ;;
-    *)
-      printf '%s' "$1" ;;
-  esac
-}
-
-# set_cmd ARGS...: the printable command line in $cmd.
-set_cmd ()
-{
-  cmd=adhcoef
-  for a_ do
-    cmd="$cmd $(quote "$a_")"
-  done
-}
-
-# run ARGS...: run the program; stdout in $T/out, stderr in $T/err, the
-# exit status in $rc.
-run ()
-{
-  set_cmd ${1+"$@"}
-  $TIMEOUT "$ADH" ${1+"$@"} >"$T/out" 2>"$T/err"
-  rc=$?
-}
-
-# run_to FILE ARGS...: the same with stdout sent to FILE.
-run_to ()
-{
-  dest_=$1
-  shift
-  set_cmd "$@"
-  cmd="$cmd > $dest_"
-  $TIMEOUT "$ADH" "$@" >"$dest_" 2>"$T/err"
-  rc=$?
-  : >"$T/out"
-}
-
-# bad REASON: add REASON to the failures of the current check.
-bad ()
-{
-  if [ -z "$why" ]; then why=$1; else why="$why; $1"; fi
-}
-
-# verdict DESCRIPTION: report the current check, reset $why.
-verdict ()
-{
-  if [ -z "$why" ]; then
-    echo "ok $1"
-    npass=$((npass + 1))
-  else
-    echo "FAIL $1: $why"
-    echo "  command:   $cmd"
-    echo "  exit code: $rc"
-    if [ -s "$T/err" ]; then
-      sed 's/^/  stderr:    /' "$T/err"
-    else
-      echo "  stderr:    (empty)"
-    fi
-    nfail=$((nfail + 1))
-  fi
-  why=
-}
-
-skip ()
-{
-  echo "skip $1"
-  nskip=$((nskip + 1))
-}
-
-# expect_rc N
-expect_rc ()
-{
-  [ "$rc" -eq "$1" ] || bad "exit code $rc, expected $1"
-}
-
-expect_no_stdout ()
-{
-  [ -s "$T/out" ] && bad "stdout is not empty ($(head -n 1 "$T/out" | cut -c 1-60)...)"
-  :
-}
-
-expect_no_stderr ()
-{
-  [ -s "$T/err" ] && bad "stderr is not empty"
-  :
-}
-
-# expect_one_error PATTERN...: stderr is exactly one line, starting with
-# "adhcoef: " and containing each PATTERN (fixed strings).
-expect_one_error ()
-{
-  n_=$(awk 'END { print NR }' "$T/err")
-  [ "$n_" -eq 1 ] || bad "$n_ lines on stderr, expected 1"
-  head -n 1 "$T/err" | grep '^adhcoef: ' >/dev/null \
-    || bad "stderr does not start with 'adhcoef: '"
-  for p_ in "$@"; do
-    grep -F -e "$p_" "$T/err" >/dev/null \
-      || bad "stderr does not mention '$p_'"
-  done
-}
-
 # usage_err DESCRIPTION PATTERN... -- ARGS...
 usage_err ()
 {
@@ -205,67 +97,6 @@ usage_err ()
   verdict "usage error: $d_"
 }
 
-# no_tmp DIR: no temporary output file is left in DIR.
-no_tmp ()
-{
-  for f_ in "$1"/*.tmp.* "$1"/.*.tmp.*; do
-    [ -e "$f_" ] && bad "temporary file left behind: $(basename "$f_")"
-  done
-  :
-}
-
-# The awk functions shared by the numeric checks.
-AWKLIB='
-# The digit string dig (sign sg, first digit of weight 10^e) rounded to
-# nearest with D significant digits, as adhcoef writes it; "TIE" when the
-# dropped digits are exactly 5000...0 (undecidable from the string).
-function round_digits(sg, dig, e, D,    keep, rest, tie, i, c, out) {
-  while (length(dig) < D) dig = dig "0"
-  keep = substr(dig, 1, D)
-  rest = substr(dig, D + 1)
-  if (rest != "") {
-    tie = "5"
-    for (i = 2; i <= length(rest); i++) tie = tie "0"
-    if (rest == tie) return "TIE"
-    if (substr(rest, 1, 1) >= "5") {
-      out = ""
-      for (i = D; i >= 1; i--) {
-        c = substr(keep, i, 1)
-        if (c == "9") out = "0" out
-        else { out = substr(keep, 1, i - 1) (c + 1) out; break }
-      }
-      if (i < 1) { out = "1" out; e++ }
-      keep = substr(out, 1, D)
-    }
-  }
-  out = sg substr(keep, 1, 1)
-  if (D > 1) out = out "." substr(keep, 2)
-  return out "e" (e < 0 ? "-" : "+") sprintf("%02d", e < 0 ? -e : e)
-}
-# A value as adhcoef writes it ("-1.234e-05", "0", "") rounded to D digits.
-function round_sci(s, D,    sg, p, m, e) {
-  if (s == "" || s == "0") return s
-  sg = ""
-  if (substr(s, 1, 1) == "-") { sg = "-"; s = substr(s, 2) }
-  p = index(s, "e")
-  m = substr(s, 1, p - 1)
-  e = substr(s, p + 1) + 0
-  return round_digits(sg, substr(m, 1, 1) substr(m, 3), e, D)
-}
-# A plain decimal as bc writes it ("-.0123", "1.505") rounded to D digits.
-function round_plain(s, D,    sg, p, ip, fp, dig, e) {
-  sg = ""
-  if (substr(s, 1, 1) == "-") { sg = "-"; s = substr(s, 2) }
-  p = index(s, ".")
-  if (p) { ip = substr(s, 1, p - 1); fp = substr(s, p + 1) }
-  else { ip = s; fp = "" }
-  dig = ip fp
-  e = length(ip) - 1
-  while (substr(dig, 1, 1) == "0" && length(dig) > 0) { dig = substr(dig, 2); e-- }
-  if (dig == "") return "0"
-  return round_digits(sg, dig, e, D)
-}
-'
 
 A="--nmax 3 --digits 5"  # small and valid, for the usage errors
 

@@ -38,47 +38,9 @@ trap 'rm -rf "$T"' 0
 trap 'exit 1' HUP INT PIPE TERM
 if command -v timeout >/dev/null 2>&1; then TIMEOUT="timeout 120"; else TIMEOUT=; fi
 
-npass=0
-nfail=0
-why=
-rc=0
-cmd=
 
-run ()
-{
-  cmd="adhcoef $*"
-  $TIMEOUT "$ADH" "$@" >"$T/out" 2>"$T/err"
-  rc=$?
-}
-
-bad ()
-{
-  if [ -z "$why" ]; then why=$1; else why="$why; $1"; fi
-}
-
-verdict ()
-{
-  if [ -z "$why" ]; then
-    echo "ok $1"
-    npass=$((npass + 1))
-  else
-    echo "FAIL $1: $why"
-    echo "  command:   $cmd"
-    echo "  exit code: $rc"
-    sed 's/^/  stderr:    /' "$T/err"
-    nfail=$((nfail + 1))
-  fi
-  why=
-}
-
-one_error_line ()
-{
-  [ "$(awk 'END { print NR }' "$T/err")" -eq 1 ] || bad "stderr is not one line"
-  grep '^adhcoef: ' "$T/err" >/dev/null || bad "stderr does not start with 'adhcoef: '"
-  for p_ in "$@"; do
-    grep -F -e "$p_" "$T/err" >/dev/null || bad "stderr does not mention '$p_'"
-  done
-}
+# The shared harness: run, bad, verdict, expect_*, no_tmp, AWKLIB.
+. "$(dirname "$0")/clilib.sh"
 
 # usage_err DESCRIPTION PATTERN -- ARGS...
 usage_err ()
@@ -87,9 +49,9 @@ usage_err ()
   p_=$2
   shift 3
   run "$@"
-  [ "$rc" -eq 2 ] || bad "exit code $rc, expected 2"
+  expect_rc 2
   [ -s "$T/out" ] && bad "stdout is not empty"
-  one_error_line "$p_"
+  expect_one_error "$p_"
   verdict "usage error: $d_"
 }
 
@@ -99,53 +61,6 @@ value ()
   awk -F, -v n="$2" '$1 == n { print $2 }' "$1"
 }
 
-# The rounding functions of t-cli.sh.
-AWKLIB='
-function round_digits(sg, dig, e, D,    keep, rest, tie, i, c, out) {
-  while (length(dig) < D) dig = dig "0"
-  keep = substr(dig, 1, D)
-  rest = substr(dig, D + 1)
-  if (rest != "") {
-    tie = "5"
-    for (i = 2; i <= length(rest); i++) tie = tie "0"
-    if (rest == tie) return "TIE"
-    if (substr(rest, 1, 1) >= "5") {
-      out = ""
-      for (i = D; i >= 1; i--) {
-        c = substr(keep, i, 1)
-        if (c == "9") out = "0" out
-        else { out = substr(keep, 1, i - 1) (c + 1) out; break }
-      }
-      if (i < 1) { out = "1" out; e++ }
-      keep = substr(out, 1, D)
-    }
-  }
-  out = sg substr(keep, 1, 1)
-  if (D > 1) out = out "." substr(keep, 2)
-  return out "e" (e < 0 ? "-" : "+") sprintf("%02d", e < 0 ? -e : e)
-}
-function round_sci(s, D,    sg, p, m, e) {
-  if (s == "" || s == "0") return s
-  sg = ""
-  if (substr(s, 1, 1) == "-") { sg = "-"; s = substr(s, 2) }
-  p = index(s, "e")
-  m = substr(s, 1, p - 1)
-  e = substr(s, p + 1) + 0
-  return round_digits(sg, substr(m, 1, 1) substr(m, 3), e, D)
-}
-function round_plain(s, D,    sg, p, ip, fp, dig, e) {
-  sg = ""
-  if (substr(s, 1, 1) == "-") { sg = "-"; s = substr(s, 2) }
-  p = index(s, ".")
-  if (p) { ip = substr(s, 1, p - 1); fp = substr(s, p + 1) }
-  else { ip = s; fp = "" }
-  dig = ip fp
-  e = length(ip) - 1
-  while (substr(dig, 1, 1) == "0" && length(dig) > 0) { dig = substr(dig, 2); e-- }
-  if (dig == "") return "0"
-  return round_digits(sg, dig, e, D)
-}
-'
 
 NAMES="kappa chi tau delta0 gamma0 delta1 inv_delta1 c1 c2 c12 chi_c12 b1 b2 b12 chi_b12"
 
@@ -179,7 +94,7 @@ verdict "usage error with -o creates no file"
 run constants --nu 0.3 --digits 5 -o "$T/missing/c.csv"
 [ "$rc" -eq 1 ] || bad "exit code $rc, expected 1"
 [ -s "$T/out" ] && bad "stdout is not empty"
-one_error_line "$T/missing/c.csv"
+expect_one_error "$T/missing/c.csv"
 [ -e "$T/missing" ] && bad "the directory was created"
 verdict "runtime error: -o into a missing directory"
 

@@ -71,112 +71,13 @@ else
   TIMEOUT=
 fi
 
-npass=0
-nfail=0
-nskip=0
 ncompiled=0
-rc=0
-cmd=
-why=
 
 # ---------------------------------------------------------------------------
-# Helpers (as in t-cli.sh).
+# Helpers.
 
-quote ()
-{
-  case $1 in
-    '' | *[!A-Za-z0-9_./=+,:@%-]*)
-      printf "'%s'" "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")" ;;
-    *)
-      printf '%s' "$1" ;;
-  esac
-}
-
-set_cmd ()
-{
-  cmd=adhcoef
-  for a_ do
-    cmd="$cmd $(quote "$a_")"
-  done
-}
-
-# run ARGS...: stdout in $T/out, stderr in $T/err, status in $rc.
-run ()
-{
-  set_cmd ${1+"$@"}
-  $TIMEOUT "$ADH" ${1+"$@"} >"$T/out" 2>"$T/err"
-  rc=$?
-}
-
-bad ()
-{
-  if [ -z "$why" ]; then why=$1; else why="$why; $1"; fi
-}
-
-verdict ()
-{
-  if [ -z "$why" ]; then
-    echo "ok $1"
-    npass=$((npass + 1))
-  else
-    echo "FAIL $1: $why"
-    echo "  command:   $cmd"
-    echo "  exit code: $rc"
-    if [ -s "$T/err" ]; then
-      sed 's/^/  stderr:    /' "$T/err" | head -n 40
-    else
-      echo "  stderr:    (empty)"
-    fi
-    nfail=$((nfail + 1))
-  fi
-  why=
-}
-
-skip ()
-{
-  echo "skip $1"
-  nskip=$((nskip + 1))
-}
-
-expect_rc ()
-{
-  [ "$rc" -eq "$1" ] || bad "exit code $rc, expected $1"
-}
-
-expect_no_stdout ()
-{
-  [ -s "$T/out" ] && bad "stdout is not empty ($(head -n 1 "$T/out" | cut -c 1-60)...)"
-  :
-}
-
-expect_no_stderr ()
-{
-  [ -s "$T/err" ] && bad "stderr is not empty"
-  :
-}
-
-# expect_one_error PATTERN...: stderr is one "adhcoef: " line with each
-# PATTERN (fixed strings).
-expect_one_error ()
-{
-  n_=$(awk 'END { print NR }' "$T/err")
-  [ "$n_" -eq 1 ] || bad "$n_ lines on stderr, expected 1"
-  head -n 1 "$T/err" | grep '^adhcoef: ' >/dev/null \
-    || bad "stderr does not start with 'adhcoef: '"
-  for p_ in "$@"; do
-    grep -F -e "$p_" "$T/err" >/dev/null \
-      || bad "stderr does not mention '$p_'"
-  done
-}
-
-# no_tmp DIR: no temporary output file left in DIR.
-no_tmp ()
-{
-  for f_ in "$1"/*.tmp.* "$1"/.*.tmp.*; do
-    [ -e "$f_" ] && bad "temporary file left behind: $(basename "$f_")"
-  done
-  :
-}
+# The shared harness: run, bad, verdict, expect_*, no_tmp, AWKLIB.
+. "$(dirname "$0")/clilib.sh"
 
 # gen FILE ARGS...: write a header with -o; a failure is a failed check.
 gen ()
