@@ -70,6 +70,21 @@ int cli_out_open (cli_out *o, const char *path);
 int cli_out_commit (cli_out *o);
 void cli_out_abort (cli_out *o);
 
+/* A line plot written as SVG (svg.c): nseries curves y[k][i] over x[i]. */
+typedef struct
+{
+  const char *title, *xlabel, *ylabel;
+  int nseries;
+  const char *name[4];
+  long n;
+  const double *x;
+  const double *y[4];
+} cli_plot;
+
+/* Write the plot to path atomically; CLI_OK or CLI_RUNTIME (with a
+   message). */
+int cli_plot_write (const cli_plot *p, const char *path);
+
 /* Report a library failure at row n (n < 0: before any row). */
 int cli_report_status (int status, long n, const char *what);
 
@@ -79,5 +94,7 @@ int cli_symbolic (int argc, char **argv);
 int cli_check (int argc, char **argv);
 int cli_stability (int argc, char **argv);
 int cli_constants (int argc, char **argv);
+int cli_load (int argc, char **argv);
+int cli_stress (int argc, char **argv);
 
 #endif

@@ -17,6 +17,8 @@ usage (FILE *fp)
          "  stability digits lost by the recurrences in float ... MPFR\n"
          "  constants kappa, chi, tau, delta_0, gamma_0, delta_1, 1/delta_1 and\n"
          "           the kernel constants c_j, c_12, b_j, b_12 of the strip\n"
+         "  load     the load P_2(a) of a punch on a thick strip, or a(P_2)\n"
+         "  stress   the contact stresses q_1(x), q_2(x) under the punch\n"
          "\n"
          "Run 'adhcoef COMMAND --help' for the options of a command.\n"
          "Options: --help, --version\n", fp);
@@ -55,6 +57,10 @@ main (int argc, char **argv)
     st = cli_stability (argc - 1, argv + 1);
   else if (strcmp (argv[1], "constants") == 0)
     st = cli_constants (argc - 1, argv + 1);
+  else if (strcmp (argv[1], "load") == 0)
+    st = cli_load (argc - 1, argv + 1);
+  else if (strcmp (argv[1], "stress") == 0)
+    st = cli_stress (argc - 1, argv + 1);
   else
     {
       cli_error ("unknown command '%s' (try 'adhcoef --help')", argv[1]);
