@@ -14,7 +14,7 @@ src_libadhcoef_la_SOURCES = src/adh-impl.h src/version.c src/rational.c \
   src/coef.c src/engine.c src/round.c src/decimal.c src/run.c \
   src/header.c src/symbolic.c src/stability.c src/quad.h src/quad.c \
   src/constants.h src/constants.c src/strip.h src/radius.c src/xball.c \
-  src/load.c src/strip.c
+  src/load.c src/strip.c src/stress.c
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined
 src_libadhcoef_la_LIBADD = -lmpfr -lgmp -lm
 
@@ -23,7 +23,7 @@ bin_PROGRAMS = src/adhcoef
 src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/output.c src/cli/values.c src/cli/header.c src/cli/symbolic.c \
   src/cli/check.c src/cli/stability.c src/cli/constants.c \
-  src/cli/load.c src/cli/stress.c src/cli/svg.c
+  src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c
 src_adhcoef_LDADD = src/libadhcoef.la -lmpfr -lgmp -lm
 
 # Tests.

@@ -44,6 +44,7 @@ struct adh_load_series
   long K;                  /* 0: the series; odd >= 3: the closed form */
   long n, alloc;           /* terms stored: tI[0..n-1], tII[0..n-1] */
   adh_xball *tI, *tII;
+  mpfr_t *A;               /* A[k] = A_{k+1}^0 (midpoints), for psi */
   adh_xball tau, delta0, delta1, delta2, half_c;   /* half_c = delta_0 (1 + tau^2)/2 */
   adh_xball eI, eII, rK;   /* closed form: the x^(K-1) terms and r_K */
   double rho, log_B, log_C[2];
@@ -68,10 +69,15 @@ grow (adh_load_series *s)
   if (b == NULL)
     return ADH_ENOMEM;
   s->tII = b;
+  mpfr_t *c = realloc (s->A, (size_t) alloc * sizeof *c);
+  if (c == NULL)
+    return ADH_ENOMEM;
+  s->A = c;
   for (long i = s->alloc; i < alloc; i++)
     {
       adh_xball_init (&s->tI[i], s->prec);
       adh_xball_init (&s->tII[i], s->prec);
+      mpfr_init2 (s->A[i], s->prec);
     }
   s->alloc = alloc;
   return ADH_OK;
@@ -137,6 +143,7 @@ take_row (void *vs, const adh_row *row)
       adh_xball_sub (&t, &t, &g);
       adh_xball_mul (&s->tI[k], &s->A_prev, &t);
       adh_xball_mul (&s->tII[k], &s->A_prev, &g);
+      mpfr_set (s->A[k], s->A_prev.mid, MPFR_RNDN);
       for (int f = 0; f < 2; f++)
         {
           double l = log_mag (f ? &s->tII[k] : &s->tI[k]) - k * s->log_B;
@@ -210,9 +217,11 @@ adh_load_series_free (adh_load_series *s)
     {
       adh_xball_clear (&s->tI[i]);
       adh_xball_clear (&s->tII[i]);
+      mpfr_clear (s->A[i]);
     }
   free (s->tI);
   free (s->tII);
+  free (s->A);
   adh_xball *b[] = { &s->tau, &s->delta0, &s->delta1, &s->delta2, &s->half_c,
                      &s->eI, &s->eII, &s->rK, &s->A_prev, &s->d_prev,
                      &s->g_K, &s->d_K, &s->Aplus_K };
@@ -319,6 +328,34 @@ void
 adh_load_series_rK (adh_xball *rop, const adh_load_series *s)
 {
   adh_xball_set (rop, &s->rK);
+}
+
+long
+adh_load_series_psi (double *w, double *cK, long N, const adh_load_series *s,
+                     const mpfr_t x)
+{
+  mpfr_t xn, t;
+  long n = s->K > 0 ? s->n : N < s->n ? N : s->n;
+
+  mpfr_inits2 (s->prec, xn, t, (mpfr_ptr) 0);
+  mpfr_set_ui (xn, 1, MPFR_RNDN);
+  for (long k = 0; k < n; k++)
+    {
+      mpfr_mul (t, xn, s->A[k], MPFR_RNDN);
+      w[k] = mpfr_get_d (t, MPFR_RNDN);
+      mpfr_mul (xn, xn, x, MPFR_RNDN);
+    }
+  *cK = 0;
+  if (s->K > 0)
+    {
+      /* x^(K-1) A_K^+ |u|^K in psi, x^(K-1) r_K u^K in g' */
+      mpfr_mul (t, xn, s->Aplus_K.mid, MPFR_RNDN);
+      w[n++] = mpfr_get_d (t, MPFR_RNDN);
+      mpfr_mul (t, xn, s->rK.mid, MPFR_RNDN);
+      *cK = mpfr_get_d (t, MPFR_RNDN);
+    }
+  mpfr_clears (xn, t, (mpfr_ptr) 0);
+  return n;
 }
 
 /* sum_{n < N} x^n t_n by Horner, in balls. */

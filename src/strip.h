@@ -83,6 +83,14 @@ double adh_load_series_rho (const adh_load_series *s);
 void adh_load_series_delta1 (adh_xball *rop, const adh_load_series *s);
 void adh_load_series_rK (adh_xball *rop, const adh_load_series *s);
 
+/* The coefficients of Psi(u) = a^-1 R psi(a u) = sum_k w[k] |u|^(k+1)
+   at x = mu a, in double: w[k] = x^k A_{k+1}^0 for k < N (the series) or
+   k <= K-2 and then w[K-1] = x^(K-1) A_K^+ (closed form, where *cK =
+   x^(K-1) r_K, the modified punch's term, else 0).  w holds N + 1 (or
+   K) values; returns the count. */
+long adh_load_series_psi (double *w, double *cK, long N,
+                          const adh_load_series *s, const mpfr_t x);
+
 /* G(x) = P_2/(m a^2/(2R)) as a ball (G initialised), x = mu a a ball;
    *terms (may be NULL) the terms summed.  ADH_ERANGE beyond the radius,
    ADH_ELIMIT if |x| needs more terms than stored (|x| > xmax). */
@@ -143,5 +151,35 @@ int adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a,
    could not be verified at this precision; ADH_ERANGE: beyond the radius,
    or P_2 not shown increasing up to a (the root may not be unique). */
 int adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P);
+
+/* ---------------------------------------------------------------- */
+/* Contact stresses (stress.c), in double complex arithmetic.        */
+
+#ifndef __cplusplus
+#include <complex.h>
+
+/* Agreement asked of two quadrature levels, relative to max |Q|. */
+#define ADH_STRESS_TOL 1e-11
+
+typedef struct
+{
+  double tau, chi, Bstar;   /* B* = 1/(pi (1 - chi^2)) */
+  long n, K;
+  double *w;                /* Psi(u) = sum_k w[k] |u|^(k+1) */
+  double cK;                /* closed form: Re F gains cK u^K */
+  double shift;             /* x G/2 = mu P_2 R/(m a) */
+} adh_stress;
+
+/* From a load point computed by adh_strip_load (same strip). */
+int adh_stress_init (adh_stress *s, const adh_strip *st,
+                     const adh_strip_point *pt);
+void adh_stress_clear (adh_stress *s);
+/* F(u) = f~(a u)/(m a/R). */
+double complex adh_stress_F (const adh_stress *s, double u);
+/* Q(u) = q(a u)/(m a/R), -1 <= u <= 1 (0 at the ends); *Qcoarse (may be
+   NULL) the same at the coarser step.  ADH_ERANGE outside [-1, 1]. */
+int adh_stress_Q (double complex *Q, double complex *Qcoarse,
+                  const adh_stress *s, double u);
+#endif
 
 #endif /* ADH_STRIP_H */

@@ -70,6 +70,47 @@ int cli_out_open (cli_out *o, const char *path);
 int cli_out_commit (cli_out *o);
 void cli_out_abort (cli_out *o);
 
+/* The strip and punch options of load and stress (strip-args.c). */
+typedef struct
+{
+  cli_material mf;
+  const char *E, *h, *R;
+  long K;                 /* --closed-form, 0 if not given */
+  mpq_t qE, qh, qR;
+  adh_material m;
+} cli_strip;
+
+#define CLI_CLOSED_FORM_LIMIT 100001L
+
+#define CLI_STRIP_OPTIONS                             \
+  CLI_MATERIAL_OPTIONS,                               \
+  {"E", required_argument, NULL, 'E'},                \
+  {"h", required_argument, NULL, 'H'},                \
+  {"R", required_argument, NULL, 'R'},                \
+  {"closed-form", required_argument, NULL, 'K'}
+
+/* The usage lines of these options. */
+#define CLI_STRIP_USAGE                                                       \
+  "  --nu X            Poisson's ratio, -1 < X <= 1/2 (plane strain)\n"       \
+  "  --plane-stress    with --nu: kappa = (3 - nu)/(1 + nu), m = pi E/2\n"    \
+  "  --kappa K         1 <= K < 7: nu = (3 - K)/4, plane strain\n"            \
+  "  --E E, --h H, --R R  Young's modulus, thickness, punch radius: positive\n" \
+  "                    numbers (decimals or fractions, taken exactly)\n"       \
+  "  --closed-form K   odd K >= 3: the terminating solution (2.22) of the\n"   \
+  "                    modified punch (2.27) with r_K (any |mu| a)\n"
+
+void cli_strip_init (cli_strip *g);
+void cli_strip_clear (cli_strip *g);
+/* Record an option of CLI_STRIP_OPTIONS (1) or not (0); *st set on a bad
+   value. */
+int cli_strip_option (cli_strip *g, int ch, const char *arg, int *st);
+/* Check and parse them all for command cmd (messages, CLI_USAGE). */
+int cli_strip_resolve (cli_strip *g, const char *cmd);
+/* a/h < 1, or a message naming `what` and CLI_USAGE. */
+int cli_strip_check_eta (const cli_strip *g, const mpq_t a, const char *what);
+/* A positive exact rational for flag (messages, CLI_USAGE). */
+int cli_parse_positive (mpq_t q, const char *flag, const char *s);
+
 /* A line plot written as SVG (svg.c): nseries curves y[k][i] over x[i]. */
 typedef struct
 {

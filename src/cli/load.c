@@ -21,12 +21,11 @@ static const char *col_name[NCOL] = {
 
 typedef struct
 {
-  cli_material mf;
-  const char *E, *h, *R, *a, *load, *plot, *out;
+  cli_strip s;
+  const char *a, *load, *plot, *out;
   int digits, format;
-  long K, count;
-  mpq_t qE, qh, qR, qP, a0, a1;
-  adh_material m;
+  long count;
+  mpq_t qP, a0, a1;
 } load_args;
 
 typedef struct
@@ -69,39 +68,16 @@ load_usage (FILE *fp)
     "bounded): use --closed-form K there.  A warning is printed when\n"
     "model_error exceeds 1%% of P2.\n"
     "\n"
-    "  --nu X            Poisson's ratio, -1 < X <= 1/2 (plane strain)\n"
-    "  --plane-stress    with --nu: kappa = (3 - nu)/(1 + nu), m = pi E/2\n"
-    "  --kappa K         1 <= K < 7: nu = (3 - K)/4, plane strain\n"
-    "  --E E, --h H, --R R  positive numbers (decimals or fractions, exact)\n"
+    CLI_STRIP_USAGE
     "  --a A             one half-width, or COUNT >= 2 equally spaced values\n"
     "                    from A0 to A1 > A0 (COUNT <= %ld)\n"
     "  --load P          solve P_2(a) = P > 0 for a (verified likewise)\n"
-    "  --closed-form K   odd K >= 3: the terminating solution (2.22) of the\n"
-    "                    modified punch (2.27) with r_K (any |mu| a)\n"
     "  --digits D        1 <= D <= %d (default 16)\n"
     "  --format F        csv (default) or json\n"
     "  --plot FILE.svg   draw P2/P2_halfplane against a/h\n"
     "  -o FILE           write FILE atomically instead of standard output\n",
     ADH_CONST_SAFETY_BITS, ADH_RADIUS_MARGIN, ADH_RADIUS_MARGIN,
     LOAD_COUNT_LIMIT, LOAD_DIGITS_LIMIT);
-}
-
-/* A positive exact rational for flag. */
-static int
-parse_positive (mpq_t q, const char *flag, const char *s)
-{
-  if (adh_parse_rational (q, s) != ADH_OK)
-    {
-      cli_error ("%s: '%s' is not a number (a decimal like 0.3 or a fraction "
-                 "like 3/10)", flag, s);
-      return CLI_USAGE;
-    }
-  if (mpq_sgn (q) <= 0)
-    {
-      cli_error ("%s: '%s' must be positive", flag, s);
-      return CLI_USAGE;
-    }
-  return CLI_OK;
 }
 
 /* --a A or --a A0:A1:COUNT. */
@@ -115,7 +91,7 @@ parse_a (load_args *g)
   if (c1 == NULL)
     {
       g->count = 1;
-      st = parse_positive (g->a0, "--a", g->a);
+      st = cli_parse_positive (g->a0, "--a", g->a);
       mpq_set (g->a1, g->a0);
       return st;
     }
@@ -129,9 +105,9 @@ parse_a (load_args *g)
   if (buf == NULL)
     return CLI_RUNTIME;
   buf[c1 - g->a] = buf[c2 - g->a] = '\0';
-  st = parse_positive (g->a0, "--a (A0)", buf);
+  st = cli_parse_positive (g->a0, "--a (A0)", buf);
   if (st == CLI_OK)
-    st = parse_positive (g->a1, "--a (A1)", buf + (c1 - g->a) + 1);
+    st = cli_parse_positive (g->a1, "--a (A1)", buf + (c1 - g->a) + 1);
   if (st == CLI_OK)
     st = cli_parse_long (&g->count, "--a (COUNT)", buf + (c2 - g->a) + 1, 2,
                          LOAD_COUNT_LIMIT);
@@ -199,7 +175,7 @@ format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
     return s;
   sprintf (r->s[6], "%ld", pt->terms);
   sprintf (r->s[7], "%.2e", pt->model_error);
-  if (g->K > 0)
+  if (g->s.K > 0)
     {
       /* |r_K| |mu a|^(K-1) */
       adh_xball rk;
@@ -208,7 +184,7 @@ format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
       mpfr_init2 (t, 64);
       adh_load_series_rK (&rk, st->ser);
       mpfr_abs (t, pt->x.mid, MPFR_RNDN);
-      mpfr_pow_ui (t, t, (unsigned long) g->K - 1, MPFR_RNDN);
+      mpfr_pow_ui (t, t, (unsigned long) g->s.K - 1, MPFR_RNDN);
       mpfr_mul (t, t, rk.mid, MPFR_RNDN);
       mpfr_abs (t, t, MPFR_RNDN);
       mpfr_sprintf (r->s[8], "%.2Re", t);
@@ -251,7 +227,7 @@ compute (load_row *rows, long *nrows, const load_args *g, mpfr_prec_t bits)
   int s;
   char val[64];
 
-  s = adh_strip_init (&st, &g->m, g->qE, g->qh, g->qR, bits, g->K);
+  s = adh_strip_init (&st, &g->s.m, g->s.qE, g->s.qh, g->s.qR, bits, g->s.K);
   if (s != ADH_OK)
     {
       adh_strip_clear (&st);
@@ -317,9 +293,10 @@ write_json (FILE *fp, const load_row *rows, long n, int ncol,
             const load_args *g)
 {
   fputs ("{\n  \"material\": \"", fp);
-  cli_material_describe (fp, &g->m);
+  cli_material_describe (fp, &g->s.m);
   fprintf (fp, "\",\n  \"E\": \"%s\", \"h\": \"%s\", \"R\": \"%s\",\n"
-           "  \"digits\": %d,\n  \"rows\": [\n", g->E, g->h, g->R, g->digits);
+           "  \"digits\": %d,\n  \"rows\": [\n", g->s.E, g->s.h, g->s.R,
+           g->digits);
   for (long i = 0; i < n; i++)
     {
       fputs ("    {", fp);
@@ -357,55 +334,20 @@ static int
 validate (load_args *g)
 {
   int st;
-  mpq_t t;
 
-  if (g->mf.tau)
-    {
-      cli_error ("load: give --nu or --kappa (m = pi E/(2 (1 - nu^2)) needs "
-                 "nu, which --tau does not fix)");
-      return CLI_USAGE;
-    }
-  if ((st = cli_material_resolve (&g->m, &g->mf)) != CLI_OK)
+  if ((st = cli_strip_resolve (&g->s, "load")) != CLI_OK)
     return st;
-  if (g->mf.kappa && mpq_cmp_ui (g->m.kappa, 7, 1) >= 0)
-    {
-      cli_error ("--kappa: '%s' gives nu = (3 - kappa)/4 <= -1 (plane strain): "
-                 "no isotropic material; load takes 1 <= kappa < 7",
-                 g->mf.kappa);
-      return CLI_USAGE;
-    }
-  if (!g->E || !g->h || !g->R)
-    {
-      cli_error ("load: --E, --h and --R are all needed");
-      return CLI_USAGE;
-    }
   if ((g->a != NULL) == (g->load != NULL))
     {
       cli_error ("load: give exactly one of --a and --load");
       return CLI_USAGE;
     }
-  if ((st = parse_positive (g->qE, "--E", g->E)) != CLI_OK
-      || (st = parse_positive (g->qh, "--h", g->h)) != CLI_OK
-      || (st = parse_positive (g->qR, "--R", g->R)) != CLI_OK)
-    return st;
-  if (g->load && (st = parse_positive (g->qP, "--load", g->load)) != CLI_OK)
+  if (g->load && (st = cli_parse_positive (g->qP, "--load", g->load)) != CLI_OK)
     return st;
   if (g->a && (st = parse_a (g)) != CLI_OK)
     return st;
   if (g->a)
-    {
-      mpq_init (t);
-      mpq_div (t, g->a1, g->qh);
-      st = mpq_cmp_ui (t, 1, 1) >= 0;
-      mpq_clear (t);
-      if (st)
-        {
-          cli_error ("--a: a/h reaches %s/%s >= 1: the thick-strip model "
-                     "(1.3), a/h << 1, does not apply", g->count > 1 ? "A1" : g->a,
-                     g->h);
-          return CLI_USAGE;
-        }
-    }
+    return cli_strip_check_eta (&g->s, g->a1, g->count > 1 ? "--a (A1)" : "--a");
   return CLI_OK;
 }
 
@@ -415,7 +357,7 @@ run (load_args *g)
   load_row *rows;
   long n = g->load ? 1 : g->count, nrows = 0;
   mpfr_prec_t bits = adh_target_bits_for_digits (g->digits) + 8;
-  int st = ADH_EROUND, ncol = g->K > 0 ? NCOL : NCOL - 1;
+  int st = ADH_EROUND, ncol = g->s.K > 0 ? NCOL : NCOL - 1;
   cli_out o;
 
   rows = calloc ((size_t) n, sizeof *rows);
@@ -486,14 +428,10 @@ int
 cli_load (int argc, char **argv)
 {
   static const struct option opts[] = {
-    CLI_MATERIAL_OPTIONS,
-    {"E", required_argument, NULL, 'E'},
-    {"h", required_argument, NULL, 'H'},
-    {"R", required_argument, NULL, 'R'},
+    CLI_STRIP_OPTIONS,
     {"a", required_argument, NULL, 'a'},
     {"load", required_argument, NULL, 'P'},
     {"digits", required_argument, NULL, 'd'},
-    {"closed-form", required_argument, NULL, 'K'},
     {"format", required_argument, NULL, 'f'},
     {"plot", required_argument, NULL, 'p'},
     {"help", no_argument, NULL, '?' + 256},
@@ -505,34 +443,23 @@ cli_load (int argc, char **argv)
 
   memset (&g, 0, sizeof g);
   g.format = CLI_FMT_CSV;
-  adh_material_init (&g.m);
-  mpq_inits (g.qE, g.qh, g.qR, g.qP, g.a0, g.a1, (mpq_ptr) 0);
+  cli_strip_init (&g.s);
+  mpq_inits (g.qP, g.a0, g.a1, (mpq_ptr) 0);
   optind = 1;
   opterr = 0;
   while (st == CLI_OK
          && (ch = getopt_long (argc, argv, ":o:", opts, NULL)) != -1)
     {
-      if (cli_material_option (&g.mf, ch, optarg))
+      if (cli_strip_option (&g.s, ch, optarg, &st))
         continue;
       switch (ch)
         {
-        case 'E': g.E = optarg; break;
-        case 'H': g.h = optarg; break;
-        case 'R': g.R = optarg; break;
         case 'a': g.a = optarg; break;
         case 'P': g.load = optarg; break;
         case 'o': g.out = optarg; break;
         case 'p': g.plot = optarg; break;
         case 'd':
           st = cli_parse_long (&digits, "--digits", optarg, 1, LOAD_DIGITS_LIMIT);
-          break;
-        case 'K':
-          st = cli_parse_long (&g.K, "--closed-form", optarg, 3, ADH_LOAD_K_LIMIT);
-          if (st == CLI_OK && g.K % 2 == 0)
-            {
-              cli_error ("--closed-form: K = %ld must be odd (2.27)", g.K);
-              st = CLI_USAGE;
-            }
           break;
         case 'f':
           st = cli_parse_format (&g.format, optarg);
@@ -557,7 +484,7 @@ cli_load (int argc, char **argv)
   if (st == CLI_OK)
     st = run (&g);
 out:
-  mpq_clears (g.qE, g.qh, g.qR, g.qP, g.a0, g.a1, (mpq_ptr) 0);
-  adh_material_clear (&g.m);
+  mpq_clears (g.qP, g.a0, g.a1, (mpq_ptr) 0);
+  cli_strip_clear (&g.s);
   return st;
 }

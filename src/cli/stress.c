@@ -1,10 +1,265 @@
-/* stress.c -- adhcoef stress (to be written). */
+/* stress.c -- adhcoef stress: the contact stresses q_1(x), q_2(x) under
+   the punch, from (2.6) with (2.4) (src/stress.c). */
+#include <complex.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
 #include "cli.h"
+#include "strip.h"
+
+#define STRESS_POINTS_LIMIT 100001L
+#define STRESS_DIGITS 10
+
+static void
+stress_usage (FILE *fp)
+{
+  fprintf (fp,
+    "Usage: adhcoef stress (--nu X [--plane-stress] | --kappa K) --E E --h H --R R\n"
+    "                      --a A [--points M] [--closed-form K]\n"
+    "                      [--format csv|json] [--plot FILE.svg] [-o FILE]\n"
+    "\n"
+    "The contact stresses under the punch of 'adhcoef load' at half-width a:\n"
+    "q_1 = tau_xy (shear) and q_2 = -sigma_y (pressure, > 0 in compression) at\n"
+    "M equally spaced points x from -a to a, from the solution (2.6) of (2.3)\n"
+    "with f~ of (2.4) (symmetric case: b = a, P_1 = 0), in the units of E.\n"
+    "Both vanish at x = +-a.  The series psi and mu P_2 are those of 'load'\n"
+    "(refused where it refuses).  Values have %d significant digits, from a\n"
+    "double-precision tanh-sinh quadrature whose two finest levels must agree\n"
+    "to %.0e of max |q| -- an estimate, not a proof (the tests check (2.3),\n"
+    "int q_2 = P_2, int q_1 = 0 and the Hertz pressure at nu = 1/2); a value\n"
+    "below 1e-12 of max |q| is printed as 0.\n"
+    "\n"
+    CLI_STRIP_USAGE
+    "  --a A             the contact half-width, 0 < A < h\n"
+    "  --points M        2 <= M <= %ld (default 101)\n"
+    "  --format F        csv (default: lines x,q1,q2) or json\n"
+    "  --plot FILE.svg   draw q_1 and q_2 against x\n"
+    "  -o FILE           write FILE atomically instead of standard output\n",
+    STRESS_DIGITS, ADH_STRESS_TOL, STRESS_POINTS_LIMIT);
+}
+
+typedef struct
+{
+  cli_strip s;
+  const char *a, *plot, *out;
+  long points;
+  int format;
+  mpq_t qa;
+} stress_args;
+
+/* The load point at a (20 digits are plenty for double stresses). */
+static int
+load_point (adh_strip *st, adh_strip_point *pt, stress_args *g)
+{
+  int s = adh_strip_init (st, &g->s.m, g->s.qE, g->s.qh, g->s.qR,
+                          adh_target_bits_for_digits (20), g->s.K);
+  adh_strip_point_init (pt, st->prec);
+  if (s != ADH_OK)
+    return cli_report_status (s, -1, "chi c_12");
+  s = adh_strip_load (pt, st, g->qa, ADH_LOAD_FORM_217);
+  if (s == ADH_ERANGE || s == ADH_ELIMIT)
+    {
+      cli_error ("--a %s: |mu| a = %.4g is beyond rho/%.2f = %.3g, rho = %.4g "
+                 "the radius of convergence of the series (2.19) in |mu| a "
+                 "(docs/convergence.md); use --closed-form K", g->a,
+                 fabs (mpfr_get_d (pt->x.mid, MPFR_RNDN)), ADH_RADIUS_MARGIN,
+                 st->rho / ADH_RADIUS_MARGIN, st->rho);
+      return CLI_RUNTIME;
+    }
+  if (s != ADH_OK)
+    return cli_report_status (s, -1, "the load");
+  return CLI_OK;
+}
+
+/* q at the M points, scaled by m a/R. */
+static int
+compute (double *x, double *q1, double *q2, stress_args *g)
+{
+  adh_strip st;
+  adh_strip_point pt;
+  adh_stress str;
+  double scale, a, qmax = 0, dmax = 0;
+  int s;
+
+  if ((s = load_point (&st, &pt, g)) != CLI_OK)
+    goto out;
+  if (adh_stress_init (&str, &st, &pt) != ADH_OK)
+    {
+      cli_error ("out of memory");
+      s = CLI_RUNTIME;
+      goto out;
+    }
+  a = mpq_get_d (g->qa);
+  /* m a/R = 2 (m/(2R)) a */
+  scale = 2 * mpfr_get_d (st.mfac.mid, MPFR_RNDN) * a;
+  for (long i = 0; i < g->points; i++)
+    {
+      /* u = -1 + 2i/(M-1), with the ends exact */
+      double u = i == g->points - 1 ? 1 : -1 + 2.0 * i / (double) (g->points - 1);
+      double complex Q, Qc;
+      adh_stress_Q (&Q, &Qc, &str, u);
+      x[i] = a * u;
+      q1[i] = scale * creal (Q);
+      q2[i] = scale * cimag (Q);
+      qmax = fmax (qmax, cabs (Q));
+      dmax = fmax (dmax, cabs (Q - Qc));
+    }
+  adh_stress_clear (&str);
+  /* below the quadrature's absolute accuracy a value is printed as 0
+     (q_1 at x = 0 is 0 by symmetry, not 1e-19) */
+  for (long i = 0; i < g->points; i++)
+    {
+      if (fabs (q1[i]) < 1e-12 * scale * qmax)
+        q1[i] = 0;
+      if (fabs (q2[i]) < 1e-12 * scale * qmax)
+        q2[i] = 0;
+    }
+  s = CLI_OK;
+  if (!(dmax <= ADH_STRESS_TOL * qmax))
+    {
+      cli_error ("stress: the quadrature did not settle (two levels differ by "
+                 "%.1e of max |q|)", dmax / qmax);
+      s = CLI_RUNTIME;
+    }
+out:
+  adh_strip_point_clear (&pt);
+  adh_strip_clear (&st);
+  return s;
+}
+
+static void
+write_table (FILE *fp, const double *x, const double *q1, const double *q2,
+             const stress_args *g)
+{
+  if (g->format == CLI_FMT_JSON)
+    {
+      fputs ("{\n  \"material\": \"", fp);
+      cli_material_describe (fp, &g->s.m);
+      fprintf (fp, "\",\n  \"E\": \"%s\", \"h\": \"%s\", \"R\": \"%s\", "
+               "\"a\": \"%s\",\n  \"rows\": [\n", g->s.E, g->s.h, g->s.R, g->a);
+    }
+  else
+    fputs ("x,q1,q2\n", fp);
+  for (long i = 0; i < g->points; i++)
+    {
+      /* -0 prints as 0: the ends and the centre are exact zeros */
+      double v[3] = { x[i] + 0.0, q1[i] + 0.0, q2[i] + 0.0 };
+      if (g->format == CLI_FMT_JSON)
+        fprintf (fp, "    {\"x\": %.*e, \"q1\": %.*e, \"q2\": %.*e}%s\n",
+                 STRESS_DIGITS - 1, v[0], STRESS_DIGITS - 1, v[1],
+                 STRESS_DIGITS - 1, v[2], i + 1 < g->points ? "," : "");
+      else
+        fprintf (fp, "%.*e,%.*e,%.*e\n", STRESS_DIGITS - 1, v[0],
+                 STRESS_DIGITS - 1, v[1], STRESS_DIGITS - 1, v[2]);
+    }
+  if (g->format == CLI_FMT_JSON)
+    fputs ("  ]\n}\n", fp);
+}
+
+static int
+run (stress_args *g)
+{
+  size_t n = (size_t) g->points;
+  double *x = malloc (n * sizeof *x), *q1 = malloc (n * sizeof *q1),
+    *q2 = malloc (n * sizeof *q2);
+  cli_out o;
+  int st;
+
+  if (x == NULL || q1 == NULL || q2 == NULL)
+    {
+      cli_error ("out of memory");
+      st = CLI_RUNTIME;
+      goto out;
+    }
+  if ((st = compute (x, q1, q2, g)) != CLI_OK)
+    goto out;
+  if ((st = cli_out_open (&o, g->out)) != CLI_OK)
+    goto out;
+  write_table (o.fp, x, q1, q2, g);
+  if ((st = cli_out_commit (&o)) != CLI_OK)
+    goto out;
+  if (g->plot)
+    {
+      cli_plot p = { "contact stresses", "x", "stress (units of E)", 2,
+                     { "q1 (shear)", "q2 (pressure)" }, g->points, x,
+                     { q1, q2 } };
+      st = cli_plot_write (&p, g->plot);
+    }
+out:
+  free (x);
+  free (q1);
+  free (q2);
+  return st;
+}
+
 int
 cli_stress (int argc, char **argv)
 {
-  (void) argc;
-  (void) argv;
-  cli_error ("stress: not written yet");
-  return CLI_USAGE;
+  static const struct option opts[] = {
+    CLI_STRIP_OPTIONS,
+    {"a", required_argument, NULL, 'a'},
+    {"points", required_argument, NULL, 'M'},
+    {"format", required_argument, NULL, 'f'},
+    {"plot", required_argument, NULL, 'p'},
+    {"help", no_argument, NULL, '?' + 256},
+    {NULL, 0, NULL, 0}
+  };
+  stress_args g;
+  int ch, st = CLI_OK;
+
+  memset (&g, 0, sizeof g);
+  g.points = 101;
+  g.format = CLI_FMT_CSV;
+  cli_strip_init (&g.s);
+  mpq_init (g.qa);
+  opterr = 0;
+  while (st == CLI_OK
+         && (ch = getopt_long (argc, argv, ":o:", opts, NULL)) != -1)
+    {
+      if (cli_strip_option (&g.s, ch, optarg, &st))
+        continue;
+      switch (ch)
+        {
+        case 'a': g.a = optarg; break;
+        case 'o': g.out = optarg; break;
+        case 'p': g.plot = optarg; break;
+        case 'M':
+          st = cli_parse_long (&g.points, "--points", optarg, 2,
+                               STRESS_POINTS_LIMIT);
+          break;
+        case 'f':
+          st = cli_parse_format (&g.format, optarg);
+          if (st == CLI_OK && g.format == CLI_FMT_TEXT)
+            {
+              cli_error ("--format: stress writes csv or json");
+              st = CLI_USAGE;
+            }
+          break;
+        case '?' + 256:
+          stress_usage (stdout);
+          goto out;
+        default:
+          st = cli_option_error ("stress", ch, argv);
+        }
+    }
+  if (st == CLI_OK)
+    st = cli_no_operands ("stress", argc, argv);
+  if (st == CLI_OK)
+    st = cli_strip_resolve (&g.s, "stress");
+  if (st == CLI_OK && g.a == NULL)
+    {
+      cli_error ("stress: --a is needed");
+      st = CLI_USAGE;
+    }
+  if (st == CLI_OK)
+    st = cli_parse_positive (g.qa, "--a", g.a);
+  if (st == CLI_OK)
+    st = cli_strip_check_eta (&g.s, g.qa, "--a");
+  if (st == CLI_OK)
+    st = run (&g);
+out:
+  mpq_clear (g.qa);
+  cli_strip_clear (&g.s);
+  return st;
 }
