@@ -34,10 +34,10 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 check_PROGRAMS = tests/t-parse tests/t-quad tests/t-engine-quad \
   tests/t-invariant tests/t-rounding tests/t-bounds tests/t-residual \
   tests/t-decimal tests/t-engine-api tests/t-symbolic tests/t-stability \
-  tests/t-constants
+  tests/t-constants tests/t-radius tests/t-load tests/t-stress
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 TESTS = $(check_PROGRAMS) tests/t-cli.sh tests/t-symbolic-syntax.sh tests/t-data.sh \
-  tests/t-check.sh tests/t-stability-cli.sh tests/t-constants-cli.sh
+  tests/t-check.sh tests/t-stability-cli.sh tests/t-constants-cli.sh tests/t-load-cli.sh
 TESTLIBS = tests/libtests.la src/libadhcoef.la -lmpfr -lgmp -lm
 noinst_LTLIBRARIES = tests/libtests.la
 tests_libtests_la_SOURCES = tests/tests.c tests/ref-digamma.c
@@ -52,11 +52,14 @@ tests_t_decimal_LDADD = $(TESTLIBS)
 tests_t_symbolic_LDADD = $(TESTLIBS)
 tests_t_stability_LDADD = $(TESTLIBS)
 tests_t_constants_LDADD = $(TESTLIBS)
+tests_t_radius_LDADD = $(TESTLIBS)
+tests_t_load_LDADD = $(TESTLIBS)
+tests_t_stress_LDADD = $(TESTLIBS)
 tests_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run tests/t-cli.sh bench/run-bench.sh \
   bench/runstat.c tests/clilib.sh tests/t-symbolic-syntax.sh tests/t-data.sh tests/t-check.sh \
-  tests/t-stability-cli.sh tests/t-constants-cli.sh docs/stability.md docs/stability-nu-0.svg \
+  tests/t-stability-cli.sh tests/t-constants-cli.sh tests/t-load-cli.sh docs/stability.md docs/stability-nu-0.svg \
   docs/stability-nu-0.txt docs/stability-nu-3_10.svg \
   docs/stability-nu-3_10.txt docs/convergence.md docs/convergence.sh docs/math.md \
   docs/convergence.svg \

@@ -371,39 +371,17 @@ horner (adh_xball *S, const adh_xball *t, long N, const adh_xball *x)
     }
 }
 
-int
-adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
-            const adh_xball *x, int form)
+/* G from the first N terms, plus `tail` (an MPFR bound) in the radius
+   when it is not NULL. */
+static int
+G_from_terms (adh_xball *G, const adh_load_series *s, const adh_xball *x,
+              long N, const mpfr_t tail, int form)
 {
   adh_xball S, t;
-  mpfr_t mag;
-  long N;
-  int st = ADH_OK;
+  int st;
 
   adh_xball_init (&S, s->prec);
   adh_xball_init (&t, s->prec);
-  mpfr_init2 (mag, 64);
-  if (s->K > 0)
-    N = s->n;
-  else if (s->tau_zero)
-    N = s->n;
-  else
-    {
-      double q;
-      adh_xball_mag (mag, x);
-      q = mpfr_get_d (mag, MPFR_RNDU) * exp (s->log_B);
-      N = terms_needed (s->log_C[form], q, s->target);
-      if (N < 0)
-        {
-          st = ADH_ERANGE;
-          goto done;
-        }
-      if (2 * N + 8 > s->n)
-        {
-          st = ADH_ELIMIT;
-          goto done;
-        }
-    }
   horner (&S, form ? s->tII : s->tI, N, x);
   if (s->K > 0)
     {
@@ -417,20 +395,8 @@ adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
       else
         adh_xball_add (&S, &S, &t);
     }
-  else if (!s->tau_zero)
-    {
-      /* the tail: C q^N/(1 - q), rounded up */
-      double q, l;
-      adh_xball_mag (mag, x);
-      q = mpfr_get_d (mag, MPFR_RNDU) * exp (s->log_B);
-      l = s->log_C[form] + N * log (q) - log1p (-q);
-      if (l > -INFINITY)
-        {
-          mpfr_set_d (mag, l + 1e-9 * (1 + fabs (l)), MPFR_RNDU);
-          mpfr_exp (mag, mag, MPFR_RNDU);
-          mpfr_add (S.rad, S.rad, mag, MPFR_RNDU);
-        }
-    }
+  if (tail)
+    mpfr_add (S.rad, S.rad, tail, MPFR_RNDU);
   if (form == ADH_LOAD_FORM_217)
     {
       /* G = (2/delta_0) (delta_0 (1 + tau^2)/2 + S) */
@@ -448,13 +414,54 @@ adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
     }
   mpfr_mul_2ui (G->mid, G->mid, 1, MPFR_RNDN);
   mpfr_mul_2ui (G->rad, G->rad, 1, MPFR_RNDU);
-  if (terms)
-    *terms = N + (s->K > 0);
-done:
   adh_xball_clear (&S);
   adh_xball_clear (&t);
+  return st;
+}
+
+int
+adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
+            const adh_xball *x, int form)
+{
+  mpfr_t mag;
+  long N = s->n;
+  int st, has_tail = 0;
+
+  mpfr_init2 (mag, 64);
+  if (s->K == 0 && !s->tau_zero)
+    {
+      double q, l;
+      adh_xball_mag (mag, x);
+      q = mpfr_get_d (mag, MPFR_RNDU) * exp (s->log_B);
+      N = terms_needed (s->log_C[form], q, s->target);
+      if (N < 0 || 2 * N + 8 > s->n)
+        {
+          mpfr_clear (mag);
+          return N < 0 ? ADH_ERANGE : ADH_ELIMIT;
+        }
+      /* the tail: C q^N/(1 - q), rounded up */
+      l = s->log_C[form] + N * log (q) - log1p (-q);
+      has_tail = l > -INFINITY;
+      if (has_tail)
+        {
+          mpfr_set_d (mag, l + 1e-9 * (1 + fabs (l)), MPFR_RNDU);
+          mpfr_exp (mag, mag, MPFR_RNDU);
+        }
+    }
+  st = G_from_terms (G, s, x, N, has_tail ? mag : NULL, form);
+  if (terms)
+    *terms = N + (s->K > 0);
   mpfr_clear (mag);
   return st;
+}
+
+int
+adh_load_G_truncated (adh_xball *G, const adh_load_series *s,
+                      const adh_xball *x, long N, int form)
+{
+  if (s->K > 0 || N < 0 || N > s->n)
+    return ADH_ERANGE;
+  return G_from_terms (G, s, x, N, NULL, form);
 }
 
 /* G(x) and G'(x) from the midpoints (form 2.17), for Newton's method. */

@@ -41,6 +41,16 @@ adh_stress_init (adh_stress *s, const adh_strip *st,
   if (s->w == NULL)
     return ADH_ENOMEM;
   s->n = adh_load_series_psi (s->w, &s->cK, pt->terms, st->ser, pt->x.mid);
+  /* double precision needs only the terms that reach 1e-19 of the sum
+     (|u| <= 1): the load's tail bound asked for far more */
+  if (st->K == 0)
+    {
+      double total = 0, tail = 0;
+      for (long k = 0; k < s->n; k++)
+        total += fabs (s->w[k]);
+      while (s->n > 1 && tail + fabs (s->w[s->n - 1]) < 1e-19 * total)
+        tail += fabs (s->w[--s->n]);
+    }
   s->K = st->K;
   s->tau = tau;
   s->chi = tanh (0.5 * ADH_PI * tau);

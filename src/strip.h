@@ -97,6 +97,12 @@ long adh_load_series_psi (double *w, double *cK, long N,
 int adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
                 const adh_xball *x, int form);
 
+/* The series truncated after N terms, without its tail (for the tests
+   of convergence); ADH_ERANGE for the closed form or N beyond the terms
+   stored. */
+int adh_load_G_truncated (adh_xball *G, const adh_load_series *s,
+                          const adh_xball *x, long N, int form);
+
 /* G and G' from the midpoints, form (2.17): for Newton's method. */
 void adh_load_G_approx (mpfr_t G, mpfr_t dG, const adh_load_series *s,
                         const mpfr_t x);

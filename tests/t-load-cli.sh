@@ -1,0 +1,272 @@
+#!/bin/sh
+# t-load-cli.sh -- `adhcoef load` and `adhcoef stress` on the command line.
+#
+# Run by `make check` with top_builddir exported; ADHCOEF=/path/to/adhcoef
+# overrides the program.  Exit status 0 pass, 1 fail, 77 skip.
+#
+#   - bad physical inputs (E, h, R, a <= 0, a range backwards, a/h >= 1,
+#     --tau, an even K, a text format) exit 2 with one "adhcoef: " line and
+#     nothing on stdout and no file; |mu| a beyond the radius exits 1 and
+#     names the a refused; an unwritable -o exits 1 and leaves nothing;
+#   - the CSV has the columns of the issue, the JSON parses (python3) with
+#     the same values;
+#   - D = 15 is D = 30 rounded; h = 1e30 gives P2 = P2_halfplane to 20
+#     digits and ratio 1; P2_halfplane = pi E a^2/(4 (1 - nu^2) R delta_1)
+#     with delta_1 from `adhcoef constants` (bc, 40 digits);
+#   - --load P2(a) gives back a to the printed digits;
+#   - --closed-form K approaches the series as K grows; punch_deviation
+#     equals |r_K| |mu a|^(K-1) with r_K from `adhcoef values`;
+#   - stress: the trapezoid sum of q_2 is P2 (to the rule's accuracy), of
+#     q_1 is 0; q_2 at nu = 1/2 is the Hertz pressure; both vanish at +-a;
+#   - --plot writes the same SVG twice, and it parses as XML.
+# The numerical checks of the load and the stresses are in t-load.c and
+# t-stress.c; these check the command line around them.
+# shellcheck disable=SC2086
+set -u
+LC_ALL=C
+export LC_ALL
+
+if [ -n "${ADHCOEF-}" ]; then
+  ADH=$ADHCOEF
+elif [ -n "${top_builddir-}" ]; then
+  ADH=$top_builddir/src/adhcoef
+else
+  echo "skip t-load-cli.sh: neither ADHCOEF nor top_builddir is set"
+  exit 77
+fi
+if [ ! -x "$ADH" ]; then
+  echo "FAIL t-load-cli.sh: '$ADH' is not an executable file"
+  exit 1
+fi
+T=$(mktemp -d "${TMPDIR:-/tmp}/t-load.XXXXXX") || exit 1
+trap 'rm -rf "$T"' 0
+trap 'exit 1' HUP INT PIPE TERM
+if command -v timeout >/dev/null 2>&1; then TIMEOUT="timeout 120"; else TIMEOUT=; fi
+
+# The shared harness: run, bad, verdict, expect_*, no_tmp, AWKLIB.
+. "$(dirname "$0")/clilib.sh"
+
+STRIP="--nu 3/10 --E 1 --h 30 --R 100"
+
+# refuse RC DESCRIPTION PATTERN -- ARGS...: exit RC, one line, no output.
+refuse ()
+{
+  want_=$1
+  d_=$2
+  p_=$3
+  shift 4
+  mkdir -p "$T/r"
+  run "$@" -o "$T/r/out.csv"
+  expect_rc "$want_"
+  expect_no_stdout
+  expect_one_error "$p_"
+  [ -n "$(ls -A "$T/r")" ] && bad "files were created: $(ls -A "$T/r")"
+  rm -rf "$T/r"
+  verdict "refused ($want_): $d_"
+}
+
+# col FILE NAME [ROW]: the value of column NAME in row ROW (default 1).
+col ()
+{
+  awk -F, -v n="$2" -v r="${3:-1}" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i }
+    NR == r + 1 { print $c }' "$1"
+}
+
+# ---------------------------------------------------------------------------
+# Refusals.
+
+refuse 2 "E = 0" "--E" -- load --nu 3/10 --E 0 --h 30 --R 100 --a 1
+refuse 2 "E < 0" "--E" -- load --nu 3/10 --E -1 --h 30 --R 100 --a 1
+refuse 2 "h = 0" "--h" -- load --nu 3/10 --E 1 --h 0 --R 100 --a 1
+refuse 2 "R < 0" "--R" -- load --nu 3/10 --E 1 --h 30 --R -2 --a 1
+refuse 2 "a = 0" "--a" -- load $STRIP --a 0
+refuse 2 "a not a number" "--a" -- load $STRIP --a x
+refuse 2 "range backwards" "backwards" -- load $STRIP --a 2:1:5
+refuse 2 "range COUNT 1" "COUNT" -- load $STRIP --a 1:2:1
+refuse 2 "range malformed" "A0:A1:COUNT" -- load $STRIP --a 1:2
+refuse 2 "a/h >= 1" "does not apply" -- load $STRIP --a 30
+refuse 2 "range reaching a/h >= 1" "does not apply" -- load $STRIP --a 1:40:3
+refuse 2 "load <= 0" "--load" -- load $STRIP --load 0
+refuse 2 "--a and --load" "exactly one" -- load $STRIP --a 1 --load 1
+refuse 2 "neither --a nor --load" "exactly one" -- load $STRIP
+refuse 2 "no --h" "--h" -- load --nu 3/10 --E 1 --R 100 --a 1
+refuse 2 "--tau" "--tau" -- load --tau 0.1 --E 1 --h 30 --R 100 --a 1
+refuse 2 "--kappa 7" "--kappa" -- load --kappa 7 --E 1 --h 30 --R 100 --a 1
+refuse 2 "even K" "odd" -- load $STRIP --a 1 --closed-form 4
+refuse 2 "K = 1" "--closed-form" -- load $STRIP --a 1 --closed-form 1
+refuse 2 "--format text" "csv or json" -- load $STRIP --a 1 --format text
+refuse 2 "--digits 0" "--digits" -- load $STRIP --a 1 --digits 0
+refuse 2 "--digits 1001" "--digits" -- load $STRIP --a 1 --digits 1001
+refuse 2 "unknown option" "--frobnicate" -- load $STRIP --a 1 --frobnicate
+refuse 1 "beyond the radius" "a = 1.5" -- load $STRIP --a 3/2
+refuse 1 "a range crossing the radius" "radius" -- load $STRIP --a 1:2:11
+refuse 1 "a load beyond the radius" "radius" -- load $STRIP --load 1
+refuse 2 "stress without --a" "--a" -- stress $STRIP
+refuse 2 "stress a/h >= 1" "does not apply" -- stress $STRIP --a 31
+refuse 2 "stress --points 1" "--points" -- stress $STRIP --a 1 --points 1
+refuse 1 "stress beyond the radius" "radius" -- stress $STRIP --a 2
+
+run load $STRIP --a 1 -o "$T/missing/l.csv"
+expect_rc 1
+expect_one_error "$T/missing/l.csv"
+[ -e "$T/missing" ] && bad "the directory was created"
+verdict "runtime error: -o into a missing directory"
+
+# ---------------------------------------------------------------------------
+# The table.
+
+run load $STRIP --a 1/10:1:10 --digits 30
+expect_rc 0
+expect_no_stderr
+cp "$T/out" "$T/l30"
+[ "$(head -n 1 "$T/l30")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error" ] \
+  || bad "header is '$(head -n 1 "$T/l30")'"
+[ "$(awk 'END { print NR }' "$T/l30")" -eq 11 ] || bad "not 10 rows"
+[ "$(col "$T/l30" a 10)" = "1.00000000000000000000000000000e+00" ] || bad "last a is $(col "$T/l30" a 10)"
+[ "$(col "$T/l30" eta 1)" = "3.33333333333333333333333333333e-03" ] || bad "first eta is $(col "$T/l30" eta 1)"
+p=$(awk -F, 'NR > 1 && !($6 < 1 && $6 > 0.99 && $4 < $5 && $3 < 0) { print NR }' "$T/l30")
+[ -n "$p" ] && bad "rows $p: not 0.99 < ratio < 1, P2 < P2_halfplane, mu_a < 0"
+verdict "load: columns, 30 digits, adhesion lowers the load"
+
+run load $STRIP --a 1/10:1:10 --digits 15
+p=$(awk -F, "$AWKLIB"'
+  NR == FNR { for (j = 1; j <= 6; j++) v[FNR, j] = $j; next }
+  FNR > 1 { for (j = 1; j <= 6; j++) { r = round_sci(v[FNR, j], 15)
+    if (r != "TIE" && r != $j) print "row " FNR - 1 " col " j ": " $j " vs " r } }' "$T/l30" "$T/out")
+[ -n "$p" ] && bad "$(printf '%s' "$p" | head -n 3 | tr '\n' ';')"
+verdict "load: D = 15 is D = 30 rounded"
+
+run load --nu 3/10 --E 1 --h 1e30 --R 100 --a 1 --digits 20
+[ "$(col "$T/out" P2)" = "$(col "$T/out" P2_halfplane)" ] || bad "P2 $(col "$T/out" P2) vs $(col "$T/out" P2_halfplane)"
+[ "$(col "$T/out" ratio)" = "1.0000000000000000000e+00" ] || bad "ratio $(col "$T/out" ratio)"
+cp "$T/out" "$T/hp"
+verdict "load: h = 1e30 is the half-plane to 20 digits"
+
+if command -v bc >/dev/null 2>&1; then
+  run constants --nu 3/10 --digits 45
+  d1=$(awk -F, '$1 == "delta1" { print $2 }' "$T/out" | sed 's/e+00//; s/e-01/ * 0.1/')
+  # pi E a^2/(4 (1 - nu^2) R delta_1), E = 1, a = 1, R = 100, nu = 3/10
+  want=$(echo "scale=60; (4 * a(1)) / (4 * (1 - 0.09) * 100 * ($d1))" | bc -l)
+  got=$(col "$T/hp" P2_halfplane)
+  r=$(awk "$AWKLIB"' BEGIN { print round_plain("'"$want"'", 20) }')
+  [ "$r" = "$got" ] || bad "P2_halfplane $got, bc gives $r"
+  verdict "load: P2_halfplane = pi E a^2/(4 (1 - nu^2) R delta_1) (bc)"
+else
+  skip "load: P2_halfplane against bc (no bc)"
+fi
+
+# The inverse.
+P=$(col "$T/l30" P2 7)
+run load $STRIP --load "$P" --digits 25
+expect_rc 0
+a=$(col "$T/out" a)
+[ "$a" = "7.000000000000000000000000e-01" ] || bad "--load P2(0.7) gives a = $a"
+verdict "load --load: P2(7/10) gives back 7/10 to 25 digits"
+
+# JSON.
+run load $STRIP --a 1/2:1:2 --digits 12 --format json
+expect_rc 0
+if command -v python3 >/dev/null 2>&1; then
+  printf '%s\n' "import json, sys" \
+    "d = json.load(open(sys.argv[1]))" \
+    "print(len(d['rows']), repr(d['rows'][1]['P2']), d['rows'][1]['terms'])" > "$T/j.py"
+  got=$(python3 "$T/j.py" "$T/out" 2>&1)
+  run load $STRIP --a 1/2:1:2 --digits 12
+  want="2 $(python3 -c "print(repr(float('$(col "$T/out" P2 2)')))") $(col "$T/out" terms 2)"
+  [ "$got" = "$want" ] || bad "json gives '$got', csv '$want'"
+  verdict "load --format json parses and carries the csv's values"
+else
+  skip "load --format json (no python3)"
+fi
+
+# The closed form.
+run load $STRIP --a 1 --digits 30
+s=$(col "$T/out" P2)
+prev=1
+for K in 3 5 9 21; do
+  run load $STRIP --a 1 --digits 30 --closed-form $K
+  expect_rc 0
+  [ "$(head -n 1 "$T/out")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error,punch_deviation" ] \
+    || bad "header: $(head -n 1 "$T/out")"
+  d=$(awk -v a="$(col "$T/out" P2)" -v b="$s" 'BEGIN { d = (a - b) / b; print d < 0 ? -d : d }')
+  awk -v d="$d" -v p="$prev" 'BEGIN { exit !(d < p || d < 1e-28) }' || bad "K = $K: |P2_K/P2 - 1| = $d, not below $prev"
+  prev=$d
+done
+[ "$(awk -v d="$prev" 'BEGIN { print (d < 1e-25) }')" = 1 ] || bad "K = 21 is $prev from the series"
+verdict "load --closed-form: K = 3, 5, 9, 21 approach the series"
+
+run values --nu 3/10 --nmax 5 --digits 20
+r5=$(awk -F, '$1 == 5 { print $5 }' "$T/out")
+run load $STRIP --a 2 --closed-form 5 --digits 20
+x=$(col "$T/out" mu_a)
+got=$(col "$T/out" punch_deviation)
+want=$(awk -v r="$r5" -v x="$x" 'BEGIN { v = r * x^4; if (v < 0) v = -v; printf "%.2e", v }')
+[ "$got" = "$want" ] || bad "punch_deviation $got, |r_5| |mu a|^4 = $want"
+expect_rc 0
+verdict "load --closed-form 5 beyond the radius: punch_deviation = |r_K| |mu a|^(K-1)"
+
+# Warnings.
+run load --nu 3/10 --E 1 --h 1 --R 100 --a 1/1000:1/5:3 --closed-form 7
+expect_rc 0
+expect_one_error "warning" "model_error"
+verdict "load warns once when model_error exceeds 1 % of P2"
+
+# ---------------------------------------------------------------------------
+# stress.
+
+run load $STRIP --a 1 --digits 20
+P2=$(col "$T/out" P2)
+run stress $STRIP --a 1 --points 2001
+expect_rc 0
+expect_no_stderr
+[ "$(head -n 1 "$T/out")" = "x,q1,q2" ] || bad "header $(head -n 1 "$T/out")"
+p=$(awk -F, -v P="$P2" 'NR > 1 { x[NR] = $1; q1[NR] = $2; q2[NR] = $3; n = NR }
+  END {
+    for (i = 3; i <= n; i++) { h = x[i] - x[i-1]; s1 += h * (q1[i] + q1[i-1]) / 2; s2 += h * (q2[i] + q2[i-1]) / 2 }
+    if (q1[2] != 0 || q2[2] != 0 || q1[n] != 0 || q2[n] != 0) print "not 0 at the edges"
+    if (!((s2 - P) / P < 2e-4 && (P - s2) / P < 2e-4)) print "int q2 = " s2 " vs P2 = " P
+    if (!(s1 < 1e-12 && s1 > -1e-12)) print "int q1 = " s1
+    for (i = 2; i <= n; i++) if (q2[i] < 0) { print "q2 < 0 at " x[i]; break }
+  }' "$T/out")
+[ -n "$p" ] && bad "$(printf '%s' "$p" | tr '\n' ';')"
+verdict "stress: int q_2 = P2 (trapezoid), int q_1 = 0, zero at the edges"
+
+run stress --nu 1/2 --E 3 --h 5 --R 2 --a 1 --points 9
+p=$(awk -F, 'NR > 1 { m = 3 * 3.141592653589793 / (2 * 0.75); h = m / (3.141592653589793 * 2) * sqrt(1 - $1 * $1)
+    d = $3 - h; if (d < 0) d = -d; if (d > 1e-9 * m) print $1 ": " $3 " vs Hertz " h }' "$T/out")
+[ -n "$p" ] && bad "$p"
+verdict "stress: nu = 1/2 gives the Hertz pressure (m/(pi R)) sqrt(a^2 - x^2)"
+
+run stress $STRIP --a 1 --points 5 --format json
+if command -v python3 >/dev/null 2>&1; then
+  got=$(python3 -c "import json,sys; d=json.load(open('$T/out')); print(len(d['rows']), d['rows'][2]['x'])" 2>&1)
+  [ "$got" = "5 0.0" ] || bad "json: $got"
+fi
+verdict "stress --format json"
+
+# Plots.
+run load $STRIP --a 1/10:1:10 --plot "$T/p1.svg"
+run load $STRIP --a 1/10:1:10 --plot "$T/p2.svg"
+cmp -s "$T/p1.svg" "$T/p2.svg" || bad "two runs differ"
+grep -F "P2 / P2_halfplane" "$T/p1.svg" >/dev/null || bad "no title"
+if command -v python3 >/dev/null 2>&1; then
+  python3 -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$T/p1.svg" 2>/dev/null \
+    || bad "not well-formed XML"
+fi
+no_tmp "$T"
+verdict "load --plot: reproducible, well-formed SVG"
+
+run stress $STRIP --a 1 --plot "$T/s.svg"
+expect_rc 0
+grep -F "q2 (pressure)" "$T/s.svg" >/dev/null || bad "no q2 curve"
+verdict "stress --plot"
+
+run load --help
+expect_rc 0
+for w in --a --load --closed-form --plot model_error punch_deviation radius; do
+  grep -F -e "$w" "$T/out" >/dev/null || bad "help does not mention '$w'"
+done
+verdict "load --help"
+
+echo "t-load-cli.sh: $npass passed, $nfail failed"
+[ "$nfail" -eq 0 ]
