@@ -23,7 +23,8 @@ bin_PROGRAMS = src/adhcoef
 src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/output.c src/cli/values.c src/cli/header.c src/cli/symbolic.c \
   src/cli/check.c src/cli/stability.c src/cli/constants.c \
-  src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c
+  src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c \
+  src/cli/radius.c
 src_adhcoef_LDADD = src/libadhcoef.la -lmpfr -lgmp -lm
 
 # Tests.

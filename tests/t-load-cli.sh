@@ -261,6 +261,29 @@ expect_rc 0
 grep -F "q2 (pressure)" "$T/s.svg" >/dev/null || bad "no q2 curve"
 verdict "stress --plot"
 
+# radius: the boundary of the refusal is the eta_load it prints.
+run radius --nu 3/10
+expect_rc 0
+eta=$(awk -F, '$1 == "eta_load" { print $2 }' "$T/out")
+rho=$(awk -F, '$1 == "rho" { print $2 }' "$T/out")
+[ "$rho" = "0.0353934" ] || bad "rho(3/10) = $rho, docs/convergence.md gives 0.0353934"
+lo=$(awk -v e="$eta" 'BEGIN { printf "%.6f", 30 * e * 0.999 }')
+hi=$(awk -v e="$eta" 'BEGIN { printf "%.6f", 30 * e * 1.001 }')
+run load $STRIP --a "$lo" --digits 10
+[ "$rc" -eq 0 ] || bad "a = $lo (just below eta_load h) refused"
+run load $STRIP --a "$hi" --digits 10
+[ "$rc" -eq 1 ] || bad "a = $hi (just above eta_load h) not refused"
+verdict "radius: load accepts a/h up to eta_load = $eta and refuses beyond"
+
+run radius --nu 0 --nmax 2000
+expect_rc 0
+p=$(awk -F, 'NR > 1 && $1 >= 1000 { d = $2 - $3; if (d < 0) d = -d; if (d > 0.005) print $1 }' "$T/out")
+[ -n "$p" ] && bad "measured and predicted differ by > 0.005 at n = $(echo $p | cut -c 1-40)"
+[ "$(awk 'END { print NR }' "$T/out")" -eq 1982 ] || bad "not the rows n = 20..2000"
+verdict "radius --nmax: measured follows the prediction"
+refuse 2 "radius --every without --nmax" "--every" -- radius --nu 0 --every 5
+refuse 2 "radius --nmax at tau = 0" "tau" -- radius --nu 1/2 --nmax 100
+
 run load --help
 expect_rc 0
 for w in --a --load --closed-form --plot model_error punch_deviation radius; do

@@ -13,9 +13,12 @@
        3 ln(n)/n (the Riemann sum's error).  This is what makes rho(tau)
        trustworthy for the materials whose maximum lies beyond any n that
        can be computed (docs/convergence.md).
-   (3) nu = 0, where the maximum is reached early: max |A_n^0|^(1/n) over
-       20 <= n <= 2000 lies within 2 % of exp(max F) (measured: n = 905,
-       0.7 % above), and tau = 0 gives an infinite radius. */
+   (3) the maxima that can be reached: nu = 0, max |A_n^0|^(1/n) over
+       20 <= n <= 2000 within 2 % of exp(max F) (measured: n = 905, 0.7 %
+       above); nu = 1/4, max over 10^5 <= n <= 2 10^5 within 0.1 % (measured:
+       n = 162 500, 0.005 % above) -- a maximum the theory places at
+       n = 1.8 10^5 before any A_n^0 that far is computed; and tau = 0 gives
+       an infinite radius. */
 #include <math.h>
 #include "tests.h"
 #include "strip.h"
@@ -86,6 +89,7 @@ check_fourier (const char *nu)
 typedef struct
 {
   double tau, maxlog;     /* max ln|A_n|/n over 20 <= n <= 2000 */
+  double maxlog2;         /* over 1e5 <= n <= 2e5 */
   const char *nu;
 } theory_ctx;
 
@@ -106,6 +110,8 @@ theory_row (void *vc, const adh_row *row)
   mpfr_clear (t);
   if (n <= 2000)
     c->maxlog = fmax (c->maxlog, l);
+  if (n >= 100000)
+    c->maxlog2 = fmax (c->maxlog2, l);
   if (n != 2000 && n != 10000 && n != 50000)
     return ADH_OK;
   /* the phase of delta_n - i gamma_n, then s = (pi/2 - psi) 2/tau */
@@ -121,7 +127,7 @@ theory_row (void *vc, const adh_row *row)
 }
 
 static void
-check_theory (const char *nu)
+check_theory (const char *nu, long nmax)
 {
   adh_material m;
   theory_ctx c;
@@ -131,9 +137,9 @@ check_theory (const char *nu)
   adh_material_init (&m);
   test_material_nu (&m, nu);
   c.tau = adh_material_tau_d (&m);
-  c.maxlog = -INFINITY;
+  c.maxlog = c.maxlog2 = -INFINITY;
   c.nu = nu;
-  st = adh_run (&m, 50000, 64, theory_row, &c);
+  st = adh_run (&m, nmax, 64, theory_row, &c);
   if (st != ADH_OK)
     test_fail ("nu = %s: adh_run status %d", nu, st);
   adh_radius (c.tau, &lmax);
@@ -141,6 +147,9 @@ check_theory (const char *nu)
       && !(c.maxlog > lmax - 0.02 && c.maxlog < lmax + 0.02))
     test_fail ("nu = 0: max ln|A_n|/n (n <= 2000) = %.6g, max F = %.6g",
                c.maxlog, lmax);
+  if (nmax >= 200000 && !(fabs (c.maxlog2 - lmax) < 1e-3))
+    test_fail ("nu = %s: max ln|A_n|/n (1e5 <= n <= 2e5) = %.6g, max F = %.6g",
+               nu, c.maxlog2, lmax);
   adh_material_clear (&m);
 }
 
@@ -150,10 +159,10 @@ main (void)
   double l;
   check_fourier ("0");
   check_fourier ("3/10");
-  check_theory ("0");
-  check_theory ("1/4");
-  check_theory ("3/10");
-  check_theory ("49/100");
+  check_theory ("0", 50000);
+  check_theory ("1/4", 200000);
+  check_theory ("3/10", 50000);
+  check_theory ("49/100", 50000);
   if (!(isinf (adh_radius (0, &l)) && l < 0))
     test_fail ("tau = 0: the radius should be infinite");
   return test_exit ();

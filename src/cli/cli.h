@@ -137,5 +137,6 @@ int cli_stability (int argc, char **argv);
 int cli_constants (int argc, char **argv);
 int cli_load (int argc, char **argv);
 int cli_stress (int argc, char **argv);
+int cli_radius (int argc, char **argv);
 
 #endif
