@@ -14,7 +14,7 @@ src_libadhcoef_la_SOURCES = src/adh-impl.h src/version.c src/rational.c \
   src/coef.c src/engine.c src/round.c src/decimal.c src/run.c \
   src/header.c src/symbolic.c src/stability.c src/quad.h src/quad.c \
   src/constants.h src/constants.c src/strip.h src/radius.c src/xball.c \
-  src/load.c src/strip.c src/stress.c
+  src/load.c src/strip.c src/stress.c src/order2.c
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined
 src_libadhcoef_la_LIBADD = -lmpfr -lgmp -lm
 

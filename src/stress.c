@@ -23,6 +23,18 @@
 #include <stdlib.h>
 #include "strip.h"
 
+/* Double precision needs only the terms of Psi that reach 1e-19 of the
+   sum (|u| <= 1): the load's tail bound asked for far more. */
+static void
+trim (adh_stress *s)
+{
+  double total = 0, tail = 0;
+  for (long k = 0; k < s->n; k++)
+    total += fabs (s->w[k]);
+  while (s->n > 1 && tail + fabs (s->w[s->n - 1]) < 1e-19 * total)
+    tail += fabs (s->w[--s->n]);
+}
+
 void
 adh_stress_clear (adh_stress *s)
 {
@@ -41,23 +53,54 @@ adh_stress_init (adh_stress *s, const adh_strip *st,
   if (s->w == NULL)
     return ADH_ENOMEM;
   s->n = adh_load_series_psi (s->w, &s->cK, pt->terms, st->ser, pt->x.mid);
-  /* double precision needs only the terms that reach 1e-19 of the sum
-     (|u| <= 1): the load's tail bound asked for far more */
   if (st->K == 0)
-    {
-      double total = 0, tail = 0;
-      for (long k = 0; k < s->n; k++)
-        total += fabs (s->w[k]);
-      while (s->n > 1 && tail + fabs (s->w[s->n - 1]) < 1e-19 * total)
-        tail += fabs (s->w[--s->n]);
-    }
+    trim (s);
   s->K = st->K;
+  s->slope = 1;
   s->tau = tau;
   s->chi = tanh (0.5 * ADH_PI * tau);
   s->Bstar = 1 / (ADH_PI * (1 - s->chi * s->chi));
   s->shift = 0.5 * mpfr_get_d (pt->x.mid, MPFR_RNDN)
     * mpfr_get_d (pt->ratio.mid, MPFR_RNDN)
     / mpfr_get_d (st->delta1.mid, MPFR_RNDN);   /* x G/2, G = ratio/delta_1 */
+  return ADH_OK;
+}
+
+int
+adh_stress_init_order2 (adh_stress *s, const adh_strip *st, const mpq_t a,
+                        long N, double *M1)
+{
+  double tau = adh_material_tau_d (&st->mat), R = mpq_get_d (st->R);
+  double A = mpq_get_d (a), c, rho, *p;
+
+  if (st->o2 == NULL)
+    return ADH_ERANGE;
+  if (N > adh_order2_count (st->o2))
+    N = adh_order2_count (st->o2);
+  p = malloc ((size_t) (N + 1) * sizeof *p);
+  s->w = malloc ((size_t) (N + 1) * sizeof *s->w);
+  if (p == NULL || s->w == NULL)
+    {
+      free (p);
+      free (s->w);
+      s->w = NULL;
+      return ADH_ENOMEM;
+    }
+  adh_order2_state (p, M1, &c, &rho, st->o2, a, N);
+  /* F(u) = R rho u + i (R psi(a u)/a + R c/a): w[k-1] = R p_k a^(k-1) */
+  s->n = N > 1 ? N - 1 : 1;
+  s->w[0] = 0;
+  for (long k = 1; k < N; k++)
+    s->w[k - 1] = R * p[k] * pow (A, (double) k - 1);
+  free (p);
+  trim (s);
+  s->K = 0;
+  s->cK = 0;
+  s->slope = R * rho;
+  s->shift = R * c / A;
+  s->tau = tau;
+  s->chi = tanh (0.5 * ADH_PI * tau);
+  s->Bstar = 1 / (ADH_PI * (1 - s->chi * s->chi));
   return ADH_OK;
 }
 
@@ -81,7 +124,7 @@ adh_stress_F (const adh_stress *s, double u)
 {
   double p, dp;
   psi (s, fabs (u), &p, &dp);
-  return u + s->cK * pow (u, (double) s->K) + I * (p + s->shift);
+  return s->slope * u + s->cK * pow (u, (double) s->K) + I * (p + s->shift);
 }
 
 /* dF/du, for the difference quotient at v = u. */
@@ -90,7 +133,8 @@ dF (const adh_stress *s, double u)
 {
   double p, dp;
   psi (s, fabs (u), &p, &dp);
-  return 1 + (s->K > 0 ? s->K * s->cK * pow (u, (double) s->K - 1) : 0)
+  return s->slope
+    + (s->K > 0 ? s->K * s->cK * pow (u, (double) s->K - 1) : 0)
     + I * (u < 0 ? -dp : dp);
 }
 

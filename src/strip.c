@@ -46,14 +46,16 @@ set_nu_factor (mpq_t f, const adh_material *m)
   mpq_clear (nu);
 }
 
-/* chi c_12 (and b_2 as a double) at precision prec, checked as above. */
+/* chi c_12, b_1, b_2 at precision prec as balls, checked as above. */
 static int
-chi_c12_ball (adh_xball *rop, double *b2, const adh_material *m,
-              mpfr_prec_t prec)
+kernel_balls (adh_xball *chi_c12, adh_xball *b1, adh_xball *b2,
+              const adh_material *m, mpfr_prec_t prec)
 {
   mpfr_t v1[ADH_CONST_N], e1[ADH_CONST_N], v2[ADH_CONST_N], e2[ADH_CONST_N];
-  mpfr_t d;
-  int st1, st2, st = ADH_OK, i = ADH_CONST_CHI_C12;
+  mpfr_t d, s;
+  int st1, st2, st = ADH_OK;
+  const int which[3] = { ADH_CONST_CHI_C12, ADH_CONST_B1, ADH_CONST_B2 };
+  adh_xball *out[3] = { chi_c12, b1, b2 };
 
   for (int j = 0; j < ADH_CONST_N; j++)
     {
@@ -62,36 +64,30 @@ chi_c12_ball (adh_xball *rop, double *b2, const adh_material *m,
       mpfr_init2 (e1[j], 64);
       mpfr_init2 (e2[j], 64);
     }
-  mpfr_init2 (d, 64);
+  mpfr_inits2 (64, d, s, (mpfr_ptr) 0);
   st1 = adh_const_eval (v1, e1, m, prec, ADH_CONST_FORM_HALFLINE);
   st2 = adh_const_eval (v2, e2, m, prec + 64, ADH_CONST_FORM_SPLIT);
   if (st1 == ADH_ENOMEM || st2 == ADH_ENOMEM)
     st = ADH_ENOMEM;
   else if (st1 != ADH_OK || st2 != ADH_OK)
     st = ADH_EPREC;
-  else
+  for (int k = 0; k < 3 && st == ADH_OK; k++)
     {
+      int i = which[k];
+      /* the two forms must agree within their estimates */
       mpfr_sub (d, v1[i], v2[i], MPFR_RNDA);
       mpfr_abs (d, d, MPFR_RNDU);
-      if (mpfr_cmp (d, e1[i]) > 0 && mpfr_cmp (d, e2[i]) > 0
-          && mpfr_cmp (d, e1[i]) > 0)
-        {
-          mpfr_t s;
-          mpfr_init2 (s, 64);
-          mpfr_add (s, e1[i], e2[i], MPFR_RNDU);
-          if (mpfr_cmp (d, s) > 0)
-            st = ADH_EPREC;   /* the two evaluations disagree */
-          mpfr_clear (s);
-        }
+      mpfr_add (s, e1[i], e2[i], MPFR_RNDU);
+      if (mpfr_cmp (d, s) > 0)
+        st = ADH_EPREC;
       mpfr_max (d, d, e1[i], MPFR_RNDU);
       mpfr_max (d, d, e2[i], MPFR_RNDU);
       mpfr_mul_2ui (d, d, ADH_CONST_SAFETY_BITS, MPFR_RNDU);
-      adh_xball_set_fr_err (rop, v2[i], d);
-      *b2 = mpfr_get_d (v2[ADH_CONST_B2], MPFR_RNDN);
+      adh_xball_set_fr_err (out[k], v2[i], d);
     }
   for (int j = 0; j < ADH_CONST_N; j++)
     mpfr_clears (v1[j], v2[j], e1[j], e2[j], (mpfr_ptr) 0);
-  mpfr_clear (d);
+  mpfr_clears (d, s, (mpfr_ptr) 0);
   return st;
 }
 
@@ -108,6 +104,9 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   st->K = K;
   st->ser = NULL;
   st->xmax = 0;
+  st->order = 1;
+  st->o2 = NULL;
+  st->o2_amax = 0;
   adh_material_init (&st->mat);
   adh_material_set (&st->mat, m);
   mpq_inits (st->E, st->h, st->R, f, (mpq_ptr) 0);
@@ -118,6 +117,8 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   adh_xball_init (&st->mfac, st->prec);
   adh_xball_init (&st->mu, st->prec);
   adh_xball_init (&st->delta1, st->prec);
+  adh_xball_init (&st->b1x, st->prec);
+  adh_xball_init (&st->b2x, st->prec);
   adh_xball_init (&pi, st->prec);
   /* m/(2R) = pi E f/(4 R) */
   set_nu_factor (f, m);
@@ -129,7 +130,8 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   adh_xball_clear (&pi);
   mpq_clear (f);
   st->rho = adh_radius (adh_material_tau_d (m), NULL);
-  s = chi_c12_ball (&st->chi_c12, &st->b2, m, st->prec);
+  s = kernel_balls (&st->chi_c12, &st->b1x, &st->b2x, m, st->prec);
+  st->b2 = mpfr_get_d (st->b2x.mid, MPFR_RNDN);
   if (s == ADH_OK)
     {
       mpq_t ih;
@@ -145,6 +147,9 @@ void
 adh_strip_clear (adh_strip *st)
 {
   adh_load_series_free (st->ser);
+  adh_order2_free (st->o2);
+  adh_xball_clear (&st->b1x);
+  adh_xball_clear (&st->b2x);
   adh_material_clear (&st->mat);
   mpq_clears (st->E, st->h, st->R, (mpq_ptr) 0);
   adh_xball_clear (&st->chi_c12);
@@ -167,12 +172,55 @@ x_upper (const adh_strip *st, const mpq_t a)
   return d * (1 + 1e-12);
 }
 
+/* The order-2 series for 0 < a <= amax (with some room). */
+static int
+prepare_order2 (adh_strip *st, const mpq_t amax)
+{
+  adh_order2_input in;
+  double a = mpq_get_d (amax) * (1 + 1e-12);
+  mpq_t t;
+  int s;
+
+  if (st->o2 != NULL && a <= st->o2_amax)
+    return ADH_OK;
+  adh_order2_free (st->o2);
+  st->o2 = NULL;
+  adh_xball *b[] = { &in.m, &in.inv_R, &in.mu, &in.beta1, &in.beta2 };
+  for (int i = 0; i < 5; i++)
+    adh_xball_init (b[i], st->prec);
+  mpq_init (t);
+  /* m = 2 R (m/(2R)), beta_j = 2 b_j/h^2 */
+  mpq_mul_2exp (t, st->R, 1);
+  adh_xball_mul_q (&in.m, &st->mfac, t);
+  mpq_inv (t, st->R);
+  adh_xball_set_q (&in.inv_R, t);
+  adh_xball_set (&in.mu, &st->mu);
+  mpq_mul (t, st->h, st->h);
+  mpq_inv (t, t);
+  mpq_mul_2exp (t, t, 1);
+  adh_xball_mul_q (&in.beta1, &st->b1x, t);
+  adh_xball_mul_q (&in.beta2, &st->b2x, t);
+  mpq_clear (t);
+  s = adh_order2_new (&st->o2, &st->mat, &in, st->bits, a * 1.0625);
+  if (s == ADH_ERANGE)
+    s = adh_order2_new (&st->o2, &st->mat, &in, st->bits, a);
+  else
+    a *= 1.0625;
+  if (s == ADH_OK)
+    st->o2_amax = a;
+  for (int i = 0; i < 5; i++)
+    adh_xball_clear (b[i]);
+  return s;
+}
+
 int
 adh_strip_prepare (adh_strip *st, const mpq_t amax)
 {
   double x = x_upper (st, amax);
   int s;
 
+  if (st->order == 2 && (s = prepare_order2 (st, amax)) != ADH_OK)
+    return s;
   if (st->ser != NULL && (st->K > 0 || x <= st->xmax))
     return ADH_OK;
   adh_load_series_free (st->ser);
@@ -218,6 +266,8 @@ adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a, int form)
       /* the dropped O(eta^2) term: b_2 eta^2 of the load (docs/math.md) */
       pt->model_error = fabs (st->b2) * mpq_get_d (q) * mpq_get_d (q)
         * mpfr_get_d (pt->P2.mid, MPFR_RNDN);
+      if (st->order == 2)
+        s = adh_order2_load (&pt->P2_o2, &pt->terms_o2, st->o2, a);
     }
   adh_xball_clear (&a2);
   mpq_clear (q);
@@ -233,6 +283,8 @@ adh_strip_point_init (adh_strip_point *pt, mpfr_prec_t prec)
   adh_xball_init (&pt->ratio, prec);
   adh_xball_init (&pt->eta, prec);
   adh_xball_init (&pt->a, prec);
+  adh_xball_init (&pt->P2_o2, prec);
+  pt->terms_o2 = 0;
   pt->terms = 0;
   pt->model_error = 0;
 }
@@ -246,6 +298,7 @@ adh_strip_point_clear (adh_strip_point *pt)
   adh_xball_clear (&pt->ratio);
   adh_xball_clear (&pt->eta);
   adh_xball_clear (&pt->a);
+  adh_xball_clear (&pt->P2_o2);
 }
 
 /* Is the verified P2 ball of pt strictly below (dir < 0) or above P? */

@@ -112,6 +112,34 @@ void adh_load_G_approx (mpfr_t G, mpfr_t dG, const adh_load_series *s,
 double adh_load_slope_lower (const adh_load_series *s, double X);
 
 /* ---------------------------------------------------------------- */
+/* The O((a/h)^2) model (order2.c).                                  */
+
+typedef struct adh_order2 adh_order2;
+
+/* The physical inputs: m, 1/R, mu = chi c_12/h, beta_j = 2 b_j/h^2. */
+typedef struct
+{
+  adh_xball m, inv_R, mu, beta1, beta2;
+} adh_order2_input;
+
+/* The power series in a of P_2, M_1, psi, c, rho for 0 < a <= amax at
+   about 2^-bits.  ADH_ERANGE: amax beyond the assumed radius (order2.c);
+   ADH_ELIMIT: too many terms. */
+int adh_order2_new (adh_order2 **o, const adh_material *m,
+                    const adh_order2_input *in, mpfr_prec_t bits,
+                    double amax);
+void adh_order2_free (adh_order2 *o);
+long adh_order2_count (const adh_order2 *o);
+/* P_2(a) as a ball, *terms the terms summed; ADH_ERANGE, ADH_ELIMIT as
+   adh_load_G. */
+int adh_order2_load (adh_xball *P2, long *terms, const adh_order2 *o,
+                     const mpq_t a);
+/* In double, for the stresses: psi[k] = p_k (psi(x) = sum p_k x^k,
+   k < N), and M_1(a), c(a), rho(a) from N terms. */
+void adh_order2_state (double *psi, double *M1, double *c, double *rho,
+                       const adh_order2 *o, const mpq_t a, long N);
+
+/* ---------------------------------------------------------------- */
 /* The strip and the punch (strip.c).                                */
 
 typedef struct
@@ -125,6 +153,10 @@ typedef struct
   adh_xball mfac;         /* m/(2R) */
   adh_xball delta1;
   double b2;              /* b_2, for the model error */
+  adh_xball b1x, b2x;     /* b_1, b_2 as balls (quadrature, as chi c_12) */
+  int order;              /* 1: the paper's model (1.4); 2: with b_1, b_2 */
+  adh_order2 *o2;         /* order 2: built on demand for a <= o2_amax */
+  double o2_amax;
   double rho;             /* the radius in mu a */
   adh_load_series *ser;   /* built on demand for |mu a| <= xmax */
   double xmax;
@@ -136,6 +168,8 @@ typedef struct
   adh_xball a, eta, x, P2, P2_hp, ratio;   /* x = mu a */
   long terms;
   double model_error;   /* |b_2| eta^2 P_2, an estimate */
+  adh_xball P2_o2;      /* order 2: P_2 of the O(eta^2) model */
+  long terms_o2;
 } adh_strip_point;
 
 /* E, h, R > 0 (not checked here); nu or kappa given (rational kappa).
@@ -174,11 +208,16 @@ typedef struct
   double *w;                /* Psi(u) = sum_k w[k] |u|^(k+1) */
   double cK;                /* closed form: Re F gains cK u^K */
   double shift;             /* x G/2 = mu P_2 R/(m a) */
+  double slope;             /* Re F = slope u (+ cK u^K): 1, or R rho(a) */
 } adh_stress;
 
 /* From a load point computed by adh_strip_load (same strip). */
 int adh_stress_init (adh_stress *s, const adh_strip *st,
                      const adh_strip_point *pt);
+/* The order-2 model's stresses at a (st->o2 built for it), from N terms
+   of its series; *M1 = M_1(a) from its moment formula. */
+int adh_stress_init_order2 (adh_stress *s, const adh_strip *st,
+                            const mpq_t a, long N, double *M1);
 void adh_stress_clear (adh_stress *s);
 /* F(u) = f~(a u)/(m a/R). */
 double complex adh_stress_F (const adh_stress *s, double u);

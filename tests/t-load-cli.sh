@@ -205,6 +205,32 @@ want=$(awk -v r="$r5" -v x="$x" 'BEGIN { v = r * x^4; if (v < 0) v = -v; printf 
 expect_rc 0
 verdict "load --closed-form 5 beyond the radius: punch_deviation = |r_K| |mu a|^(K-1)"
 
+# The O((a/h)^2) model.
+refuse 2 "--order 3" "--order" -- load $STRIP --a 1 --order 3
+refuse 2 "--order 2 with --load" "--order 2" -- load $STRIP --load 0.001 --order 2
+refuse 2 "--order 2 with --closed-form" "--order 2" -- load $STRIP --a 1 --order 2 --closed-form 5
+run load --nu 1/2 --E 1 --h 10 --R 100 --a 1:2:2 --order 2 --digits 25
+expect_rc 0
+[ "$(head -n 1 "$T/out")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error,P2_order2,order2_change" ] \
+  || bad "header: $(head -n 1 "$T/out")"
+cp "$T/out" "$T/o2"
+if command -v bc >/dev/null 2>&1; then
+  run constants --nu 1/2 --digits 40
+  b2=$(awk -F, '$1 == "b2" { print $2 }' "$T/out" | sed 's/e-01/ * 0.1/; s/e+00//')
+  for r in 1 2; do
+    P=$(col "$T/o2" P2 $r | sed 's/e-0\([0-9]\)/ * 10^-\1/')
+    eta=$(col "$T/o2" eta $r | sed 's/e-0\([0-9]\)/ * 10^-\1/')
+    want=$(echo "scale=50; ($P) / (1 - ($b2) * ($eta)^2)" | bc -l)
+    got=$(col "$T/o2" P2_order2 $r)
+    w=$(awk "$AWKLIB"' BEGIN { print round_plain("'"$want"'", 20) }')
+    g=$(awk "$AWKLIB"' BEGIN { print round_sci("'"$got"'", 20) }')
+    [ "$w" = "$g" ] || bad "row $r: P2_order2 $got, P2/(1 - b_2 eta^2) = $w"
+  done
+  verdict "load --order 2 at nu = 1/2 is m a^2/(2R)/(1 - b_2 a^2/h^2) (bc)"
+else
+  skip "load --order 2 against bc (no bc)"
+fi
+
 # Warnings.
 run load --nu 3/10 --E 1 --h 1 --R 100 --a 1/1000:1/5:3 --closed-form 7
 expect_rc 0

@@ -22,6 +22,12 @@
        h = 10 a the first-order (mu) term lowers P_2 by 0.73 %, here
        measured from the slope of P_2/P_2_halfplane at a/h = 1e-6;
        nu = 1/2 (tau = 0) gives exactly the frictionless m a^2/(2R).
+   (8) The O((a/h)^2) model (src/order2.c): with beta_1 = beta_2 = 0 its
+       power series in a is the series (2.19) of the paper's model (to the
+       working precision); at nu = 1/2 it is the closed form
+       P_2 = m a^2/(2R)/(1 - b_2 a^2/h^2) (the issue's reduction), for any mu;
+       elsewhere it raises the load by about b_2 (a/h)^2.  (Its check by the
+       reconstructed traction is in t-stress.c.)
    (7) Refusals: |mu| a beyond rho/1.25 (ADH_ERANGE), a series built for
        a smaller |mu| a (ADH_ELIMIT); P_2 is seen increasing in a. */
 #include <math.h>
@@ -376,6 +382,85 @@ check_refusals (void)
   fix_clear (&f);
 }
 
+static void
+check_order2 (void)
+{
+  fixture f;
+  adh_order2 *o;
+  adh_order2_input in;
+  adh_xball P, G1, G2;
+  mpq_t t;
+  int st;
+
+  /* beta = 0: the paper's model */
+  fix_init (&f, "3/10", "30", 0);
+  q_set (f.a, "1");
+  adh_strip_load (&f.pt, &f.st, f.a, 0);
+  adh_xball *b[] = { &in.m, &in.inv_R, &in.mu, &in.beta1, &in.beta2 };
+  for (int i = 0; i < 5; i++)
+    adh_xball_init (b[i], f.st.prec);
+  adh_xball_init (&P, f.st.prec);
+  mpq_init (t);
+  mpq_mul_2exp (t, f.R, 1);
+  adh_xball_mul_q (&in.m, &f.st.mfac, t);
+  mpq_inv (t, f.R);
+  adh_xball_set_q (&in.inv_R, t);
+  adh_xball_set (&in.mu, &f.st.mu);
+  st = adh_order2_new (&o, &f.m, &in, BITS, 1.0);
+  if (st != ADH_OK || adh_order2_load (&P, NULL, o, f.a) != ADH_OK
+      || !overlap (&P, &f.pt.P2) || !tight (&P, BITS - 8))
+    mpfr_printf ("FAIL order 2 with beta = 0: P = %.40Re +- %.3Re, the series "
+                 "%.40Re (status %d)\n", P.mid, P.rad, f.pt.P2.mid, st),
+      test_fail ("(above)");
+  adh_order2_free (o);
+  for (int i = 0; i < 5; i++)
+    adh_xball_clear (b[i]);
+  mpq_clear (t);
+  fix_clear (&f);
+
+  /* nu = 1/2: m a^2/(2R)/(1 - b_2 a^2/h^2) */
+  fix_init (&f, "1/2", "5", 0);
+  f.st.order = 2;
+  q_set (f.a, "2");
+  st = adh_strip_load (&f.pt, &f.st, f.a, 0);
+  adh_xball_init (&G1, f.st.prec);
+  adh_xball_init (&G2, f.st.prec);
+  /* G1 = 1 - b_2 (a/h)^2, G2 = P2 (order 1) / G1 */
+  {
+    mpq_t e;
+    mpq_init (e);
+    mpq_div (e, f.a, f.h);
+    mpq_mul (e, e, e);
+    adh_xball_mul_q (&G1, &f.st.b2x, e);
+    adh_xball_set_si (&G2, 1);
+    adh_xball_sub (&G1, &G2, &G1);
+    adh_xball_div (&G2, &f.pt.P2, &G1);
+    mpq_clear (e);
+  }
+  if (st != ADH_OK || !overlap (&G2, &f.pt.P2_o2) || !tight (&f.pt.P2_o2, BITS - 8))
+    mpfr_printf ("FAIL order 2 at nu = 1/2: P = %.40Re +- %.3Re, closed form "
+                 "%.40Re (status %d)\n", f.pt.P2_o2.mid, f.pt.P2_o2.rad, G2.mid,
+                 st), test_fail ("(above)");
+  adh_xball_clear (&G1);
+  adh_xball_clear (&G2);
+  fix_clear (&f);
+
+  /* nu = 3/10, h = 30, a = 1: up by about b_2 eta^2 */
+  fix_init (&f, "3/10", "30", 0);
+  f.st.order = 2;
+  q_set (f.a, "1");
+  adh_strip_load (&f.pt, &f.st, f.a, 0);
+  {
+    double r = mpfr_get_d (f.pt.P2_o2.mid, MPFR_RNDN)
+      / mpfr_get_d (f.pt.P2.mid, MPFR_RNDN) - 1, e = f.st.b2 / 900;
+    if (!(r > 0.5 * e && r < 2 * e))
+      test_fail ("order 2, nu = 3/10, a/h = 1/30: the load moves by %.3g, "
+                 "b_2 eta^2 = %.3g", r, e);
+  }
+  adh_xball_clear (&P);
+  fix_clear (&f);
+}
+
 int
 main (void)
 {
@@ -392,5 +477,6 @@ main (void)
   check_inverse ("0");
   check_published ();
   check_refusals ();
+  check_order2 ();
   return test_exit ();
 }

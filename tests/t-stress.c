@@ -15,7 +15,12 @@
        |Q(+-(1 - 1e-10))| below 1e-4 max |Q|; the two quadrature levels
        agree to ADH_STRESS_TOL;
    (4) nu = 1/2 (tau = chi = 0): q_2 is the Hertz pressure
-       (m/(pi R)) sqrt(a^2 - x^2) for any h, Q_2 = sqrt(1 - u^2)/pi. */
+       (m/(pi R)) sqrt(a^2 - x^2) for any h, Q_2 = sqrt(1 - u^2)/pi.
+   (5) The O((a/h)^2) model of src/order2.c, its second method: the
+       traction reconstructed by (2.6) from its psi, c(a) and rho(a) must
+       satisfy (2.3) with its f~ (the solvability condition (C)), and its
+       moments must be the model's P_2 (equation (P)) and M_1 (equation
+       (M)), to 1e-12, by quadrature. */
 #include <math.h>
 #include "tests.h"
 #include "strip.h"
@@ -178,6 +183,75 @@ check_case (const char *nu, const char *h, const char *a, long K)
   mpq_clears (E, qh, R, qa, (mpq_ptr) 0);
 }
 
+static double complex
+uQ1_at (void *c, double u)
+{
+  double complex Q;
+  adh_stress_Q (&Q, NULL, (const adh_stress *) c, u);
+  return u * creal (Q);
+}
+
+static void
+check_order2 (const char *nu, const char *h, const char *a)
+{
+  adh_material m;
+  adh_strip st;
+  adh_strip_point pt;
+  adh_stress s;
+  mpq_t E, qh, R, qa;
+  double M1, scale, P2, A, I1;
+  double complex I0;
+
+  adh_material_init (&m);
+  test_material_nu (&m, nu);
+  mpq_inits (E, qh, R, qa, (mpq_ptr) 0);
+  adh_parse_rational (E, "1");
+  adh_parse_rational (qh, h);
+  adh_parse_rational (R, "100");
+  adh_parse_rational (qa, a);
+  if (adh_strip_init (&st, &m, E, qh, R, 100, 0) != ADH_OK)
+    abort ();
+  st.order = 2;
+  adh_strip_point_init (&pt, st.prec);
+  if (adh_strip_load (&pt, &st, qa, ADH_LOAD_FORM_217) != ADH_OK
+      || adh_stress_init_order2 (&s, &st, qa, pt.terms_o2, &M1) != ADH_OK)
+    {
+      test_fail ("order 2, nu = %s, h = %s, a = %s: no load", nu, h, a);
+      return;
+    }
+  A = mpq_get_d (qa);
+  /* q = (m a/R) Q, m a/R = 2 (m/(2R)) a */
+  scale = 2 * mpfr_get_d (st.mfac.mid, MPFR_RNDN) * A;
+  P2 = mpfr_get_d (pt.P2_o2.mid, MPFR_RNDN);
+  I0 = ts_cut (Q_at, &s, 2);
+  I1 = creal (ts_cut (uQ1_at, &s, 2));
+  if (!(fabs (cimag (I0) * scale * A - P2) < 1e-12 * P2 && fabs (creal (I0)) < 1e-13))
+    test_fail ("order 2, nu = %s, h = %s, a = %s: int q = %.15g + %.15g i, "
+               "the model's P_2 = %.15g", nu, h, a, creal (I0) * scale * A,
+               cimag (I0) * scale * A, P2);
+  if (!(fabs (I1 * scale * A * A - M1) < 1e-12 * P2 * A))
+    test_fail ("order 2, nu = %s, h = %s, a = %s: int x q_1 = %.15g, the "
+               "model's M_1 = %.15g", nu, h, a, I1 * scale * A * A, M1);
+  for (double u = -0.7; u < 0.85; u += 0.45)
+    {
+      pv_ctx c = { &s, u, 0 };
+      double complex lhs, F;
+      adh_stress_Q (&c.Qu, NULL, &s, u);
+      lhs = -ADH_PI * s.chi * c.Qu
+        + I * (ts_cut (pv_at, &c, u) + c.Qu * log ((1 - u) / (1 + u)));
+      F = adh_stress_F (&s, u);
+      if (!(cabs (lhs - F) < 1e-8))
+        test_fail ("order 2, nu = %s, h = %s, a = %s, u = %g: (2.3) gives "
+                   "%.12g + %.12g i, f~ = %.12g + %.12g i", nu, h, a, u,
+                   creal (lhs), cimag (lhs), creal (F), cimag (F));
+    }
+  adh_stress_clear (&s);
+  adh_strip_point_clear (&pt);
+  adh_strip_clear (&st);
+  adh_material_clear (&m);
+  mpq_clears (E, qh, R, qa, (mpq_ptr) 0);
+}
+
 int
 main (void)
 {
@@ -186,5 +260,8 @@ main (void)
   check_case ("3/10", "30", "3", 5);
   check_case ("3/10", "1e30", "1", 0);
   check_case ("1/2", "3", "1", 0);
+  check_order2 ("3/10", "30", "1");
+  check_order2 ("0", "10", "1/2");
+  check_order2 ("1/2", "5", "1");
   return test_exit ();
 }

@@ -12,11 +12,11 @@
 
 #define LOAD_DIGITS_LIMIT 1000
 #define LOAD_COUNT_LIMIT 100000L
-#define NCOL 9
+#define NCOL 11
 
 static const char *col_name[NCOL] = {
   "a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "terms", "model_error",
-  "punch_deviation"
+  "punch_deviation", "P2_order2", "order2_change"
 };
 
 typedef struct
@@ -24,8 +24,9 @@ typedef struct
   cli_strip s;
   const char *a, *load, *plot, *out;
   int digits, format;
-  long count;
+  long count, order;
   mpq_t qP, a0, a1;
+  int col[NCOL], ncol;     /* the columns printed */
 } load_args;
 
 typedef struct
@@ -40,8 +41,8 @@ load_usage (FILE *fp)
   fprintf (fp,
     "Usage: adhcoef load (--nu X [--plane-stress] | --kappa K) --E E --h H --R R\n"
     "                    (--a A | --a A0:A1:COUNT | --load P) [--digits D]\n"
-    "                    [--closed-form K] [--format csv|json] [--plot FILE.svg]\n"
-    "                    [-o FILE]\n"
+    "                    [--closed-form K] [--order 1|2] [--format csv|json]\n"
+    "                    [--plot FILE.svg] [-o FILE]\n"
     "\n"
     "The load per unit length P_2 needed for a contact half-width a of a rigid\n"
     "parabolic punch (radius R) pressed with adhesion into a strip of thickness\n"
@@ -57,6 +58,10 @@ load_usage (FILE *fp)
     "and the model is this far from the strip.  With --closed-form also\n"
     "punch_deviation = |r_K| |mu a|^(K-1), the largest relative difference of\n"
     "the slope of the modified punch (2.27) from the parabola's over the contact.\n"
+    "With --order 2 also P2_order2, the load of the O(eta^2) model that keeps\n"
+    "b_1, b_2 of the kernels (docs/math.md; verified like P2, its series in a\n"
+    "bounded the same way), and order2_change = P2_order2/P2 - 1: how much the\n"
+    "term the paper drops moves the load.\n"
     "\n"
     "Verification: every printed digit is correctly rounded from a ball that\n"
     "holds the terms of the series rigorously, chi c_12 to its quadrature\n"
@@ -72,6 +77,9 @@ load_usage (FILE *fp)
     "  --a A             one half-width, or COUNT >= 2 equally spaced values\n"
     "                    from A0 to A1 > A0 (COUNT <= %ld)\n"
     "  --load P          solve P_2(a) = P > 0 for a (verified likewise)\n"
+    "  --order N         1 (default): the paper's model (1.4); 2: add the\n"
+    "                    O((a/h)^2) model's columns (not with --load or\n"
+    "                    --closed-form)\n"
     "  --digits D        1 <= D <= %d (default 16)\n"
     "  --format F        csv (default) or json\n"
     "  --plot FILE.svg   draw P2/P2_halfplane against a/h\n"
@@ -193,6 +201,13 @@ format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
     }
   else
     r->s[8][0] = '\0';
+  if (g->order == 2)
+    {
+      if ((s = ball_str (r->s[9], &pt->P2_o2, g->digits, st->prec)) != ADH_OK)
+        return s;
+      sprintf (r->s[10], "%.3e", mpfr_get_d (pt->P2_o2.mid, MPFR_RNDN)
+               / mpfr_get_d (pt->P2.mid, MPFR_RNDN) - 1);
+    }
   r->eta = mpfr_get_d (pt->eta.mid, MPFR_RNDN);
   r->ratio = mpfr_get_d (pt->ratio.mid, MPFR_RNDN);
   return ADH_OK;
@@ -235,6 +250,7 @@ compute (load_row *rows, long *nrows, const load_args *g, mpfr_prec_t bits)
       return -CLI_RUNTIME;
     }
   adh_strip_point_init (&pt, st.prec);
+  st.order = (int) g->order;
   mpq_init (a);
   if (g->load)
     {
@@ -278,19 +294,18 @@ compute (load_row *rows, long *nrows, const load_args *g, mpfr_prec_t bits)
 }
 
 static void
-write_csv (FILE *fp, const load_row *rows, long n, int ncol)
+write_csv (FILE *fp, const load_row *rows, long n, const load_args *g)
 {
-  for (int j = 0; j < ncol; j++)
-    fprintf (fp, "%s%s", j ? "," : "", col_name[j]);
+  for (int j = 0; j < g->ncol; j++)
+    fprintf (fp, "%s%s", j ? "," : "", col_name[g->col[j]]);
   fputc ('\n', fp);
   for (long i = 0; i < n; i++)
-    for (int j = 0; j < ncol; j++)
-      fprintf (fp, "%s%s", rows[i].s[j], j + 1 < ncol ? "," : "\n");
+    for (int j = 0; j < g->ncol; j++)
+      fprintf (fp, "%s%s", rows[i].s[g->col[j]], j + 1 < g->ncol ? "," : "\n");
 }
 
 static void
-write_json (FILE *fp, const load_row *rows, long n, int ncol,
-            const load_args *g)
+write_json (FILE *fp, const load_row *rows, long n, const load_args *g)
 {
   fputs ("{\n  \"material\": \"", fp);
   cli_material_describe (fp, &g->s.m);
@@ -300,8 +315,9 @@ write_json (FILE *fp, const load_row *rows, long n, int ncol,
   for (long i = 0; i < n; i++)
     {
       fputs ("    {", fp);
-      for (int j = 0; j < ncol; j++)
-        fprintf (fp, "%s\"%s\": %s", j ? ", " : "", col_name[j], rows[i].s[j]);
+      for (int j = 0; j < g->ncol; j++)
+        fprintf (fp, "%s\"%s\": %s", j ? ", " : "", col_name[g->col[j]],
+                 rows[i].s[g->col[j]]);
       fprintf (fp, "}%s\n", i + 1 < n ? "," : "");
     }
   fputs ("  ]\n}\n", fp);
@@ -346,6 +362,19 @@ validate (load_args *g)
     return st;
   if (g->a && (st = parse_a (g)) != CLI_OK)
     return st;
+  if (g->order == 2 && (g->s.K > 0 || g->load))
+    {
+      cli_error ("--order 2: not with %s (the O((a/h)^2) model is solved for "
+                 "the parabola, a given)", g->s.K > 0 ? "--closed-form" : "--load");
+      return CLI_USAGE;
+    }
+  g->ncol = 0;
+  for (int j = 0; j < 8; j++)
+    g->col[g->ncol++] = j;
+  if (g->s.K > 0)
+    g->col[g->ncol++] = 8;
+  if (g->order == 2)
+    g->col[g->ncol++] = 9, g->col[g->ncol++] = 10;
   if (g->a)
     return cli_strip_check_eta (&g->s, g->a1, g->count > 1 ? "--a (A1)" : "--a");
   return CLI_OK;
@@ -357,7 +386,7 @@ run (load_args *g)
   load_row *rows;
   long n = g->load ? 1 : g->count, nrows = 0;
   mpfr_prec_t bits = adh_target_bits_for_digits (g->digits) + 8;
-  int st = ADH_EROUND, ncol = g->s.K > 0 ? NCOL : NCOL - 1;
+  int st = ADH_EROUND;
   cli_out o;
 
   rows = calloc ((size_t) n, sizeof *rows);
@@ -414,9 +443,9 @@ run (load_args *g)
       return st;
     }
   if (g->format == CLI_FMT_JSON)
-    write_json (o.fp, rows, nrows, ncol, g);
+    write_json (o.fp, rows, nrows, g);
   else
-    write_csv (o.fp, rows, nrows, ncol);
+    write_csv (o.fp, rows, nrows, g);
   st = cli_out_commit (&o);
   if (st == CLI_OK && g->plot)
     st = plot (rows, nrows, g->plot);
@@ -432,6 +461,7 @@ cli_load (int argc, char **argv)
     {"a", required_argument, NULL, 'a'},
     {"load", required_argument, NULL, 'P'},
     {"digits", required_argument, NULL, 'd'},
+    {"order", required_argument, NULL, 'O'},
     {"format", required_argument, NULL, 'f'},
     {"plot", required_argument, NULL, 'p'},
     {"help", no_argument, NULL, '?' + 256},
@@ -443,6 +473,7 @@ cli_load (int argc, char **argv)
 
   memset (&g, 0, sizeof g);
   g.format = CLI_FMT_CSV;
+  g.order = 1;
   cli_strip_init (&g.s);
   mpq_inits (g.qP, g.a0, g.a1, (mpq_ptr) 0);
   optind = 1;
@@ -460,6 +491,9 @@ cli_load (int argc, char **argv)
         case 'p': g.plot = optarg; break;
         case 'd':
           st = cli_parse_long (&digits, "--digits", optarg, 1, LOAD_DIGITS_LIMIT);
+          break;
+        case 'O':
+          st = cli_parse_long (&g.order, "--order", optarg, 1, 2);
           break;
         case 'f':
           st = cli_parse_format (&g.format, optarg);
