@@ -86,35 +86,60 @@ pv_at (void *vc, double v)
   return (Q - c->Qu) / (v - c->u);
 }
 
-static void
-check_case (const char *nu, const char *h, const char *a, long K)
+/* The strip E = 1, R = 100 with nu, h, a and K (order 1 or 2), and its
+   load at a. */
+typedef struct
 {
   adh_material m;
   adh_strip st;
   adh_strip_point pt;
-  adh_stress s;
   mpq_t E, qh, R, qa;
+} fixture;
+
+static int
+fix_init (fixture *f, const char *nu, const char *h, const char *a, long K,
+          int order)
+{
+  adh_material_init (&f->m);
+  test_material_nu (&f->m, nu);
+  mpq_inits (f->E, f->qh, f->R, f->qa, (mpq_ptr) 0);
+  adh_parse_rational (f->E, "1");
+  adh_parse_rational (f->qh, h);
+  adh_parse_rational (f->R, "100");
+  adh_parse_rational (f->qa, a);
+  if (adh_strip_init (&f->st, &f->m, f->E, f->qh, f->R, 100, K) != ADH_OK)
+    abort ();
+  f->st.order = order;
+  adh_strip_point_init (&f->pt, f->st.prec);
+  return adh_strip_load (&f->pt, &f->st, f->qa, ADH_LOAD_FORM_217);
+}
+
+static void
+fix_clear (fixture *f)
+{
+  adh_strip_point_clear (&f->pt);
+  adh_strip_clear (&f->st);
+  adh_material_clear (&f->m);
+  mpq_clears (f->E, f->qh, f->R, f->qa, (mpq_ptr) 0);
+}
+
+static void
+check_case (const char *nu, const char *h, const char *a, long K)
+{
+  fixture f;
+  adh_stress s;
   double G, qmax = 0;
   double complex I0;
   const double us[] = { -0.85, -0.4, 0.1, 0.35, 0.7 };
 
-  adh_material_init (&m);
-  test_material_nu (&m, nu);
-  mpq_inits (E, qh, R, qa, (mpq_ptr) 0);
-  adh_parse_rational (E, "1");
-  adh_parse_rational (qh, h);
-  adh_parse_rational (R, "100");
-  adh_parse_rational (qa, a);
-  if (adh_strip_init (&st, &m, E, qh, R, 100, K) != ADH_OK)
-    abort ();
-  adh_strip_point_init (&pt, st.prec);
-  if (adh_strip_load (&pt, &st, qa, ADH_LOAD_FORM_217) != ADH_OK
-      || adh_stress_init (&s, &st, &pt) != ADH_OK)
+  if (fix_init (&f, nu, h, a, K, 1) != ADH_OK
+      || adh_stress_init (&s, &f.st, &f.pt) != ADH_OK)
     {
       test_fail ("nu = %s, h = %s, a = %s, K = %ld: no load", nu, h, a, K);
+      fix_clear (&f);
       return;
     }
-  G = mpfr_get_d (pt.ratio.mid, MPFR_RNDN) / mpfr_get_d (st.delta1.mid, MPFR_RNDN);
+  G = mpfr_get_d (f.pt.ratio.mid, MPFR_RNDN) / mpfr_get_d (f.st.delta1.mid, MPFR_RNDN);
 
   /* (1) the loads */
   I0 = ts_cut (Q_at, &s, 2);
@@ -122,10 +147,10 @@ check_case (const char *nu, const char *h, const char *a, long K)
     test_fail ("nu = %s, h = %s, a = %s, K = %ld: int Q = %.15g + %.15g i, "
                "want 0 + %.15g i (P_2 of (2.17))", nu, h, a, K, creal (I0),
                cimag (I0), G / 2);
-  if (h[1] == 'e' && !(fabs (cimag (I0) - 0.5 / mpfr_get_d (st.delta1.mid, MPFR_RNDN)) < 1e-12))
+  if (h[1] == 'e' && !(fabs (cimag (I0) - 0.5 / mpfr_get_d (f.st.delta1.mid, MPFR_RNDN)) < 1e-12))
     test_fail ("nu = %s, h = %s: int Q_2 = %.15g, half-plane 1/(2 delta_1) = "
                "%.15g", nu, h, cimag (I0),
-               0.5 / mpfr_get_d (st.delta1.mid, MPFR_RNDN));
+               0.5 / mpfr_get_d (f.st.delta1.mid, MPFR_RNDN));
 
   /* (3) symmetry, levels, edges */
   for (double u = -0.95; u < 0.96; u += 0.05)
@@ -177,10 +202,7 @@ check_case (const char *nu, const char *h, const char *a, long K)
                      cimag (Q), sqrt (1 - u * u) / ADH_PI);
       }
   adh_stress_clear (&s);
-  adh_strip_point_clear (&pt);
-  adh_strip_clear (&st);
-  adh_material_clear (&m);
-  mpq_clears (E, qh, R, qa, (mpq_ptr) 0);
+  fix_clear (&f);
 }
 
 static double complex
@@ -194,35 +216,22 @@ uQ1_at (void *c, double u)
 static void
 check_order2 (const char *nu, const char *h, const char *a)
 {
-  adh_material m;
-  adh_strip st;
-  adh_strip_point pt;
+  fixture f;
   adh_stress s;
-  mpq_t E, qh, R, qa;
   double M1, scale, P2, A, I1;
   double complex I0;
 
-  adh_material_init (&m);
-  test_material_nu (&m, nu);
-  mpq_inits (E, qh, R, qa, (mpq_ptr) 0);
-  adh_parse_rational (E, "1");
-  adh_parse_rational (qh, h);
-  adh_parse_rational (R, "100");
-  adh_parse_rational (qa, a);
-  if (adh_strip_init (&st, &m, E, qh, R, 100, 0) != ADH_OK)
-    abort ();
-  st.order = 2;
-  adh_strip_point_init (&pt, st.prec);
-  if (adh_strip_load (&pt, &st, qa, ADH_LOAD_FORM_217) != ADH_OK
-      || adh_stress_init_order2 (&s, &st, qa, pt.terms_o2, &M1) != ADH_OK)
+  if (fix_init (&f, nu, h, a, 0, 2) != ADH_OK
+      || adh_stress_init_order2 (&s, &f.st, f.qa, f.pt.terms_o2, &M1) != ADH_OK)
     {
       test_fail ("order 2, nu = %s, h = %s, a = %s: no load", nu, h, a);
+      fix_clear (&f);
       return;
     }
-  A = mpq_get_d (qa);
+  A = mpq_get_d (f.qa);
   /* q = (m a/R) Q, m a/R = 2 (m/(2R)) a */
-  scale = 2 * mpfr_get_d (st.mfac.mid, MPFR_RNDN) * A;
-  P2 = mpfr_get_d (pt.P2_o2.mid, MPFR_RNDN);
+  scale = 2 * mpfr_get_d (f.st.mfac.mid, MPFR_RNDN) * A;
+  P2 = mpfr_get_d (f.pt.P2_o2.mid, MPFR_RNDN);
   I0 = ts_cut (Q_at, &s, 2);
   I1 = creal (ts_cut (uQ1_at, &s, 2));
   if (!(fabs (cimag (I0) * scale * A - P2) < 1e-12 * P2 && fabs (creal (I0)) < 1e-13))
@@ -246,10 +255,7 @@ check_order2 (const char *nu, const char *h, const char *a)
                    creal (lhs), cimag (lhs), creal (F), cimag (F));
     }
   adh_stress_clear (&s);
-  adh_strip_point_clear (&pt);
-  adh_strip_clear (&st);
-  adh_material_clear (&m);
-  mpq_clears (E, qh, R, qa, (mpq_ptr) 0);
+  fix_clear (&f);
 }
 
 int

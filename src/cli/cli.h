@@ -24,6 +24,8 @@ int cli_parse_long (long *rop, const char *flag, const char *s, long min,
 /* --format csv|json|text, for the table commands. */
 enum { CLI_FMT_CSV, CLI_FMT_JSON, CLI_FMT_TEXT };
 int cli_parse_format (int *fmt, const char *s);
+/* The same for the commands that write csv or json only. */
+int cli_parse_format_table (int *fmt, const char *s, const char *cmd);
 
 /* The material flags shared by the subcommands. */
 typedef struct

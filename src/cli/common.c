@@ -66,6 +66,19 @@ cli_parse_format (int *fmt, const char *s)
   return CLI_OK;
 }
 
+int
+cli_parse_format_table (int *fmt, const char *s, const char *cmd)
+{
+  if (cli_parse_format (fmt, s) != CLI_OK)
+    return CLI_USAGE;
+  if (*fmt == CLI_FMT_TEXT)
+    {
+      cli_error ("--format: %s writes csv or json", cmd);
+      return CLI_USAGE;
+    }
+  return CLI_OK;
+}
+
 static int
 material_error (int st, const char *flag, const char *s, const char *range)
 {

@@ -496,12 +496,7 @@ cli_load (int argc, char **argv)
           st = cli_parse_long (&g.order, "--order", optarg, 1, 2);
           break;
         case 'f':
-          st = cli_parse_format (&g.format, optarg);
-          if (st == CLI_OK && g.format == CLI_FMT_TEXT)
-            {
-              cli_error ("--format: load writes csv or json");
-              st = CLI_USAGE;
-            }
+          st = cli_parse_format_table (&g.format, optarg, "load");
           break;
         case '?' + 256:
           load_usage (stdout);

@@ -229,12 +229,7 @@ cli_stress (int argc, char **argv)
                                STRESS_POINTS_LIMIT);
           break;
         case 'f':
-          st = cli_parse_format (&g.format, optarg);
-          if (st == CLI_OK && g.format == CLI_FMT_TEXT)
-            {
-              cli_error ("--format: stress writes csv or json");
-              st = CLI_USAGE;
-            }
+          st = cli_parse_format_table (&g.format, optarg, "stress");
           break;
         case '?' + 256:
           stress_usage (stdout);
