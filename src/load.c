@@ -527,7 +527,8 @@ adh_load_slope_lower (const adh_load_series *s, double X)
       double q = X * exp (s->log_B);
       if (q >= 1)
         return -1;
-      lo -= exp (s->log_C[0]) * pow (q, (double) N) * (N + 2) / ((1 - q) * (1 - q));
+      /* in logarithms, like the terms */
+      lo -= exp (s->log_C[0] + N * log (q) + log (N + 2.0) - 2 * log1p (-q));
     }
   return lo * (1 - 1e-6) - 1e-12;
 }

@@ -35,8 +35,9 @@ struct adh_order2
   mpfr_prec_t prec;
   long n;                   /* coefficients 0..n-1 */
   adh_xball *P, *M, *p, *c, *rho;
-  double log_B, log_C;
-  double target;
+  double log_B, log_C;     /* |P_k| <= (m/(2R)) C B^k, assumed beyond n */
+  double log_scale;        /* ln(m/(2R)) */
+  double target;           /* relative: the tail below e^target P_2 */
 };
 
 static void
@@ -89,50 +90,58 @@ keep_row (void *vc, const adh_row *row)
   return ADH_OK;
 }
 
-int
-adh_order2_new (adh_order2 **op, const adh_material *m,
-                const adh_order2_input *in, mpfr_prec_t bits, double amax)
+/* ln a for a rational a > 0 (a double would underflow below 1e-308). */
+static double
+log_q (const mpq_t a)
 {
-  adh_order2 *o = calloc (1, sizeof *o);
-  rows_ctx rc;
-  long N, need;
-  double q, rho;
-  int st = ADH_OK;
-  mpfr_prec_t prec = bits + 32;
-  adh_xball t, u, v, w, k6, half_c;
-  mpfr_t r;
+  mpfr_t t;
+  double l;
+  if (mpq_sgn (a) <= 0)
+    return -INFINITY;
+  mpfr_init2 (t, 64);
+  mpfr_set_q (t, a, MPFR_RNDU);
+  mpfr_log (t, t, MPFR_RNDU);
+  l = mpfr_get_d (t, MPFR_RNDU);
+  mpfr_clear (t);
+  return l;
+}
 
-  *op = NULL;
-  if (o == NULL)
-    return ADH_ENOMEM;
-  o->prec = prec;
-  o->target = -((double) bits + 8) * ADH_LN2;
-  mpfr_init2 (r, 64);
-  rho = adh_radius (adh_material_tau_d (m), NULL);
-  adh_xball_mag (r, &in->mu);
-  q = mpfr_get_d (r, MPFR_RNDU) / rho;
-  adh_xball_mag (r, &in->beta1);
-  {
-    double b = mpfr_get_d (r, MPFR_RNDU);
-    adh_xball_mag (r, &in->beta2);
-    b = fmax (b, mpfr_get_d (r, MPFR_RNDU));
-    q += sqrt (b);
-  }
-  mpfr_clear (r);
-  o->log_B = log (ADH_RADIUS_MARGIN * q);
-  if (!(amax * ADH_RADIUS_MARGIN * q < 1))
-    {
-      free (o);
-      return ADH_ERANGE;
-    }
-  /* terms for |a| <= amax with C = 1 to start; 2N + 8 are computed */
-  need = (long) ceil (o->target / log (amax * ADH_RADIUS_MARGIN * q)) + 4;
-  N = 2 * need + 8;
-  if (N > ADH_LOAD_TERMS_LIMIT)
-    {
-      free (o);
-      return ADH_ELIMIT;
-    }
+/* The terms of sum P_k a^k to sum at ln a = la so that the tail
+   (m/(2R)) C (aB)^N/(1 - aB) is below e^target (m/(2R)) a^2 (P_2 is
+   about (m/(2R)) a^2/delta_1); -1 beyond the radius. */
+static long
+terms_for (const adh_order2 *o, double la)
+{
+  double lq = la + o->log_B, q, n;
+  if (!(lq < 0))
+    return -1;
+  q = exp (lq);
+  n = ceil ((o->target + 2 * la - o->log_C + log1p (-q)) / lq);
+  return n < 3 ? 3 : n > 1e15 ? (long) 1e15 : (long) n;
+}
+
+static void
+arrays_free (adh_order2 *o)
+{
+  xb_array_free (o->P, o->n);
+  xb_array_free (o->M, o->n);
+  xb_array_free (o->p, o->n);
+  xb_array_free (o->c, o->n);
+  xb_array_free (o->rho, o->n);
+  o->P = o->M = o->p = o->c = o->rho = NULL;
+}
+
+/* The coefficients k < N, and log_C over them. */
+static int
+build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
+       long N)
+{
+  rows_ctx rc;
+  int st = ADH_OK;
+  mpfr_prec_t prec = o->prec;
+  adh_xball t, u, v, w, k6, half_c;
+
+  arrays_free (o);
   o->n = N;
   rc.g = xb_array (N + 3, prec);
   rc.d = xb_array (N + 3, prec);
@@ -234,7 +243,7 @@ adh_order2_new (adh_order2 **op, const adh_material *m,
             adh_xball_mag (mg, &o->P[k]);
             dd = mpfr_get_d_2exp (&e, mg, MPFR_RNDU);
             if (dd > 0)
-              o->log_C = fmax (o->log_C, log (dd) + e * ADH_LN2 - k * o->log_B);
+              o->log_C = fmax (o->log_C, log (dd) + e * ADH_LN2 - o->log_scale - k * o->log_B);
             mpfr_clear (mg);
           }
         }
@@ -250,6 +259,64 @@ adh_order2_new (adh_order2 **op, const adh_material *m,
   xb_array_free (rc.g, N + 3);
   xb_array_free (rc.d, N + 3);
   adh_xball_clear (&rc.tau);
+  return st;
+}
+
+int
+adh_order2_new (adh_order2 **op, const adh_material *m,
+                const adh_order2_input *in, mpfr_prec_t bits, double amax)
+{
+  adh_order2 *o = calloc (1, sizeof *o);
+  long N, need;
+  double q, rho, la = log (amax);
+  int st = ADH_OK;
+  mpfr_t r, r2;
+
+  *op = NULL;
+  if (o == NULL)
+    return ADH_ENOMEM;
+  o->prec = bits + 32;
+  o->target = -((double) bits + 8) * ADH_LN2;
+  mpfr_inits2 (64, r, r2, (mpfr_ptr) 0);
+  rho = adh_radius (adh_material_tau_d (m), NULL);
+  adh_xball_mag (r, &in->mu);
+  q = mpfr_get_d (r, MPFR_RNDU) / rho;
+  adh_xball_mag (r, &in->beta1);
+  adh_xball_mag (r2, &in->beta2);
+  q += sqrt (fmax (mpfr_get_d (r, MPFR_RNDU), mpfr_get_d (r2, MPFR_RNDU)));
+  /* ln(m/(2R)) */
+  mpfr_mul (r, in->m.mid, in->inv_R.mid, MPFR_RNDN);
+  mpfr_abs (r, r, MPFR_RNDN);
+  mpfr_div_2ui (r, r, 1, MPFR_RNDN);
+  mpfr_log (r, r, MPFR_RNDN);
+  o->log_scale = mpfr_get_d (r, MPFR_RNDN);
+  mpfr_clears (r, r2, (mpfr_ptr) 0);
+  o->log_B = log (ADH_RADIUS_MARGIN * q);
+  if (!(la + o->log_B < 0))
+    {
+      free (o);
+      return ADH_ERANGE;
+    }
+  /* first with C = B^-2 (P_2 ~ (m/(2R)) a^2), then as many terms as the
+     observed C asks for, computed twice over */
+  o->log_C = -2 * o->log_B;
+  need = terms_for (o, la);
+  for (int attempt = 0; attempt < 4 && st == ADH_OK; attempt++)
+    {
+      N = 2 * need + 8;
+      if (N > ADH_LOAD_TERMS_LIMIT)
+        {
+          st = ADH_ELIMIT;
+          break;
+        }
+      if ((st = build (o, m, in, N)) != ADH_OK)
+        break;
+      need = terms_for (o, la);
+      if (2 * need + 8 <= o->n)
+        break;
+      if (attempt == 3)
+        st = ADH_ELIMIT;
+    }
   if (st != ADH_OK)
     {
       adh_order2_free (o);
@@ -281,24 +348,26 @@ int
 adh_order2_load (adh_xball *P2, long *terms, const adh_order2 *o,
                  const mpq_t a)
 {
-  double q = mpq_get_d (a) * exp (o->log_B), l;
-  long N;
+  double la = log_q (a), l;
+  long N = terms_for (o, la);
   mpfr_t t;
 
-  if (!(q < 1))
+  if (N < 0)
     return ADH_ERANGE;
-  N = (long) ceil ((o->target - o->log_C + log1p (-q)) / log (q));
-  if (N < 1)
-    N = 1;
   if (2 * N + 8 > o->n)
     return ADH_ELIMIT;
   series_at (P2, o->P, N, a, o->prec);
-  l = o->log_C + N * log (q) - log1p (-q);
-  mpfr_init2 (t, 64);
-  mpfr_set_d (t, l + 1e-9 * (1 + fabs (l)), MPFR_RNDU);
-  mpfr_exp (t, t, MPFR_RNDU);
-  mpfr_add (P2->rad, P2->rad, t, MPFR_RNDU);
-  mpfr_clear (t);
+  /* the tail (m/(2R)) C q^N/(1 - q), q = a B, rounded up */
+  l = o->log_scale + o->log_C + N * (la + o->log_B)
+    - log1p (-exp (la + o->log_B));
+  if (l > -INFINITY)
+    {
+      mpfr_init2 (t, 64);
+      mpfr_set_d (t, l + 1e-9 * (1 + fabs (l)), MPFR_RNDU);
+      mpfr_exp (t, t, MPFR_RNDU);
+      mpfr_add (P2->rad, P2->rad, t, MPFR_RNDU);
+      mpfr_clear (t);
+    }
   if (terms)
     *terms = N;
   return ADH_OK;

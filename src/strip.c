@@ -202,7 +202,7 @@ prepare_order2 (adh_strip *st, const mpq_t amax)
   adh_xball_mul_q (&in.beta2, &st->b2x, t);
   mpq_clear (t);
   s = adh_order2_new (&st->o2, &st->mat, &in, st->bits, a * 1.0625);
-  if (s == ADH_ERANGE)
+  if (s == ADH_ERANGE || s == ADH_ELIMIT)   /* the room was too much */
     s = adh_order2_new (&st->o2, &st->mat, &in, st->bits, a);
   else
     a *= 1.0625;
@@ -227,7 +227,7 @@ adh_strip_prepare (adh_strip *st, const mpq_t amax)
   st->ser = NULL;
   /* a little room, so that a range or a solve rarely rebuilds */
   s = adh_load_series_new (&st->ser, &st->mat, st->bits, x * 1.0625, st->K);
-  if (s == ADH_ERANGE && st->K == 0)
+  if ((s == ADH_ERANGE || s == ADH_ELIMIT) && st->K == 0)   /* the room */
     s = adh_load_series_new (&st->ser, &st->mat, st->bits, x, 0);
   else
     x *= 1.0625;

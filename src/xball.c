@@ -26,11 +26,20 @@ adh_xball_clear (adh_xball *b)
   mpfr_clear (b->rad);
 }
 
-/* rad += half an ulp of mid if the operation that made it was inexact. */
+/* rad += half an ulp of mid if the operation that made it was inexact;
+   a result that underflowed to 0 is off by at most 2^(emin - 1). */
 static void
 add_rounding (adh_xball *b, int inex)
 {
-  if (inex != 0 && mpfr_regular_p (b->mid))
+  if (inex != 0 && mpfr_zero_p (b->mid))
+    {
+      mpfr_t h;
+      mpfr_init2 (h, 2);
+      mpfr_set_ui_2exp (h, 1, mpfr_get_emin (), MPFR_RNDU);
+      mpfr_add (b->rad, b->rad, h, MPFR_RNDU);
+      mpfr_clear (h);
+    }
+  else if (inex != 0 && mpfr_regular_p (b->mid))
     {
       mpfr_t h;
       mpfr_init2 (h, 2);

@@ -231,6 +231,19 @@ else
   skip "load --order 2 against bc (no bc)"
 fi
 
+# Units: P_2 is linear in E, so E = 1e11 gives the digits of E = 1 (a
+# tolerance measured in the load's units would fail here).
+run load --nu 3/10 --E 1 --h 1 --R 1 --a 1/100:3/100:3 --order 2 --digits 15
+cp "$T/out" "$T/e1"
+run load --nu 3/10 --E 1e11 --h 1 --R 1 --a 1/100:3/100:3 --order 2 --digits 15
+expect_rc 0
+p=$(awk -F, 'NR == FNR { for (j = 4; j <= 10; j++) v[FNR, j] = $j; next }
+  FNR > 1 { for (j = 4; j <= 10; j++) if (j != 6 && j != 7 && j != 8) {
+      a = v[FNR, j]; b = $j; sub(/e.*/, "", a); sub(/e.*/, "", b)
+      if (a != b) print "row " FNR - 1 " col " j ": " v[FNR, j] " vs " $j } }' "$T/e1" "$T/out")
+[ -n "$p" ] && bad "$(printf '%s' "$p" | head -n 3 | tr '\n' ';')"
+verdict "load --order 2: E = 1e11 has the digits of E = 1 (P_2 linear in E)"
+
 # Warnings.
 run load --nu 3/10 --E 1 --h 1 --R 100 --a 1/1000:1/5:3 --closed-form 7
 expect_rc 0

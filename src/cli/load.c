@@ -33,6 +33,7 @@ typedef struct
 {
   char *s[NCOL];
   double eta, ratio;
+  double model_rel;   /* model_error/P2 = |b_2| eta^2 */
 } load_row;
 
 static void
@@ -60,8 +61,8 @@ load_usage (FILE *fp)
     "the slope of the modified punch (2.27) from the parabola's over the contact.\n"
     "With --order 2 also P2_order2, the load of the O(eta^2) model that keeps\n"
     "b_1, b_2 of the kernels (docs/math.md; verified like P2, its series in a\n"
-    "bounded the same way), and order2_change = P2_order2/P2 - 1: how much the\n"
-    "term the paper drops moves the load.\n"
+    "bounded the same way), and order2_change = P2_order2/P2 - 1 (4 digits,\n"
+    "resolved by the balls): how much the term the paper drops moves the load.\n"
     "\n"
     "Verification: every printed digit is correctly rounded from a ball that\n"
     "holds the terms of the series rigorously, chi c_12 to its quadrature\n"
@@ -182,7 +183,44 @@ format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
   if (s != ADH_OK)
     return s;
   sprintf (r->s[6], "%ld", pt->terms);
-  sprintf (r->s[7], "%.2e", pt->model_error);
+  {
+    /* |b_2| eta^2 P2 and P2_order2/P2 - 1 in MPFR: a load near 1e-600
+       must not print 0 or nan */
+    mpfr_t t, u;
+    mpfr_inits2 (64, t, u, (mpfr_ptr) 0);
+    mpfr_sqr (t, pt->eta.mid, MPFR_RNDN);
+    mpfr_mul (t, t, pt->P2.mid, MPFR_RNDN);
+    mpfr_mul (t, t, st->b2x.mid, MPFR_RNDN);
+    mpfr_abs (t, t, MPFR_RNDN);
+    mpfr_sprintf (r->s[7], "%.2Re", t);
+    mpfr_clears (t, u, (mpfr_ptr) 0);
+  }
+  if (g->order == 2)
+    {
+      /* P2_order2/P2 - 1 from the balls, to 4 digits; refine (Ziv) while
+         the balls cannot resolve it (a/h tiny) */
+      adh_xball d;
+      int rs;
+      adh_xball_init (&d, st->prec);
+      adh_xball_sub (&d, &pt->P2_o2, &pt->P2);
+      rs = adh_xball_div (&d, &d, &pt->P2);
+      if (rs == ADH_OK && !mpfr_zero_p (d.rad))
+        {
+          /* resolved: radius below 1e-5 of the value */
+          mpfr_t t;
+          mpfr_init2 (t, 64);
+          mpfr_abs (t, d.mid, MPFR_RNDD);
+          mpfr_mul_d (t, t, 1e-5, MPFR_RNDD);
+          if (mpfr_cmp (d.rad, t) > 0)
+            rs = ADH_EROUND;
+          mpfr_clear (t);
+        }
+      if (rs == ADH_OK)
+        mpfr_sprintf (r->s[10], "%.3Re", d.mid);
+      adh_xball_clear (&d);
+      if (rs != ADH_OK)
+        return ADH_EROUND;
+    }
   if (g->s.K > 0)
     {
       /* |r_K| |mu a|^(K-1) */
@@ -205,10 +243,9 @@ format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
     {
       if ((s = ball_str (r->s[9], &pt->P2_o2, g->digits, st->prec)) != ADH_OK)
         return s;
-      sprintf (r->s[10], "%.3e", mpfr_get_d (pt->P2_o2.mid, MPFR_RNDN)
-               / mpfr_get_d (pt->P2.mid, MPFR_RNDN) - 1);
     }
   r->eta = mpfr_get_d (pt->eta.mid, MPFR_RNDN);
+  r->model_rel = fabs (st->b2) * r->eta * r->eta;
   r->ratio = mpfr_get_d (pt->ratio.mid, MPFR_RNDN);
   return ADH_OK;
 }
@@ -429,12 +466,11 @@ run (load_args *g)
         }
     }
   for (long i = 0; i < nrows; i++)
-    if (strtod (rows[i].s[7], NULL) > 0.01 * fabs (strtod (rows[i].s[3], NULL)))
+    if (rows[i].model_rel > 0.01)
       {
         cli_error ("warning: at a/h = %.4g the O((a/h)^2) term that (1.2) "
                    "drops is %.2g%% of the load (column model_error)",
-                   rows[i].eta, 100 * strtod (rows[i].s[7], NULL)
-                   / fabs (strtod (rows[i].s[3], NULL)));
+                   rows[i].eta, 100 * rows[i].model_rel);
         break;
       }
   if ((st = cli_out_open (&o, g->out)) != CLI_OK)
