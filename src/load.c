@@ -232,7 +232,7 @@ adh_load_series_free (adh_load_series *s)
 
 int
 adh_load_series_new (adh_load_series **sp, const adh_material *m,
-                     mpfr_prec_t bits, double xmax, long K)
+                     mpfr_prec_t bits, double xmax, long K, double rho)
 {
   adh_load_series *s = calloc (1, sizeof *s);
   double tau, log_limsup;
@@ -260,8 +260,14 @@ adh_load_series_new (adh_load_series **sp, const adh_material *m,
   s->log_C[0] = s->log_C[1] = -INFINITY;
 
   /* tau as a double is enough for the radius (used with a margin) */
-  tau = adh_material_tau_d (m);
-  s->rho = adh_radius (tau, &log_limsup);
+  if (rho > 0)
+    log_limsup = -log (rho);
+  else
+    {
+      tau = adh_material_tau_d (m);
+      rho = adh_radius (tau, &log_limsup);
+    }
+  s->rho = rho;
   s->log_B = s->tau_zero ? -INFINITY : log (ADH_RADIUS_MARGIN) + log_limsup;
   if (K > 0)
     nmax = K + 1;

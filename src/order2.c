@@ -278,7 +278,7 @@ adh_order2_new (adh_order2 **op, const adh_material *m,
   o->prec = bits + 32;
   o->target = -((double) bits + 8) * ADH_LN2;
   mpfr_inits2 (64, r, r2, (mpfr_ptr) 0);
-  rho = adh_radius (adh_material_tau_d (m), NULL);
+  rho = in->rho;
   adh_xball_mag (r, &in->mu);
   q = mpfr_get_d (r, MPFR_RNDU) / rho;
   adh_xball_mag (r, &in->beta1);

@@ -195,6 +195,7 @@ prepare_order2 (adh_strip *st, const mpq_t amax)
   mpq_inv (t, st->R);
   adh_xball_set_q (&in.inv_R, t);
   adh_xball_set (&in.mu, &st->mu);
+  in.rho = st->rho;
   mpq_mul (t, st->h, st->h);
   mpq_inv (t, t);
   mpq_mul_2exp (t, t, 1);
@@ -226,9 +227,10 @@ adh_strip_prepare (adh_strip *st, const mpq_t amax)
   adh_load_series_free (st->ser);
   st->ser = NULL;
   /* a little room, so that a range or a solve rarely rebuilds */
-  s = adh_load_series_new (&st->ser, &st->mat, st->bits, x * 1.0625, st->K);
+  s = adh_load_series_new (&st->ser, &st->mat, st->bits, x * 1.0625, st->K,
+                           st->rho);
   if ((s == ADH_ERANGE || s == ADH_ELIMIT) && st->K == 0)   /* the room */
-    s = adh_load_series_new (&st->ser, &st->mat, st->bits, x, 0);
+    s = adh_load_series_new (&st->ser, &st->mat, st->bits, x, 0, st->rho);
   else
     x *= 1.0625;
   if (s != ADH_OK)
@@ -263,9 +265,6 @@ adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a, int form)
       adh_xball_mul (&pt->ratio, &pt->ratio, &st->delta1);
       mpq_div (q, a, st->h);
       adh_xball_set_q (&pt->eta, q);
-      /* the dropped O(eta^2) term: b_2 eta^2 of the load (docs/math.md) */
-      pt->model_error = fabs (st->b2) * mpq_get_d (q) * mpq_get_d (q)
-        * mpfr_get_d (pt->P2.mid, MPFR_RNDN);
       if (st->order == 2)
         s = adh_order2_load (&pt->P2_o2, &pt->terms_o2, st->o2, a);
     }
@@ -286,7 +285,6 @@ adh_strip_point_init (adh_strip_point *pt, mpfr_prec_t prec)
   adh_xball_init (&pt->P2_o2, prec);
   pt->terms_o2 = 0;
   pt->terms = 0;
-  pt->model_error = 0;
 }
 
 void

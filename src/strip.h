@@ -74,9 +74,10 @@ typedef struct adh_load_series adh_load_series;
    the closed form (2.22) of the modified punch (2.27), odd K >= 3.
    ADH_ERANGE: xmax is beyond the radius with its margin (or K is not odd
    and >= 3); ADH_ELIMIT: more than ADH_LOAD_TERMS_LIMIT terms would be
-   needed; or the engine's status. */
+   needed; or the engine's status.  rho: the material's adh_radius if
+   the caller has it, else 0. */
 int adh_load_series_new (adh_load_series **s, const adh_material *m,
-                         mpfr_prec_t bits, double xmax, long K);
+                         mpfr_prec_t bits, double xmax, long K, double rho);
 void adh_load_series_free (adh_load_series *s);
 long adh_load_series_count (const adh_load_series *s);  /* terms stored */
 double adh_load_series_rho (const adh_load_series *s);
@@ -116,10 +117,12 @@ double adh_load_slope_lower (const adh_load_series *s, double X);
 
 typedef struct adh_order2 adh_order2;
 
-/* The physical inputs: m, 1/R, mu = chi c_12/h, beta_j = 2 b_j/h^2. */
+/* The physical inputs: m, 1/R, mu = chi c_12/h, beta_j = 2 b_j/h^2, and
+   the material's adh_radius rho. */
 typedef struct
 {
   adh_xball m, inv_R, mu, beta1, beta2;
+  double rho;
 } adh_order2_input;
 
 /* The power series in a of P_2, M_1, psi, c, rho for 0 < a <= amax at
@@ -167,7 +170,6 @@ typedef struct
 {
   adh_xball a, eta, x, P2, P2_hp, ratio;   /* x = mu a */
   long terms;
-  double model_error;   /* |b_2| eta^2 P_2, an estimate */
   adh_xball P2_o2;      /* order 2: P_2 of the O(eta^2) model */
   long terms_o2;
 } adh_strip_point;

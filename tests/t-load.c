@@ -364,12 +364,12 @@ check_refusals (void)
   st = adh_strip_load (&f.pt, &f.st, f.a, 0);
   if (st != ADH_ERANGE)
     test_fail ("nu = 3/10, h = 30, a = 3/2 (beyond rho/1.25): status %d", st);
-  st = adh_load_series_new (&s, &f.m, 64, 0.03, 0);
+  st = adh_load_series_new (&s, &f.m, 64, 0.03, 0, 0);
   if (st != ADH_ERANGE)
     test_fail ("series for |x| <= 0.03 at nu = 3/10: status %d", st);
   else if (s != NULL)
     test_fail ("refused series left allocated");
-  st = adh_load_series_new (&s, &f.m, 64, 0.001, 0);
+  st = adh_load_series_new (&s, &f.m, 64, 0.001, 0, 0);
   adh_xball_init (&G, 100);
   mpfr_set_d (f.pt.x.mid, -0.02, MPFR_RNDN);
   mpfr_set_zero (f.pt.x.rad, 1);
@@ -406,6 +406,7 @@ check_order2 (void)
   mpq_inv (t, f.R);
   adh_xball_set_q (&in.inv_R, t);
   adh_xball_set (&in.mu, &f.st.mu);
+  in.rho = f.st.rho;
   st = adh_order2_new (&o, &f.m, &in, BITS, 1.0);
   if (st != ADH_OK || adh_order2_load (&P, NULL, o, f.a) != ADH_OK
       || !overlap (&P, &f.pt.P2) || !tight (&P, BITS - 8))

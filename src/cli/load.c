@@ -296,10 +296,7 @@ compute (load_row *rows, long *nrows, const load_args *g, mpfr_prec_t bits)
       if (s == ADH_OK)
         s = format_row (&rows[0], &pt, &st, g);
       if (s != ADH_OK && s != ADH_EROUND)
-        {
-          mpfr_sprintf (val, "%.6g", mpfr_get_d (pt.a.mid, MPFR_RNDN));
-          s = -refuse_point (s, &st, "--load", g->load);
-        }
+        s = -refuse_point (s, &st, "--load", g->load);
     }
   else
     {
