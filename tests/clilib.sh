@@ -1,11 +1,35 @@
 # clilib.sh -- the harness shared by the command-line test scripts
-# (t-cli.sh, t-header.sh, t-constants-cli.sh), sourced after each has set
-# ADH (the program), T (its scratch directory) and TIMEOUT.
+# (t-cli.sh, t-header.sh, t-constants-cli.sh, t-load-cli.sh), sourced after
+# each has set ADH (the program), T (its scratch directory) and TIMEOUT --
+# by hand, or with `setup_program` below.
 #
 # A check runs the program with `run`, records what is wrong with `bad`
 # and ends with `verdict DESCRIPTION`, which prints "ok ..." or "FAIL ..."
 # with the command, the exit status and stderr.  Counters: npass, nfail,
 # nskip.
+
+# setup_program NAME SECONDS: ADH from $ADHCOEF or $top_builddir (skip,
+# exit 77, if neither is set; fail if it is not executable), T a scratch
+# directory removed on exit, TIMEOUT a limit of SECONDS per run.
+setup_program ()
+{
+  if [ -n "${ADHCOEF-}" ]; then
+    ADH=$ADHCOEF
+  elif [ -n "${top_builddir-}" ]; then
+    ADH=$top_builddir/src/adhcoef
+  else
+    echo "skip $1: neither ADHCOEF nor top_builddir is set"
+    exit 77
+  fi
+  if [ ! -x "$ADH" ]; then
+    echo "FAIL $1: '$ADH' is not an executable file"
+    exit 1
+  fi
+  T=$(mktemp -d "${TMPDIR:-/tmp}/$1.XXXXXX") || exit 1
+  trap 'rm -rf "$T"' 0
+  trap 'exit 1' HUP INT PIPE TERM
+  if command -v timeout >/dev/null 2>&1; then TIMEOUT="timeout $2"; else TIMEOUT=; fi
+}
 
 npass=0
 nfail=0

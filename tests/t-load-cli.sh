@@ -26,25 +26,9 @@ set -u
 LC_ALL=C
 export LC_ALL
 
-if [ -n "${ADHCOEF-}" ]; then
-  ADH=$ADHCOEF
-elif [ -n "${top_builddir-}" ]; then
-  ADH=$top_builddir/src/adhcoef
-else
-  echo "skip t-load-cli.sh: neither ADHCOEF nor top_builddir is set"
-  exit 77
-fi
-if [ ! -x "$ADH" ]; then
-  echo "FAIL t-load-cli.sh: '$ADH' is not an executable file"
-  exit 1
-fi
-T=$(mktemp -d "${TMPDIR:-/tmp}/t-load.XXXXXX") || exit 1
-trap 'rm -rf "$T"' 0
-trap 'exit 1' HUP INT PIPE TERM
-if command -v timeout >/dev/null 2>&1; then TIMEOUT="timeout 120"; else TIMEOUT=; fi
-
-# The shared harness: run, bad, verdict, expect_*, no_tmp, AWKLIB.
+# The shared harness: setup_program, run, bad, verdict, expect_*, no_tmp, AWKLIB.
 . "$(dirname "$0")/clilib.sh"
+setup_program t-load-cli.sh 120
 
 STRIP="--nu 3/10 --E 1 --h 30 --R 100"
 
