@@ -1,25 +1,33 @@
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src
+AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src -I$(top_srcdir)/tests
 AM_CFLAGS = -std=c99 -Wall -Wextra
 
 # Library.  -version-info current:revision:age, libtool's rules: bump
 # revision on any source change; on an interface change bump current and
 # zero revision; on an addition bump age too; on a removal zero age.
 lib_LTLIBRARIES = src/libadhcoef.la
-include_HEADERS = include/adhcoef.h
+include_HEADERS = include/adhcoef.h include/adhcoef_emit.h \
+  include/adhcoef_quad.h include/adhcoef_strip.h
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = adhcoef.pc
-src_libadhcoef_la_SOURCES = src/adh-impl.h src/version.c src/rational.c \
-  src/material.c src/bounds.c src/gamma0.c src/scalars.c src/chain.c \
-  src/coef.c src/engine.c src/round.c src/decimal.c src/run.c \
-  src/header.c src/symbolic.c src/stability.c src/quad.h src/quad.c \
-  src/constants.h src/constants.c src/strip.h src/radius.c src/xball.c \
-  src/load.c src/strip.c src/stress.c src/order2.c
+# One folder per module (core, emit, quad, strip); impl.h is private.
+CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
+  src/core/material.c src/core/bounds.c src/core/gamma0.c \
+  src/core/scalars.c src/core/chain.c src/core/coef.c src/core/engine.c \
+  src/core/round.c src/core/decimal.c src/core/run.c src/core/xball.c
+EMIT_SOURCES = src/emit/header.c src/emit/symbolic.c src/emit/stability.c
+QUAD_SOURCES = src/quad/quad.c
+STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
+  src/strip/strip.c src/strip/stress.c src/strip/order2.c
+src_libadhcoef_la_SOURCES = $(CORE_SOURCES) $(EMIT_SOURCES) \
+  $(QUAD_SOURCES) $(STRIP_SOURCES)
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined
 src_libadhcoef_la_LIBADD = -lmpfr -lgmp -lm
 
-# Command-line tool: one file per subcommand.
+# Command-line tool: one file per subcommand, built on the installed
+# headers alone (no -I$(top_srcdir)/src for it).
 bin_PROGRAMS = src/adhcoef
+src_adhcoef_CPPFLAGS = -I$(top_srcdir)/include
 src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/output.c src/cli/values.c src/cli/header.c src/cli/symbolic.c \
   src/cli/check.c src/cli/stability.c src/cli/constants.c \
@@ -32,35 +40,38 @@ TEST_EXTENSIONS = .sh
 SH_LOG_COMPILER = $(SHELL)
 AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)'; \
   export top_srcdir top_builddir;
-check_PROGRAMS = tests/t-parse tests/t-quad tests/t-engine-quad \
-  tests/t-invariant tests/t-rounding tests/t-bounds tests/t-residual \
-  tests/t-decimal tests/t-engine-api tests/t-symbolic tests/t-stability \
-  tests/t-constants tests/t-radius tests/t-load tests/t-stress
+check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
+  tests/core/t-decimal tests/core/t-engine-api tests/core/t-invariant \
+  tests/core/t-residual tests/emit/t-symbolic tests/emit/t-stability \
+  tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
+  tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
 check_HEADERS = tests/tests.h tests/ref-digamma.h
-TESTS = $(check_PROGRAMS) tests/t-cli.sh tests/t-symbolic-syntax.sh tests/t-data.sh \
-  tests/t-check.sh tests/t-stability-cli.sh tests/t-constants-cli.sh tests/t-load-cli.sh
+CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
+  tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
+  tests/cli/t-constants-cli.sh tests/cli/t-load-cli.sh \
+  tests/cli/t-header.sh tests/cli/t-gen.sh
+TESTS = $(check_PROGRAMS) $(CLI_TESTS)
 TESTLIBS = tests/libtests.la src/libadhcoef.la -lmpfr -lgmp -lm
 noinst_LTLIBRARIES = tests/libtests.la
 tests_libtests_la_SOURCES = tests/tests.c tests/ref-digamma.c
-tests_t_parse_LDADD = $(TESTLIBS)
-tests_t_quad_LDADD = $(TESTLIBS)
-tests_t_engine_quad_LDADD = $(TESTLIBS)
-tests_t_invariant_LDADD = $(TESTLIBS)
-tests_t_rounding_LDADD = $(TESTLIBS)
-tests_t_bounds_LDADD = $(TESTLIBS)
-tests_t_residual_LDADD = $(TESTLIBS)
-tests_t_decimal_LDADD = $(TESTLIBS)
-tests_t_symbolic_LDADD = $(TESTLIBS)
-tests_t_stability_LDADD = $(TESTLIBS)
-tests_t_constants_LDADD = $(TESTLIBS)
-tests_t_radius_LDADD = $(TESTLIBS)
-tests_t_load_LDADD = $(TESTLIBS)
-tests_t_stress_LDADD = $(TESTLIBS)
-tests_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
-tests_t_engine_api_LDADD = $(TESTLIBS) -lpthread
-EXTRA_DIST = bootstrap README.md .ci/run tests/t-cli.sh bench/run-bench.sh \
-  bench/runstat.c tests/clilib.sh tests/t-symbolic-syntax.sh tests/t-data.sh tests/t-check.sh \
-  tests/t-stability-cli.sh tests/t-constants-cli.sh tests/t-load-cli.sh docs/stability.md docs/stability-nu-0.svg \
+tests_core_t_parse_LDADD = $(TESTLIBS)
+tests_quad_t_quad_LDADD = $(TESTLIBS)
+tests_quad_t_engine_quad_LDADD = $(TESTLIBS)
+tests_core_t_invariant_LDADD = $(TESTLIBS)
+tests_core_t_rounding_LDADD = $(TESTLIBS)
+tests_core_t_bounds_LDADD = $(TESTLIBS)
+tests_core_t_residual_LDADD = $(TESTLIBS)
+tests_core_t_decimal_LDADD = $(TESTLIBS)
+tests_emit_t_symbolic_LDADD = $(TESTLIBS)
+tests_emit_t_stability_LDADD = $(TESTLIBS)
+tests_strip_t_constants_LDADD = $(TESTLIBS)
+tests_strip_t_radius_LDADD = $(TESTLIBS)
+tests_strip_t_load_LDADD = $(TESTLIBS)
+tests_strip_t_stress_LDADD = $(TESTLIBS)
+tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
+tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
+EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
+  tests/cli/clilib.sh $(CLI_TESTS) docs/stability.md docs/stability-nu-0.svg \
   docs/stability-nu-0.txt docs/stability-nu-3_10.svg \
   docs/stability-nu-3_10.txt docs/convergence.md docs/convergence.sh docs/math.md \
   docs/convergence.svg \
@@ -84,17 +95,16 @@ bench: src/adhcoef bench/plain
 
 .PHONY: bench check-valgrind
 
-# C headers: the consumer test (tests/t-header.sh compiles
-# tests/header-consumer.c as C and C++ against generated headers, with the
+# C headers: the consumer test (tests/cli/t-header.sh compiles
+# tests/cli/header-consumer.c as C and C++ against generated headers, with the
 # configured compilers), and the shipped headers in gen/, regenerated by
-# `make gen` and checked by tests/t-gen.sh.
+# `make gen` and checked by tests/cli/t-gen.sh.
 GEN_NUS = 0 1/4 3/10 1/3 49/100
 GEN_OPTIONS = --nmax 64 --type double --type long-double --type float128 \
   --type decimal --digits 100
 GEN_SHIPPED = gen/adh_nu_0.h gen/adh_nu_1_4.h gen/adh_nu_3_10.h \
   gen/adh_nu_1_3.h gen/adh_nu_49_100.h
-TESTS += tests/t-header.sh tests/t-gen.sh
-EXTRA_DIST += tests/t-header.sh tests/t-gen.sh tests/header-consumer.c \
+EXTRA_DIST += tests/cli/header-consumer.c \
   gen/README.md $(GEN_SHIPPED)
 AM_TESTS_ENVIRONMENT += ADH_CC='$(CC)' ADH_CXX='$(CXX)' \
   ADH_CFLAGS='$(CFLAGS)' ADH_LDFLAGS='$(LDFLAGS)' \
@@ -110,7 +120,7 @@ gen: src/adhcoef
 .PHONY: gen
 
 # Reference tables in data/, regenerated by `make data` and checked by
-# tests/t-data.sh.
+# tests/cli/t-data.sh.
 DATA_SHIPPED = data/nu_m1_2.csv.gz data/nu_0.csv.gz data/nu_1_4.csv.gz \
   data/nu_3_10.csv.gz data/nu_1_3.csv.gz data/nu_49_100.csv.gz \
   data/nu_1_2.csv.gz

@@ -144,6 +144,33 @@ mpfr_prec_t adh_digits_to_bits (int digits);
 mpfr_prec_t adh_target_bits_for_digits (int digits);
 
 /* ---------------------------------------------------------------- */
+/* Balls with an MPFR radius (xball.c).                              */
+
+typedef struct
+{
+  mpfr_t mid;   /* at the working precision */
+  mpfr_t rad;   /* 64 bits, rounded up: |exact - mid| <= rad */
+} adh_xball;
+
+void adh_xball_init (adh_xball *b, mpfr_prec_t prec);   /* 0 +- 0 */
+void adh_xball_clear (adh_xball *b);
+void adh_xball_set (adh_xball *r, const adh_xball *a);
+void adh_xball_set_ball (adh_xball *r, const adh_ball *b);
+void adh_xball_set_q (adh_xball *r, const mpq_t q);
+void adh_xball_set_si (adh_xball *r, long v);
+void adh_xball_set_fr_err (adh_xball *r, const mpfr_t v, const mpfr_t err);
+void adh_xball_pi (adh_xball *r);
+void adh_xball_mag (mpfr_t rop, const adh_xball *a);  /* |mid| + rad, up */
+void adh_xball_add (adh_xball *r, const adh_xball *a, const adh_xball *b);
+void adh_xball_sub (adh_xball *r, const adh_xball *a, const adh_xball *b);
+void adh_xball_mul (adh_xball *r, const adh_xball *a, const adh_xball *b);
+void adh_xball_mul_q (adh_xball *r, const adh_xball *a, const mpq_t q);
+/* ADH_EROUND when b contains 0 (r unchanged then). */
+int adh_xball_div (adh_xball *r, const adh_xball *a, const adh_xball *b);
+/* Into an adh_ball (rop->mid initialised: its precision is kept). */
+void adh_xball_get_ball (adh_ball *rop, const adh_xball *a);
+
+/* ---------------------------------------------------------------- */
 /* The engine: a stream of rows n = 0..nmax.                         */
 
 typedef struct
@@ -188,102 +215,6 @@ long adh_engine_restarts (const adh_engine *e);        /* refinements so far */
 typedef int (*adh_row_fn) (void *ctx, const adh_row *row);
 int adh_run (const adh_material *m, long nmax, mpfr_prec_t target_bits,
              adh_row_fn fn, void *ctx);
-
-/* ---------------------------------------------------------------- */
-/* C header tables.                                                  */
-
-#define ADH_TYPE_FLOAT 1u        /* IEEE binary32 */
-#define ADH_TYPE_DOUBLE 2u       /* IEEE binary64 */
-#define ADH_TYPE_LONG_DOUBLE 4u  /* x87 80-bit extended */
-#define ADH_TYPE_FLOAT128 8u     /* IEEE binary128 */
-#define ADH_TYPE_DECIMAL 16u     /* strings of `digits` digits */
-
-typedef struct
-{
-  unsigned types;       /* ADH_TYPE_* bits */
-  int digits;           /* for ADH_TYPE_DECIMAL */
-  const char *prefix;   /* a C identifier: names prefix_gamma, PREFIX_H... */
-  int scaled;           /* tables out of a type's range as { m, e } */
-  const char *command;  /* the command line printed in the banner */
-} adh_header_options;
-
-/* Where a table left its type's normal range (without `scaled`). */
-typedef struct
-{
-  const char *table;  /* "gamma", "delta", "A0", "r", "Aplus"; NULL if none */
-  unsigned type;      /* the ADH_TYPE_* bit */
-  long n;             /* the row of the first entry out of range */
-  long nmax_fit;      /* the largest nmax whose tables all fit */
-} adh_header_failure;
-
-/* Write the header for rows 0..nmax to fp.  ADH_ERANGE (with *fail
-   filled) when an entry is outside its type's normal range and
-   opt->scaled is 0: then nothing has been written. */
-int adh_header_write (FILE *fp, const adh_material *m, long nmax,
-                      const adh_header_options *opt,
-                      adh_header_failure *fail);
-
-/* ---------------------------------------------------------------- */
-/* Exact symbolic forms (GMP).                                       */
-
-/* gamma_n and delta_n are exactly a_n(tau) + b_n(tau) gamma_0
-   + c_n(tau) delta_0 with a_n, b_n, c_n in Q[tau] (see symbolic.c for the
-   degrees and leading coefficients).  A stream over n = 0, 1, 2, ... that
-   keeps only the last four indices. */
-enum { ADH_SYM_GAMMA = 0, ADH_SYM_DELTA = 1 };
-enum { ADH_SYM_FREE = 0, ADH_SYM_GAMMA0 = 1, ADH_SYM_DELTA0 = 2 };
-
-typedef struct adh_symbolic adh_symbolic;
-int adh_symbolic_new (adh_symbolic **s);
-void adh_symbolic_free (adh_symbolic *s);
-/* Advance to the next index (the first call gives n = 0). */
-int adh_symbolic_next (adh_symbolic *s);
-long adh_symbolic_index (const adh_symbolic *s);
-/* Degree in tau of component comp of gamma_n or delta_n (-1 for 0), and
-   its coefficient of tau^k, exactly. */
-long adh_symbolic_degree (const adh_symbolic *s, int which, int comp);
-void adh_symbolic_coef (mpq_t rop, const adh_symbolic *s, int which,
-                        int comp, long k);
-/* rop ~ a_n(tau) + b_n(tau) gamma0 + c_n(tau) delta0, evaluated at the
-   precision of rop (no error bound: a check, not a verified value). */
-void adh_symbolic_eval (mpfr_t rop, const adh_symbolic *s, int which,
-                        const mpfr_t tau, const mpfr_t gamma0,
-                        const mpfr_t delta0);
-/* The exact rational coefficients of the recurrence at n >= 2:
-   X_{n+2} = (alpha0 + alpha2 tau^2) X_n + beta X_{n-2}. */
-void adh_symbolic_recurrence (mpq_t alpha0, mpq_t alpha2, mpq_t beta,
-                              long n);
-
-/* ---------------------------------------------------------------- */
-/* The recurrences in a fixed arithmetic (stability studies).        */
-
-enum { ADH_ARITH_FLOAT, ADH_ARITH_DOUBLE, ADH_ARITH_LONG_DOUBLE,
-       ADH_ARITH_FLOAT128, ADH_ARITH_MPFR };
-enum { ADH_FORM_THREE_TERM = 0, ADH_FORM_DIFFERENCE = 1 };
-
-/* One row computed in the stepper's arithmetic, converted exactly to MPFR
-   numbers (initialised by the caller, at least as precise as the
-   arithmetic): gamma_n, delta_n, gamma_{n+1}, delta_{n+1}, and A_n^0
-   (n >= 1), r_n, A_n^+ (odd n >= 3; otherwise unspecified). */
-typedef struct
-{
-  long n;
-  mpfr_t gamma, delta, gamma1, delta1, A0, r, Aplus;
-} adh_stepper_values;
-
-typedef struct adh_stepper adh_stepper;
-/* Exactly the engine's forward recurrences (form: three-term as printed
-   in the paper, or the difference form) and coefficient formulas, in
-   float, double, long double, binary128 (where available) or MPFR at
-   `bits`, from tau, gamma_0, delta_0 correctly rounded to it. */
-int adh_stepper_available (int arith);
-mpfr_prec_t adh_stepper_precision (int arith, mpfr_prec_t bits);
-int adh_stepper_new (adh_stepper **s, int arith, mpfr_prec_t bits, int form,
-                     const adh_ball *tau, const adh_ball *gamma0,
-                     const adh_ball *delta0);
-void adh_stepper_free (adh_stepper *s);
-/* Rows n = 0, 1, 2, ... in order. */
-int adh_stepper_next (adh_stepper *s, adh_stepper_values *v);
 
 #ifdef __cplusplus
 }

@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
-#include "quad.h"
+#include "adhcoef_quad.h"
 
 #define CHECK_NMAX_LIMIT 1000000L
 #define CHECK_DIGITS_LIMIT 2000

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
-#include "constants.h"
+#include "adhcoef_strip.h"
 
 
 #define NROWS (2 + ADH_CONST_ENGINE_N + ADH_CONST_N)

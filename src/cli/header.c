@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
+#include "adhcoef_emit.h"
 
 #define HEADER_NMAX_LIMIT 1000000L
 

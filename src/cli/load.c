@@ -7,8 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
-#include "strip.h"
-#include "constants.h"
+#include "adhcoef_strip.h"
 
 #define LOAD_DIGITS_LIMIT 1000
 #define LOAD_COUNT_LIMIT 100000L

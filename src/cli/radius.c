@@ -6,8 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
-#include "strip.h"
-#include "constants.h"
+#include "adhcoef_strip.h"
 
 static void
 radius_usage (FILE *fp)

@@ -13,6 +13,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "cli.h"
+#include "adhcoef_emit.h"
 
 #define STAB_NMAX_LIMIT 10000000L
 #define STAB_MAX_RUNS 24

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
-#include "strip.h"
+#include "adhcoef_strip.h"
 
 #define STRESS_POINTS_LIMIT 100001L
 #define STRESS_DIGITS 10
@@ -98,7 +98,7 @@ compute (double *x, double *q1, double *q2, stress_args *g)
       /* u = -1 + 2i/(M-1), with the ends exact */
       double u = i == g->points - 1 ? 1 : -1 + 2.0 * i / (double) (g->points - 1);
       double complex Q, Qc;
-      adh_stress_Q (&Q, &Qc, &str, u);
+      adh_stress_Q ((double *) &Q, (double *) &Qc, &str, u);
       x[i] = a * u;
       q1[i] = scale * creal (Q);
       q2[i] = scale * cimag (Q);

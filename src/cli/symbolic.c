@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
+#include "adhcoef_emit.h"
 
 enum { SYN_TEXT, SYN_MAXIMA, SYN_MATHEMATICA, SYN_SYMPY, SYN_C };
 static const char *const syn_names[] = { "text", "maxima", "mathematica",

@@ -1,0 +1,332 @@
+/* adhcoef_strip.h -- the physics of the strip: the constants of its
+   kernels, the radius of the series (2.19), the load P_2(a) of (2.17),
+   the O((a/h)^2) model and the contact stresses of (2.6).  See
+   docs/math.md, "The load" and docs/convergence.md. */
+#ifndef ADHCOEF_STRIP_H
+#define ADHCOEF_STRIP_H
+
+#include "adhcoef.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- */
+/* The constants of the kernels (constants.c).
+
+   The kernels of (1.1), with D = 2 kappa ch 2s + 4 s^2 + 1 + kappa^2,
+       L_1 = (2 kappa sh 2s + 4s)/D,   L_2 = (2 kappa sh 2s - 4s)/D,
+       L_12 = (2 kappa (ch 2s - 1) - 8 s^2/(kappa - 1))/D,
+   give k_j(z) = -ln|z| + c_j + b_j z^2 + O(z^4) and
+   k_12(z) = (pi/2) sgn z + c_12 z + b_12 z^3 + O(z^5) with (docs/math.md)
+       c_j  = int_0^1 L_j/s ds + int_1^oo (L_j - 1)/s ds - gamma_E,
+       b_j  = 1/4 - (1/2) [int_0^1 L_j s ds + int_1^oo (L_j - 1) s ds],
+       c_12 = int_0^oo (L_12 - 1) ds,
+       b_12 = -(1/6) int_0^oo (L_12 - 1) s^2 ds.
+   c_12 and b_12 grow like 1/(kappa - 1): at kappa = 1 they are not
+   defined, while chi c_12 and chi b_12 (chi = (kappa - 1)/(kappa + 1))
+   stay finite and continuous; both are computed directly.
+
+   These values come from the double-exponential quadrature of quad.h:
+   its error is an estimate, not a proof.  adh_const_get_str verifies
+   them the way quadrature values can be verified: by two independent
+   precisions that must round to the same digits, and by the estimated
+   error, which must be far below half a unit of the last digit.  The
+   engine's values (tau, delta_0, gamma_0, delta_1) and 1/delta_1 derived
+   from its ball are rigorous (adh_const_engine_str). */
+
+/* The quadrature constants, in this order. */
+enum
+{
+  ADH_CONST_C1, ADH_CONST_C2, ADH_CONST_C12, ADH_CONST_CHI_C12,
+  ADH_CONST_B1, ADH_CONST_B2, ADH_CONST_B12, ADH_CONST_CHI_B12,
+  ADH_CONST_N
+};
+
+/* The engine's constants, in this order. */
+enum
+{
+  ADH_CONST_TAU, ADH_CONST_DELTA0, ADH_CONST_GAMMA0, ADH_CONST_DELTA1,
+  ADH_CONST_INV_DELTA1,
+  ADH_CONST_ENGINE_N
+};
+
+/* Largest number of digits of adh_const_get_str (the cost grows like
+   D^2 log D: about 10 s at D = 1000, see README.md). */
+#define ADH_CONST_DIGITS_LIMIT 2000
+
+/* Guard of the verification: the estimated error times 2^this must still
+   leave the D-digit rounding decided. */
+#define ADH_CONST_SAFETY_BITS 16
+
+/* Names: "c1", "c2", "c12", "chi_c12", "b1", "b2", "b12", "chi_b12", and
+   "tau", "delta0", "gamma0", "delta1", "inv_delta1" for the engine's. */
+const char *adh_const_name (int i);
+const char *adh_const_engine_name (int i);
+
+/* Is constant i defined for m?  c_12 and b_12 are not at kappa = 1. */
+int adh_const_defined (const adh_material *m, int i);
+
+/* The two ways to the same constants:
+   - ADH_CONST_FORM_SPLIT: the integrals above as they stand, on [0, 1]
+     (tanh-sinh) and [1, oo) (half-line rule), with gamma_E;
+   - ADH_CONST_FORM_HALFLINE: one half-line quadrature of exact rewrites,
+       c_j = int_0^oo (L_j - 1 + e^-s)/s ds,   b_j = -(1/2) int_0^oo (L_j - 1) s ds
+     (from int_0^1 (1 - e^-s)/s ds - int_1^oo e^-s/s ds = gamma_E and
+     int_0^1 s ds = 1/2); no gamma_E, other nodes, about a third of the
+     cost.
+   The L_12 constants come from the moments in both, over [0, 1] + [1, oo)
+   or [0, oo). */
+enum { ADH_CONST_FORM_SPLIT = 0, ADH_CONST_FORM_HALFLINE = 1 };
+
+/* One evaluation at absolute precision prec (>= 16): val[i] (initialised
+   by the caller, any precision) and err[i] (ditto, 53 bits are plenty),
+   an estimate of |val[i] - exact| including the final rounding, for
+   i < ADH_CONST_N.  An undefined constant gets NaN in both.
+   ADH_OK; ADH_EPREC when a quadrature did not reach its tolerance 2^-prec
+   (the values are then the best found, with their larger estimates);
+   ADH_ENOMEM.  Cost: one or two quadratures of 7 integrands sharing one
+   expm1 or exp per node. */
+int adh_const_eval (mpfr_t *val, mpfr_t *err, const adh_material *m,
+                    mpfr_prec_t prec, int form);
+
+typedef struct
+{
+  mpfr_prec_t p1, p2;   /* the two precisions of the last attempt (the
+                           accepted one on success) */
+  int attempts;
+} adh_const_info;
+
+/* str[i] = constant i rounded to nearest with `digits` significant
+   digits, as adh_ball_get_str writes it, verified as described above,
+   or "" for an undefined one; each str[i] holds ADH_STR_SIZE(digits).
+   An attempt evaluates the half-line form at p1 and the split form at
+   p2: with p1 = bits(digits) + 32 and p2 = p1 + 64, it is accepted when
+   both round to the same digits with their estimated errors times
+   2^ADH_CONST_SAFETY_BITS and the two values differ by no more than the
+   sum of their estimates; otherwise p1 is raised by half (at least 64
+   bits, or what a constant near zero is seen to need) up to
+   2 bits(digits) + 4096, beyond which ADH_EPREC (at most a dozen
+   attempts).  info may be NULL.
+   ADH_ELIMIT for digits outside 1..ADH_CONST_DIGITS_LIMIT. */
+int adh_const_get_str (char **str, const adh_material *m, int digits,
+                       adh_const_info *info);
+
+/* str[i] for the engine's constants (i < ADH_CONST_ENGINE_N), rigorous:
+   adh_run with nmax = 1; 1/delta_1 from delta_1's ball by
+   adh_const_ball_inv.  Status of adh_run. */
+int adh_const_engine_str (char **str, const adh_material *m, int digits);
+
+/* rop = 1/x as a ball: rop->mid (initialised by the caller, its
+   precision is kept) = 1/x->mid rounded to nearest, radius
+   r/(|m| (|m| - r)) plus that rounding, rounded up.  ADH_EROUND when the
+   ball x contains 0. */
+int adh_const_ball_inv (adh_ball *rop, const adh_ball *x);
+
+/* For a material given by tau (kappa not rational): kappa = exp(pi tau)
+   and chi = tanh(pi tau/2) correctly rounded to `digits` digits, by
+   interval arithmetic from the exact tau (rigorous).  ADH_EPREC beyond
+   the precision cap. */
+int adh_const_kappa_chi_str (char *kappa, char *chi, const adh_material *m,
+                             int digits);
+
+
+/* C99 has no M_PI or M_LN2 */
+#define ADH_PI 3.14159265358979323846
+#define ADH_LN2 0.69314718055994530942
+
+/* ---------------------------------------------------------------- */
+/* The radius of convergence in x = mu a (radius.c).                 */
+
+/* F(s) = int_0^oo ln |tau + tan(psi + tau u/2)| e^-u du at the phase
+   psi = pi/2 - tau s/2: the limit of ln |A_n^0|^(1/n) at phase psi_n
+   (radius.c).  tau > 0. */
+double adh_radius_F (double tau, double s);
+
+/* rho(tau) = exp(-max F) = 1/limsup |A_n^0|^(1/n), and ln limsup in
+   *log_limsup (may be NULL); +inf (and -inf) for tau = 0, where the
+   series terminates.  Double precision, about 9 digits. */
+double adh_radius (double tau, double *log_limsup);
+
+/* The series is only summed where |x| ADH_RADIUS_MARGIN / rho < 1, and
+   its tail is bounded by assuming |t_n| <= C (ADH_RADIUS_MARGIN/rho)^n
+   beyond the terms computed, C the largest ratio seen (load.c). */
+#define ADH_RADIUS_MARGIN 1.25
+
+/* tau as a double (ln(kappa)/pi when it is not exact). */
+double adh_material_tau_d (const adh_material *m);
+
+
+/* ---------------------------------------------------------------- */
+/* The load series (load.c).                                         */
+
+/* The two forms of G (load.c): (2.17), and the equilibrium form P. */
+enum { ADH_LOAD_FORM_217 = 0, ADH_LOAD_FORM_P = 1 };
+
+#define ADH_LOAD_TERMS_LIMIT 200000L   /* terms of the series */
+#define ADH_LOAD_K_LIMIT 100001L       /* largest K of the closed form */
+
+typedef struct adh_load_series adh_load_series;
+
+/* The terms of G for |x| <= xmax, accurate to about 2^-bits (K = 0), or
+   the closed form (2.22) of the modified punch (2.27), odd K >= 3.
+   ADH_ERANGE: xmax is beyond the radius with its margin (or K is not odd
+   and >= 3); ADH_ELIMIT: more than ADH_LOAD_TERMS_LIMIT terms would be
+   needed; or the engine's status.  rho: the material's adh_radius if
+   the caller has it, else 0. */
+int adh_load_series_new (adh_load_series **s, const adh_material *m,
+                         mpfr_prec_t bits, double xmax, long K, double rho);
+void adh_load_series_free (adh_load_series *s);
+long adh_load_series_count (const adh_load_series *s);  /* terms stored */
+double adh_load_series_rho (const adh_load_series *s);
+void adh_load_series_delta1 (adh_xball *rop, const adh_load_series *s);
+void adh_load_series_rK (adh_xball *rop, const adh_load_series *s);
+
+/* The coefficients of Psi(u) = a^-1 R psi(a u) = sum_k w[k] |u|^(k+1)
+   at x = mu a, in double: w[k] = x^k A_{k+1}^0 for k < N (the series) or
+   k <= K-2 and then w[K-1] = x^(K-1) A_K^+ (closed form, where *cK =
+   x^(K-1) r_K, the modified punch's term, else 0).  w holds N + 1 (or
+   K) values; returns the count. */
+long adh_load_series_psi (double *w, double *cK, long N,
+                          const adh_load_series *s, const mpfr_t x);
+
+/* G(x) = P_2/(m a^2/(2R)) as a ball (G initialised), x = mu a a ball;
+   *terms (may be NULL) the terms summed.  ADH_ERANGE beyond the radius,
+   ADH_ELIMIT if |x| needs more terms than stored (|x| > xmax). */
+int adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
+                const adh_xball *x, int form);
+
+/* The series truncated after N terms, without its tail (for the tests
+   of convergence); ADH_ERANGE for the closed form or N beyond the terms
+   stored. */
+int adh_load_G_truncated (adh_xball *G, const adh_load_series *s,
+                          const adh_xball *x, long N, int form);
+
+/* G and G' from the midpoints, form (2.17): for Newton's method. */
+void adh_load_G_approx (mpfr_t G, mpfr_t dG, const adh_load_series *s,
+                        const mpfr_t x);
+
+/* A lower bound of delta_0 (2 G + x G')/2 over |x| <= X: positive when
+   P_2 increases with a there. */
+double adh_load_slope_lower (const adh_load_series *s, double X);
+
+/* ---------------------------------------------------------------- */
+/* The O((a/h)^2) model (order2.c).                                  */
+
+typedef struct adh_order2 adh_order2;
+
+/* The physical inputs: m, 1/R, mu = chi c_12/h, beta_j = 2 b_j/h^2, and
+   the material's adh_radius rho. */
+typedef struct
+{
+  adh_xball m, inv_R, mu, beta1, beta2;
+  double rho;
+} adh_order2_input;
+
+/* The power series in a of P_2, M_1, psi, c, rho for 0 < a <= amax at
+   about 2^-bits.  ADH_ERANGE: amax beyond the assumed radius (order2.c);
+   ADH_ELIMIT: too many terms. */
+int adh_order2_new (adh_order2 **o, const adh_material *m,
+                    const adh_order2_input *in, mpfr_prec_t bits,
+                    double amax);
+void adh_order2_free (adh_order2 *o);
+long adh_order2_count (const adh_order2 *o);
+/* P_2(a) as a ball, *terms the terms summed; ADH_ERANGE, ADH_ELIMIT as
+   adh_load_G. */
+int adh_order2_load (adh_xball *P2, long *terms, const adh_order2 *o,
+                     const mpq_t a);
+/* In double, for the stresses: psi[k] = p_k (psi(x) = sum p_k x^k,
+   k < N), and M_1(a), c(a), rho(a) from N terms. */
+void adh_order2_state (double *psi, double *M1, double *c, double *rho,
+                       const adh_order2 *o, const mpq_t a, long N);
+
+/* ---------------------------------------------------------------- */
+/* The strip and the punch (strip.c).                                */
+
+typedef struct
+{
+  adh_material mat;
+  mpq_t E, h, R;          /* exact */
+  mpfr_prec_t bits, prec; /* target and working precision */
+  long K;                 /* 0, or the closed form's K */
+  adh_xball chi_c12;      /* quadrature, radius as strip.c says */
+  adh_xball mu;           /* chi c_12/h */
+  adh_xball mfac;         /* m/(2R) */
+  adh_xball delta1;
+  double b2;              /* b_2, for the model error */
+  adh_xball b1x, b2x;     /* b_1, b_2 as balls (quadrature, as chi c_12) */
+  int order;              /* 1: the paper's model (1.4); 2: with b_1, b_2 */
+  adh_order2 *o2;         /* order 2: built on demand for a <= o2_amax */
+  double o2_amax;
+  double rho;             /* the radius in mu a */
+  adh_load_series *ser;   /* built on demand for |mu a| <= xmax */
+  double xmax;
+} adh_strip;
+
+/* One row of the load table. */
+typedef struct
+{
+  adh_xball a, eta, x, P2, P2_hp, ratio;   /* x = mu a */
+  long terms;
+  adh_xball P2_o2;      /* order 2: P_2 of the O(eta^2) model */
+  long terms_o2;
+} adh_strip_point;
+
+/* E, h, R > 0 (not checked here); nu or kappa given (rational kappa).
+   Status of the chi c_12 quadrature (ADH_EPREC if its two evaluations
+   disagree). */
+int adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
+                    const mpq_t h, const mpq_t R, mpfr_prec_t bits, long K);
+void adh_strip_clear (adh_strip *st);
+/* Make the series cover 0 < a <= amax. */
+int adh_strip_prepare (adh_strip *st, const mpq_t amax);
+
+void adh_strip_point_init (adh_strip_point *pt, mpfr_prec_t prec);
+void adh_strip_point_clear (adh_strip_point *pt);
+/* The row at a (pt->a is left alone); status of adh_load_G. */
+int adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a,
+                    int form);
+/* The a with P_2(a) = P > 0, verified: pt->a holds a ball around the root
+   and the rest of pt the row at its midpoint.  ADH_EROUND: the bracket
+   could not be verified at this precision; ADH_ERANGE: beyond the radius,
+   or P_2 not shown increasing up to a (the root may not be unique). */
+int adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P);
+
+/* ---------------------------------------------------------------- */
+/* Contact stresses (stress.c), in double complex arithmetic inside;
+   a complex value crosses the API as double[2] = { re, im }, the layout
+   C99 gives double complex. */
+
+/* Agreement asked of two quadrature levels, relative to max |Q|. */
+#define ADH_STRESS_TOL 1e-11
+
+typedef struct
+{
+  double tau, chi, Bstar;   /* B* = 1/(pi (1 - chi^2)) */
+  long n, K;
+  double *w;                /* Psi(u) = sum_k w[k] |u|^(k+1) */
+  double cK;                /* closed form: Re F gains cK u^K */
+  double shift;             /* x G/2 = mu P_2 R/(m a) */
+  double slope;             /* Re F = slope u (+ cK u^K): 1, or R rho(a) */
+} adh_stress;
+
+/* From a load point computed by adh_strip_load (same strip). */
+int adh_stress_init (adh_stress *s, const adh_strip *st,
+                     const adh_strip_point *pt);
+/* The order-2 model's stresses at a (st->o2 built for it), from N terms
+   of its series; *M1 = M_1(a) from its moment formula. */
+int adh_stress_init_order2 (adh_stress *s, const adh_strip *st,
+                            const mpq_t a, long N, double *M1);
+void adh_stress_clear (adh_stress *s);
+/* F(u) = f~(a u)/(m a/R). */
+void adh_stress_F (double F[2], const adh_stress *s, double u);
+/* Q(u) = q(a u)/(m a/R), -1 <= u <= 1 (0 at the ends); *Qcoarse (may be
+   NULL) the same at the coarser step.  ADH_ERANGE outside [-1, 1]. */
+int adh_stress_Q (double Q[2], double Qcoarse[2], const adh_stress *s,
+                  double u);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ADHCOEF_STRIP_H */

@@ -1,0 +1,129 @@
+/* adh-impl.h -- internal declarations of libadhcoef.
+
+   Error bounds.  Every value the engine carries is an MPFR number at the
+   working precision p together with a bound on its error, kept as a
+   double in one of two units:
+   - absolute, in units of u = 2^-p (gamma_n, delta_n and their
+     differences: they are bounded by pi/2, so these stay moderate);
+   - relative, in units of u (A_n^0, r_k, A_k^+: they span thousands of
+     decades, but their relative errors only add).
+   A double bound is made an upper bound by ADH_UP after each formula (a
+   formula has at most a dozen double operations, each off by at most
+   2^-53 relatively).  Second-order terms (products of two errors) are
+   absorbed by requiring every bound to stay below 2^(p-64) units, i.e. a
+   relative error below 2^-64; a bound that grows past that, or past
+   ADH_BOUND_MAX, makes the engine ask for more precision. */
+#ifndef ADH_IMPL_H
+#define ADH_IMPL_H
+
+#include <math.h>
+#include "adhcoef.h"
+
+#define ADH_UP(x) ((x) * (1.0 + 0x1p-40))
+#define ADH_BOUND_MAX 0x1p900
+
+/* Rounding error of an MPFR result v at precision p, in absolute units of
+   2^-p: at most half an ulp, 2^(EXP(v) - p - 1), and none if the
+   operation was exact (ternary value 0). */
+static inline double
+adh_round_abs (const mpfr_t v, int inex)
+{
+  mpfr_exp_t e;
+  if (inex == 0 || mpfr_zero_p (v))
+    return 0.0;
+  e = mpfr_get_exp (v);
+  return e < -1000 ? 0x1p-1000 : ldexp (0.5, (int) e);
+}
+
+/* The same in relative units: half an ulp is at most 2^-p relatively. */
+static inline double
+adh_round_rel (int inex)
+{
+  return inex == 0 ? 0.0 : 1.0;
+}
+
+/* An upper bound of |v| as a double (the values it is used on are of
+   moderate size). */
+static inline double
+adh_abs_up (const mpfr_t v)
+{
+  return fabs (mpfr_get_d (v, MPFR_RNDA));
+}
+
+/* |a b - A B| for |a - A| <= ea, |b - B| <= eb, all in units of 2^-p,
+   when both bounds are usable: ea eb 2^-p <= min(ea, eb) 2^-64 then. */
+static inline double
+adh_err_mul (const mpfr_t a, double ea, const mpfr_t b, double eb)
+{
+  return adh_abs_up (a) * eb + adh_abs_up (b) * ea + fmin (ea, eb) * 0x1p-60;
+}
+
+/* A bound is usable while its second-order terms are negligible. */
+static inline int
+adh_bound_ok (double e, mpfr_prec_t p)
+{
+  return e <= ADH_BOUND_MAX && (p > 1000 || e <= ldexp (1.0, (int) p - 64));
+}
+
+/* Relative bound of a value from its absolute bound; +inf when the ball
+   contains zero or the result is not usable. */
+double adh_abs_to_rel (const mpfr_t v, double e_abs, mpfr_prec_t p);
+
+/* Absolute bound from a relative one: |v| rel <= rel 2^EXP(v). */
+double adh_rel_to_abs (const mpfr_t v, double e_rel);
+
+/* gamma_0 by the Cohen-Rodriguez Villegas-Zagier acceleration of
+   2 tau sum (-1)^k/((2k+1)^2 + tau^2); rop at precision p, error bound
+   returned in absolute units of 2^-p, tau taken as exact. */
+double adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau);
+
+/* The scalars of a run at precision p, with absolute bounds. */
+typedef struct
+{
+  mpfr_t tau, c, delta0, gamma0;   /* c = 1 + tau^2 */
+  mpfr_t one;
+  double e_tau, e_c, e_delta0, e_gamma0;
+  int tau_zero;
+} adh_scalars;
+
+void adh_scalars_init (adh_scalars *s, mpfr_prec_t p);
+void adh_scalars_clear (adh_scalars *s);
+int adh_scalars_compute (adh_scalars *s, const adh_material *m);
+
+/* One chain of the difference form: X_m and Delta_m = X_m - X_{m-2},
+   with absolute bounds, for X = gamma or delta and m of one parity. */
+enum { ADH_CHAIN_GAMMA = 0, ADH_CHAIN_DELTA = 1 };
+typedef struct
+{
+  int kind;
+  long m;
+  mpfr_t x, d;
+  double ex, ed;
+} adh_chain;
+
+void adh_chain_init (adh_chain *c, int kind, int parity, mpfr_prec_t p);
+void adh_chain_clear (adh_chain *c);
+/* X_m for m = parity (0 or 1) from the scalars. */
+void adh_chain_start (adh_chain *c, const adh_scalars *s);
+/* Advance a chain from m to m + 2; ADH_OK, or ADH_EROUND when the bound
+   is no longer usable. */
+int adh_chain_step (adh_chain *c, const adh_scalars *s, mpfr_t tmp);
+
+/* The coefficients (coef.c); each returns a relative bound, +inf if an
+   input ball contains zero. */
+double adh_coef_A1 (mpfr_t A, const adh_scalars *s, const mpfr_t d1,
+                    double e_d1);
+double adh_coef_A2 (mpfr_t A, const adh_scalars *s, const mpfr_t d1,
+                    double e_d1, const mpfr_t d2, double e_d2);
+double adh_coef_An (mpfr_t A, double rho_A, const mpfr_t num,
+                    double rho_num, const mpfr_t dn, double rho_dn);
+double adh_coef_F (mpfr_t F, long k, const mpfr_t dk, double rho_dk,
+                   const mpfr_t A, double rho_A, const adh_scalars *s);
+double adh_coef_times (mpfr_t rop, int sign, const mpfr_t F, double rho_F,
+                       const mpfr_t x, double rho_x);
+
+/* adh_ball_get_str by mpfr_get_str alone: the fallback of the fast
+   conversion, and its reference in the tests (rad > 0, mid != 0). */
+int adh_ball_get_str_mpfr (char *buf, const adh_ball *b, int digits);
+
+#endif /* ADH_IMPL_H */

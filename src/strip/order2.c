@@ -1,0 +1,399 @@
+/* order2.c -- the O((a/h)^2) model: the kernels to b_j z^2 (beyond the paper).
+
+   Keeping k_j(z) = -ln|z| + c_j + b_j z^2 in (1.1) adds to (1.4), with
+   beta_j = 2 b_j/h^2, M_j = int x q_j dx and the symmetric case (P_1 = 0,
+   M_2 = 0):
+       m u' + mu P_2 + beta_1 M_1 = -pi chi q_2 + int q_1/(xi - x) dxi,
+       m v' - beta_2 x P_2       = -pi chi q_1 - int q_2/(xi - x) dxi,
+   so that in (2.4) g~' = x rho(a), rho = 1/R + beta_2 P_2/m, and
+   phi~' = psi + c(a), c = (mu P_2 + beta_1 M_1)/m.  The solvability
+   condition and the two moments of (2.6) (docs/math.md, "The O((a/h)^2)
+   model") then read, for all a:
+       (C) a tau delta_0 rho + L1(a; psi) + delta_0 c = 0,
+       (P) P_2 = (m/delta_0) [a^2 delta_2 rho - L2(a; psi) - c a tau delta_0],
+       (M) M_1 = -(m/delta_0) [-rho a^3 tau (1 + tau^2) delta_0/6
+                 + sum_j p_j a^(j+2) (delta_{j+2} + tau gamma_{j+1}
+                                      - (1 + tau^2) delta_j/2)],
+   with psi = sum_j p_j x^j.  As power series in a they are solved term by
+   term: the coefficient of a^k in (P) needs p_{k-1} and lower ones, in (M)
+   p_{k-2}, and (C) at a^k then gives
+       p_k = -delta_0 (tau rho_{k-1} + c_k)/delta_k.
+   With beta_1 = beta_2 = 0 this is exactly the series (2.19) (p_k =
+   mu^(k-1) A_k^0/R); with tau = 0 it gives P_2 = m a^2/(2R)/(1 - b_2 a^2/h^2)
+   whatever mu (gamma_n = 0).  All in balls; the tail of sum P_k a^k is
+   bounded by C (a B)^N/(1 - a B), B = ADH_RADIUS_MARGIN (|mu|/rho +
+   sqrt(max(|beta_1|, |beta_2|))) (the series in mu a has radius rho, a
+   pure beta coupling like 1/(1 - b_2 a^2/h^2) the radius
+   sqrt(2/|beta_2|)), C the largest |P_k| B^-k over twice the terms
+   summed: the same kind of assumption as load.c's. */
+#include <math.h>
+#include <stdlib.h>
+#include "adhcoef_strip.h"
+
+struct adh_order2
+{
+  mpfr_prec_t prec;
+  long n;                   /* coefficients 0..n-1 */
+  adh_xball *P, *M, *p, *c, *rho;
+  double log_B, log_C;     /* |P_k| <= (m/(2R)) C B^k, assumed beyond n */
+  double log_scale;        /* ln(m/(2R)) */
+  double target;           /* relative: the tail below e^target P_2 */
+};
+
+static void
+xb_array_free (adh_xball *a, long n)
+{
+  if (a == NULL)
+    return;
+  for (long i = 0; i < n; i++)
+    adh_xball_clear (&a[i]);
+  free (a);
+}
+
+static adh_xball *
+xb_array (long n, mpfr_prec_t prec)
+{
+  adh_xball *a = malloc ((size_t) n * sizeof *a);
+  if (a)
+    for (long i = 0; i < n; i++)
+      adh_xball_init (&a[i], prec);
+  return a;
+}
+
+void
+adh_order2_free (adh_order2 *o)
+{
+  if (o == NULL)
+    return;
+  xb_array_free (o->P, o->n);
+  xb_array_free (o->M, o->n);
+  xb_array_free (o->p, o->n);
+  xb_array_free (o->c, o->n);
+  xb_array_free (o->rho, o->n);
+  free (o);
+}
+
+/* The engine's gamma_n, delta_n for n <= nmax, as balls. */
+typedef struct
+{
+  adh_xball *g, *d, tau;
+} rows_ctx;
+
+static int
+keep_row (void *vc, const adh_row *row)
+{
+  rows_ctx *c = (rows_ctx *) vc;
+  adh_xball_set_ball (&c->g[row->n], &row->gamma);
+  adh_xball_set_ball (&c->d[row->n], &row->delta);
+  if (row->n == 0)
+    adh_xball_set_ball (&c->tau, row->tau);
+  return ADH_OK;
+}
+
+/* ln a for a rational a > 0 (a double would underflow below 1e-308). */
+static double
+log_q (const mpq_t a)
+{
+  mpfr_t t;
+  double l;
+  if (mpq_sgn (a) <= 0)
+    return -INFINITY;
+  mpfr_init2 (t, 64);
+  mpfr_set_q (t, a, MPFR_RNDU);
+  mpfr_log (t, t, MPFR_RNDU);
+  l = mpfr_get_d (t, MPFR_RNDU);
+  mpfr_clear (t);
+  return l;
+}
+
+/* The terms of sum P_k a^k to sum at ln a = la so that the tail
+   (m/(2R)) C (aB)^N/(1 - aB) is below e^target (m/(2R)) a^2 (P_2 is
+   about (m/(2R)) a^2/delta_1); -1 beyond the radius. */
+static long
+terms_for (const adh_order2 *o, double la)
+{
+  double lq = la + o->log_B, q, n;
+  if (!(lq < 0))
+    return -1;
+  q = exp (lq);
+  n = ceil ((o->target + 2 * la - o->log_C + log1p (-q)) / lq);
+  return n < 3 ? 3 : n > 1e15 ? (long) 1e15 : (long) n;
+}
+
+static void
+arrays_free (adh_order2 *o)
+{
+  xb_array_free (o->P, o->n);
+  xb_array_free (o->M, o->n);
+  xb_array_free (o->p, o->n);
+  xb_array_free (o->c, o->n);
+  xb_array_free (o->rho, o->n);
+  o->P = o->M = o->p = o->c = o->rho = NULL;
+}
+
+/* The coefficients k < N, and log_C over them. */
+static int
+build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
+       long N)
+{
+  rows_ctx rc;
+  int st = ADH_OK;
+  mpfr_prec_t prec = o->prec;
+  adh_xball t, u, v, w, k6, half_c;
+
+  arrays_free (o);
+  o->n = N;
+  rc.g = xb_array (N + 3, prec);
+  rc.d = xb_array (N + 3, prec);
+  adh_xball_init (&rc.tau, prec);
+  o->P = xb_array (N, prec);
+  o->M = xb_array (N, prec);
+  o->p = xb_array (N, prec);
+  o->c = xb_array (N, prec);
+  o->rho = xb_array (N, prec);
+  if (!rc.g || !rc.d || !o->P || !o->M || !o->p || !o->c || !o->rho)
+    st = ADH_ENOMEM;
+  else
+    st = adh_run (m, N + 2, prec, keep_row, &rc);
+  adh_xball_init (&t, prec);
+  adh_xball_init (&u, prec);
+  adh_xball_init (&v, prec);
+  adh_xball_init (&w, prec);
+  adh_xball_init (&k6, prec);
+  adh_xball_init (&half_c, prec);
+  if (st == ADH_OK)
+    {
+      const adh_xball *tau = &rc.tau, *d0 = &rc.d[0];
+      adh_xball m_d0, td0;   /* m/delta_0, tau delta_0 */
+      adh_xball_init (&m_d0, prec);
+      adh_xball_init (&td0, prec);
+      st = adh_xball_div (&m_d0, &in->m, d0);
+      adh_xball_mul (&td0, tau, d0);
+      /* k6 = tau (1 + tau^2) delta_0/6, half_c = (1 + tau^2)/2 */
+      adh_xball_mul (&half_c, tau, tau);
+      adh_xball_set_si (&t, 1);
+      adh_xball_add (&half_c, &half_c, &t);
+      adh_xball_mul (&k6, &half_c, tau);
+      adh_xball_mul (&k6, &k6, d0);
+      adh_xball_set_si (&t, 6);
+      adh_xball_div (&k6, &k6, &t);
+      adh_xball_set_si (&t, 2);
+      adh_xball_div (&half_c, &half_c, &t);
+      o->log_C = -INFINITY;
+      for (long k = 0; k < N && st == ADH_OK; k++)
+        {
+          /* P_k = (m/delta_0) [delta_2 rho_{k-2} - p_{k-1} gamma_k
+                                - c_{k-1} tau delta_0] */
+          mpfr_set_zero (u.mid, 1);
+          mpfr_set_zero (u.rad, 1);
+          if (k >= 2)
+            adh_xball_mul (&u, &rc.d[2], &o->rho[k - 2]);
+          if (k >= 1)
+            {
+              adh_xball_mul (&t, &o->p[k - 1], &rc.g[k]);
+              adh_xball_sub (&u, &u, &t);
+              adh_xball_mul (&t, &o->c[k - 1], &td0);
+              adh_xball_sub (&u, &u, &t);
+            }
+          adh_xball_mul (&o->P[k], &m_d0, &u);
+          /* M_k = -(m/delta_0) [-rho_{k-3} k6 + p_{k-2} (delta_k
+                   + tau gamma_{k-1} - (1 + tau^2) delta_{k-2}/2)] */
+          mpfr_set_zero (u.mid, 1);
+          mpfr_set_zero (u.rad, 1);
+          if (k >= 3)
+            {
+              adh_xball_mul (&t, &o->rho[k - 3], &k6);
+              adh_xball_sub (&u, &u, &t);
+            }
+          if (k >= 2)
+            {
+              adh_xball_mul (&v, tau, &rc.g[k - 1]);
+              adh_xball_add (&v, &v, &rc.d[k]);
+              adh_xball_mul (&w, &half_c, &rc.d[k - 2]);
+              adh_xball_sub (&v, &v, &w);
+              adh_xball_mul (&t, &o->p[k - 2], &v);
+              adh_xball_add (&u, &u, &t);
+            }
+          adh_xball_mul (&o->M[k], &m_d0, &u);
+          mpfr_neg (o->M[k].mid, o->M[k].mid, MPFR_RNDN);
+          /* rho_k = beta_2 P_k/m (+ 1/R at k = 0), c_k = (mu P_k + beta_1 M_k)/m */
+          adh_xball_mul (&t, &in->beta2, &o->P[k]);
+          st = adh_xball_div (&o->rho[k], &t, &in->m);
+          if (k == 0)
+            adh_xball_add (&o->rho[0], &o->rho[0], &in->inv_R);
+          adh_xball_mul (&t, &in->mu, &o->P[k]);
+          adh_xball_mul (&u, &in->beta1, &o->M[k]);
+          adh_xball_add (&t, &t, &u);
+          if (st == ADH_OK)
+            st = adh_xball_div (&o->c[k], &t, &in->m);
+          /* p_k = -delta_0 (tau rho_{k-1} + c_k)/delta_k, k >= 1 */
+          if (k >= 1 && st == ADH_OK)
+            {
+              adh_xball_mul (&t, tau, &o->rho[k - 1]);
+              adh_xball_add (&t, &t, &o->c[k]);
+              adh_xball_mul (&t, &t, d0);
+              st = adh_xball_div (&o->p[k], &t, &rc.d[k]);
+              mpfr_neg (o->p[k].mid, o->p[k].mid, MPFR_RNDN);
+            }
+          {
+            mpfr_t mg;
+            long e;
+            double dd;
+            mpfr_init2 (mg, 64);
+            adh_xball_mag (mg, &o->P[k]);
+            dd = mpfr_get_d_2exp (&e, mg, MPFR_RNDU);
+            if (dd > 0)
+              o->log_C = fmax (o->log_C, log (dd) + e * ADH_LN2 - o->log_scale - k * o->log_B);
+            mpfr_clear (mg);
+          }
+        }
+      adh_xball_clear (&m_d0);
+      adh_xball_clear (&td0);
+    }
+  adh_xball_clear (&t);
+  adh_xball_clear (&u);
+  adh_xball_clear (&v);
+  adh_xball_clear (&w);
+  adh_xball_clear (&k6);
+  adh_xball_clear (&half_c);
+  xb_array_free (rc.g, N + 3);
+  xb_array_free (rc.d, N + 3);
+  adh_xball_clear (&rc.tau);
+  return st;
+}
+
+int
+adh_order2_new (adh_order2 **op, const adh_material *m,
+                const adh_order2_input *in, mpfr_prec_t bits, double amax)
+{
+  adh_order2 *o = calloc (1, sizeof *o);
+  long N, need;
+  double q, rho, la = log (amax);
+  int st = ADH_OK;
+  mpfr_t r, r2;
+
+  *op = NULL;
+  if (o == NULL)
+    return ADH_ENOMEM;
+  o->prec = bits + 32;
+  o->target = -((double) bits + 8) * ADH_LN2;
+  mpfr_inits2 (64, r, r2, (mpfr_ptr) 0);
+  rho = in->rho;
+  adh_xball_mag (r, &in->mu);
+  q = mpfr_get_d (r, MPFR_RNDU) / rho;
+  adh_xball_mag (r, &in->beta1);
+  adh_xball_mag (r2, &in->beta2);
+  q += sqrt (fmax (mpfr_get_d (r, MPFR_RNDU), mpfr_get_d (r2, MPFR_RNDU)));
+  /* ln(m/(2R)) */
+  mpfr_mul (r, in->m.mid, in->inv_R.mid, MPFR_RNDN);
+  mpfr_abs (r, r, MPFR_RNDN);
+  mpfr_div_2ui (r, r, 1, MPFR_RNDN);
+  mpfr_log (r, r, MPFR_RNDN);
+  o->log_scale = mpfr_get_d (r, MPFR_RNDN);
+  mpfr_clears (r, r2, (mpfr_ptr) 0);
+  o->log_B = log (ADH_RADIUS_MARGIN * q);
+  if (!(la + o->log_B < 0))
+    {
+      free (o);
+      return ADH_ERANGE;
+    }
+  /* first with C = B^-2 (P_2 ~ (m/(2R)) a^2), then as many terms as the
+     observed C asks for, computed twice over */
+  o->log_C = -2 * o->log_B;
+  need = terms_for (o, la);
+  for (int attempt = 0; attempt < 4 && st == ADH_OK; attempt++)
+    {
+      N = 2 * need + 8;
+      if (N > ADH_LOAD_TERMS_LIMIT)
+        {
+          st = ADH_ELIMIT;
+          break;
+        }
+      if ((st = build (o, m, in, N)) != ADH_OK)
+        break;
+      need = terms_for (o, la);
+      if (2 * need + 8 <= o->n)
+        break;
+      if (attempt == 3)
+        st = ADH_ELIMIT;
+    }
+  if (st != ADH_OK)
+    {
+      adh_order2_free (o);
+      return st;
+    }
+  *op = o;
+  return ADH_OK;
+}
+
+/* sum_k c_k a^k by Horner over N terms. */
+static void
+series_at (adh_xball *S, const adh_xball *c, long N, const mpq_t a,
+           mpfr_prec_t prec)
+{
+  adh_xball x;
+  adh_xball_init (&x, prec);
+  adh_xball_set_q (&x, a);
+  mpfr_set_zero (S->mid, 1);
+  mpfr_set_zero (S->rad, 1);
+  for (long k = N - 1; k >= 0; k--)
+    {
+      adh_xball_mul (S, S, &x);
+      adh_xball_add (S, S, &c[k]);
+    }
+  adh_xball_clear (&x);
+}
+
+int
+adh_order2_load (adh_xball *P2, long *terms, const adh_order2 *o,
+                 const mpq_t a)
+{
+  double la = log_q (a), l;
+  long N = terms_for (o, la);
+  mpfr_t t;
+
+  if (N < 0)
+    return ADH_ERANGE;
+  if (2 * N + 8 > o->n)
+    return ADH_ELIMIT;
+  series_at (P2, o->P, N, a, o->prec);
+  /* the tail (m/(2R)) C q^N/(1 - q), q = a B, rounded up */
+  l = o->log_scale + o->log_C + N * (la + o->log_B)
+    - log1p (-exp (la + o->log_B));
+  if (l > -INFINITY)
+    {
+      mpfr_init2 (t, 64);
+      mpfr_set_d (t, l + 1e-9 * (1 + fabs (l)), MPFR_RNDU);
+      mpfr_exp (t, t, MPFR_RNDU);
+      mpfr_add (P2->rad, P2->rad, t, MPFR_RNDU);
+      mpfr_clear (t);
+    }
+  if (terms)
+    *terms = N;
+  return ADH_OK;
+}
+
+long
+adh_order2_count (const adh_order2 *o)
+{
+  return o->n;
+}
+
+void
+adh_order2_state (double *psi, double *M1, double *c, double *rho,
+                  const adh_order2 *o, const mpq_t a, long N)
+{
+  adh_xball S;
+  adh_xball_init (&S, o->prec);
+  if (N > o->n)
+    N = o->n;
+  for (long k = 0; k < N; k++)
+    psi[k] = mpfr_get_d (o->p[k].mid, MPFR_RNDN);
+  series_at (&S, o->M, N, a, o->prec);
+  *M1 = mpfr_get_d (S.mid, MPFR_RNDN);
+  series_at (&S, o->c, N, a, o->prec);
+  *c = mpfr_get_d (S.mid, MPFR_RNDN);
+  series_at (&S, o->rho, N, a, o->prec);
+  *rho = mpfr_get_d (S.mid, MPFR_RNDN);
+  adh_xball_clear (&S);
+}

@@ -1,0 +1,438 @@
+/* strip.c -- the physical problem: a strip (E, nu, h) and a punch R.
+
+   Units: E any pressure unit, h, R, a one length unit; the load is per
+   unit length of the punch, in E times length.  Plane strain:
+   m = pi E/(2 (1 - nu^2)); plane stress: m = pi E/2 (with kappa =
+   (3 - nu)/(1 + nu)); with kappa given, nu = (3 - kappa)/4 (plane
+   strain).  mu = chi c_12/h.  What is verified how:
+   - E, h, R, a, nu, kappa are exact rationals; m/(2R) is pi times an
+     exact rational (pi correctly rounded, its half ulp in the radius);
+   - chi c_12 comes from the quadrature of constants.c at two precisions
+     and two forms of its integral; its radius is the larger of their
+     estimated errors and their difference, times 2^ADH_CONST_SAFETY_BITS
+     (the same standard as `adhcoef constants`);
+   - G(mu a) is the ball of load.c (verified terms, the tail bounded as
+     documented there). */
+#include <math.h>
+#include <stdlib.h>
+#include "adhcoef_strip.h"
+
+static void
+set_nu_factor (mpq_t f, const adh_material *m)
+{
+  /* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress) */
+  mpq_t nu;
+  mpq_init (nu);
+  if (m->input == ADH_INPUT_NU)
+    mpq_set (nu, m->given);
+  else
+    {
+      /* nu = (3 - kappa)/4 */
+      mpq_set_ui (nu, 3, 1);
+      mpq_sub (nu, nu, m->kappa);
+      mpq_set_ui (f, 4, 1);
+      mpq_div (nu, nu, f);
+    }
+  if (m->input == ADH_INPUT_NU && m->plane == ADH_PLANE_STRESS)
+    mpq_set_ui (f, 1, 1);
+  else
+    {
+      mpq_mul (nu, nu, nu);
+      mpq_set_ui (f, 1, 1);
+      mpq_sub (f, f, nu);
+      mpq_inv (f, f);
+    }
+  mpq_clear (nu);
+}
+
+/* chi c_12, b_1, b_2 at precision prec as balls, checked as above. */
+static int
+kernel_balls (adh_xball *chi_c12, adh_xball *b1, adh_xball *b2,
+              const adh_material *m, mpfr_prec_t prec)
+{
+  mpfr_t v1[ADH_CONST_N], e1[ADH_CONST_N], v2[ADH_CONST_N], e2[ADH_CONST_N];
+  mpfr_t d, s;
+  int st1, st2, st = ADH_OK;
+  const int which[3] = { ADH_CONST_CHI_C12, ADH_CONST_B1, ADH_CONST_B2 };
+  adh_xball *out[3] = { chi_c12, b1, b2 };
+
+  for (int j = 0; j < ADH_CONST_N; j++)
+    {
+      mpfr_init2 (v1[j], prec);
+      mpfr_init2 (v2[j], prec + 64);
+      mpfr_init2 (e1[j], 64);
+      mpfr_init2 (e2[j], 64);
+    }
+  mpfr_inits2 (64, d, s, (mpfr_ptr) 0);
+  st1 = adh_const_eval (v1, e1, m, prec, ADH_CONST_FORM_HALFLINE);
+  st2 = adh_const_eval (v2, e2, m, prec + 64, ADH_CONST_FORM_SPLIT);
+  if (st1 == ADH_ENOMEM || st2 == ADH_ENOMEM)
+    st = ADH_ENOMEM;
+  else if (st1 != ADH_OK || st2 != ADH_OK)
+    st = ADH_EPREC;
+  for (int k = 0; k < 3 && st == ADH_OK; k++)
+    {
+      int i = which[k];
+      /* the two forms must agree within their estimates */
+      mpfr_sub (d, v1[i], v2[i], MPFR_RNDA);
+      mpfr_abs (d, d, MPFR_RNDU);
+      mpfr_add (s, e1[i], e2[i], MPFR_RNDU);
+      if (mpfr_cmp (d, s) > 0)
+        st = ADH_EPREC;
+      mpfr_max (d, d, e1[i], MPFR_RNDU);
+      mpfr_max (d, d, e2[i], MPFR_RNDU);
+      mpfr_mul_2ui (d, d, ADH_CONST_SAFETY_BITS, MPFR_RNDU);
+      adh_xball_set_fr_err (out[k], v2[i], d);
+    }
+  for (int j = 0; j < ADH_CONST_N; j++)
+    mpfr_clears (v1[j], v2[j], e1[j], e2[j], (mpfr_ptr) 0);
+  mpfr_clears (d, s, (mpfr_ptr) 0);
+  return st;
+}
+
+int
+adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
+                const mpq_t h, const mpq_t R, mpfr_prec_t bits, long K)
+{
+  mpq_t f;
+  adh_xball pi;
+  int s;
+
+  st->prec = bits + 32;
+  st->bits = bits;
+  st->K = K;
+  st->ser = NULL;
+  st->xmax = 0;
+  st->order = 1;
+  st->o2 = NULL;
+  st->o2_amax = 0;
+  adh_material_init (&st->mat);
+  adh_material_set (&st->mat, m);
+  mpq_inits (st->E, st->h, st->R, f, (mpq_ptr) 0);
+  mpq_set (st->E, E);
+  mpq_set (st->h, h);
+  mpq_set (st->R, R);
+  adh_xball_init (&st->chi_c12, st->prec);
+  adh_xball_init (&st->mfac, st->prec);
+  adh_xball_init (&st->mu, st->prec);
+  adh_xball_init (&st->delta1, st->prec);
+  adh_xball_init (&st->b1x, st->prec);
+  adh_xball_init (&st->b2x, st->prec);
+  adh_xball_init (&pi, st->prec);
+  /* m/(2R) = pi E f/(4 R) */
+  set_nu_factor (f, m);
+  mpq_mul (f, f, E);
+  mpq_div (f, f, R);
+  mpq_div_2exp (f, f, 2);
+  adh_xball_pi (&pi);
+  adh_xball_mul_q (&st->mfac, &pi, f);
+  adh_xball_clear (&pi);
+  mpq_clear (f);
+  st->rho = adh_radius (adh_material_tau_d (m), NULL);
+  s = kernel_balls (&st->chi_c12, &st->b1x, &st->b2x, m, st->prec);
+  st->b2 = mpfr_get_d (st->b2x.mid, MPFR_RNDN);
+  if (s == ADH_OK)
+    {
+      mpq_t ih;
+      mpq_init (ih);
+      mpq_inv (ih, h);
+      adh_xball_mul_q (&st->mu, &st->chi_c12, ih);
+      mpq_clear (ih);
+    }
+  return s;
+}
+
+void
+adh_strip_clear (adh_strip *st)
+{
+  adh_load_series_free (st->ser);
+  adh_order2_free (st->o2);
+  adh_xball_clear (&st->b1x);
+  adh_xball_clear (&st->b2x);
+  adh_material_clear (&st->mat);
+  mpq_clears (st->E, st->h, st->R, (mpq_ptr) 0);
+  adh_xball_clear (&st->chi_c12);
+  adh_xball_clear (&st->mfac);
+  adh_xball_clear (&st->mu);
+  adh_xball_clear (&st->delta1);
+}
+
+/* An upper bound of |mu| a as a double. */
+static double
+x_upper (const adh_strip *st, const mpq_t a)
+{
+  mpfr_t t;
+  double d;
+  mpfr_init2 (t, 64);
+  adh_xball_mag (t, &st->mu);
+  mpfr_mul_q (t, t, a, MPFR_RNDU);
+  d = mpfr_get_d (t, MPFR_RNDU);
+  mpfr_clear (t);
+  return d * (1 + 1e-12);
+}
+
+/* The order-2 series for 0 < a <= amax (with some room). */
+static int
+prepare_order2 (adh_strip *st, const mpq_t amax)
+{
+  adh_order2_input in;
+  double a = mpq_get_d (amax) * (1 + 1e-12);
+  mpq_t t;
+  int s;
+
+  if (st->o2 != NULL && a <= st->o2_amax)
+    return ADH_OK;
+  adh_order2_free (st->o2);
+  st->o2 = NULL;
+  adh_xball *b[] = { &in.m, &in.inv_R, &in.mu, &in.beta1, &in.beta2 };
+  for (int i = 0; i < 5; i++)
+    adh_xball_init (b[i], st->prec);
+  mpq_init (t);
+  /* m = 2 R (m/(2R)), beta_j = 2 b_j/h^2 */
+  mpq_mul_2exp (t, st->R, 1);
+  adh_xball_mul_q (&in.m, &st->mfac, t);
+  mpq_inv (t, st->R);
+  adh_xball_set_q (&in.inv_R, t);
+  adh_xball_set (&in.mu, &st->mu);
+  in.rho = st->rho;
+  mpq_mul (t, st->h, st->h);
+  mpq_inv (t, t);
+  mpq_mul_2exp (t, t, 1);
+  adh_xball_mul_q (&in.beta1, &st->b1x, t);
+  adh_xball_mul_q (&in.beta2, &st->b2x, t);
+  mpq_clear (t);
+  s = adh_order2_new (&st->o2, &st->mat, &in, st->bits, a * 1.0625);
+  if (s == ADH_ERANGE || s == ADH_ELIMIT)   /* the room was too much */
+    s = adh_order2_new (&st->o2, &st->mat, &in, st->bits, a);
+  else
+    a *= 1.0625;
+  if (s == ADH_OK)
+    st->o2_amax = a;
+  for (int i = 0; i < 5; i++)
+    adh_xball_clear (b[i]);
+  return s;
+}
+
+int
+adh_strip_prepare (adh_strip *st, const mpq_t amax)
+{
+  double x = x_upper (st, amax);
+  int s;
+
+  if (st->order == 2 && (s = prepare_order2 (st, amax)) != ADH_OK)
+    return s;
+  if (st->ser != NULL && (st->K > 0 || x <= st->xmax))
+    return ADH_OK;
+  adh_load_series_free (st->ser);
+  st->ser = NULL;
+  /* a little room, so that a range or a solve rarely rebuilds */
+  s = adh_load_series_new (&st->ser, &st->mat, st->bits, x * 1.0625, st->K,
+                           st->rho);
+  if ((s == ADH_ERANGE || s == ADH_ELIMIT) && st->K == 0)   /* the room */
+    s = adh_load_series_new (&st->ser, &st->mat, st->bits, x, 0, st->rho);
+  else
+    x *= 1.0625;
+  if (s != ADH_OK)
+    return s;
+  st->xmax = x;
+  adh_load_series_delta1 (&st->delta1, st->ser);
+  return ADH_OK;
+}
+
+int
+adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a, int form)
+{
+  adh_xball a2;
+  mpq_t q;
+  int s;
+
+  if ((s = adh_strip_prepare (st, a)) != ADH_OK)
+    return s;
+  mpq_init (q);
+  adh_xball_init (&a2, st->prec);
+  /* x = mu a */
+  adh_xball_mul_q (&pt->x, &st->mu, a);
+  s = adh_load_G (&pt->ratio, &pt->terms, st->ser, &pt->x, form);
+  if (s == ADH_OK)
+    {
+      /* P2 = (m/(2R)) a^2 G, P2_halfplane = (m/(2R)) a^2/delta_1,
+         ratio = delta_1 G */
+      mpq_mul (q, a, a);
+      adh_xball_mul_q (&a2, &st->mfac, q);
+      adh_xball_mul (&pt->P2, &a2, &pt->ratio);
+      s = adh_xball_div (&pt->P2_hp, &a2, &st->delta1);
+      adh_xball_mul (&pt->ratio, &pt->ratio, &st->delta1);
+      mpq_div (q, a, st->h);
+      adh_xball_set_q (&pt->eta, q);
+      if (st->order == 2)
+        s = adh_order2_load (&pt->P2_o2, &pt->terms_o2, st->o2, a);
+    }
+  adh_xball_clear (&a2);
+  mpq_clear (q);
+  return s;
+}
+
+void
+adh_strip_point_init (adh_strip_point *pt, mpfr_prec_t prec)
+{
+  adh_xball_init (&pt->x, prec);
+  adh_xball_init (&pt->P2, prec);
+  adh_xball_init (&pt->P2_hp, prec);
+  adh_xball_init (&pt->ratio, prec);
+  adh_xball_init (&pt->eta, prec);
+  adh_xball_init (&pt->a, prec);
+  adh_xball_init (&pt->P2_o2, prec);
+  pt->terms_o2 = 0;
+  pt->terms = 0;
+}
+
+void
+adh_strip_point_clear (adh_strip_point *pt)
+{
+  adh_xball_clear (&pt->x);
+  adh_xball_clear (&pt->P2);
+  adh_xball_clear (&pt->P2_hp);
+  adh_xball_clear (&pt->ratio);
+  adh_xball_clear (&pt->eta);
+  adh_xball_clear (&pt->a);
+  adh_xball_clear (&pt->P2_o2);
+}
+
+/* Is the verified P2 ball of pt strictly below (dir < 0) or above P? */
+static int
+ball_vs (const adh_xball *b, const mpq_t P, int dir)
+{
+  mpfr_t t;
+  int ok;
+  mpfr_init2 (t, mpfr_get_prec (b->mid) + 64);
+  if (dir < 0)
+    {
+      mpfr_add (t, b->mid, b->rad, MPFR_RNDU);
+      ok = mpfr_cmp_q (t, P) < 0;
+    }
+  else
+    {
+      mpfr_sub (t, b->mid, b->rad, MPFR_RNDD);
+      ok = mpfr_cmp_q (t, P) > 0;
+    }
+  mpfr_clear (t);
+  return ok;
+}
+
+int
+adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P)
+{
+  mpfr_prec_t p = st->prec;
+  mpfr_t a, c, G, dG, x, f, df, t;
+  mpq_t q, alo, ahi;
+  int s = ADH_OK, found = 0;
+
+  mpfr_inits2 (p, a, c, G, dG, x, f, df, t, (mpfr_ptr) 0);
+  mpq_inits (q, alo, ahi, (mpq_ptr) 0);
+  /* the frictionless a = sqrt(P/(m/(2R))) to start (G varies by a few
+     per cent), then Newton on (m/(2R)) a^2 G(mu a) = P with the
+     midpoints */
+  mpfr_set_q (a, P, MPFR_RNDN);
+  mpfr_div (a, a, st->mfac.mid, MPFR_RNDN);
+  mpfr_sqrt (a, a, MPFR_RNDN);
+  for (int it = 0; it < 200; it++)
+    {
+      mpfr_get_q (q, a);
+      mpq_set_ui (alo, 9, 8);            /* room for the iterates */
+      mpq_mul (q, q, alo);
+      if ((s = adh_strip_prepare (st, q)) != ADH_OK)
+        goto done;
+      mpfr_mul (x, st->mu.mid, a, MPFR_RNDN);
+      adh_load_G_approx (G, dG, st->ser, x);
+      /* f = mfac a^2 G - P, f' = mfac (2 a G + mu a^2 G') */
+      mpfr_mul (f, a, a, MPFR_RNDN);
+      mpfr_mul (f, f, G, MPFR_RNDN);
+      mpfr_mul (f, f, st->mfac.mid, MPFR_RNDN);
+      mpfr_sub_q (f, f, P, MPFR_RNDN);
+      mpfr_mul (df, x, dG, MPFR_RNDN);
+      mpfr_mul_2ui (t, G, 1, MPFR_RNDN);
+      mpfr_add (df, df, t, MPFR_RNDN);
+      mpfr_mul (df, df, a, MPFR_RNDN);
+      mpfr_mul (df, df, st->mfac.mid, MPFR_RNDN);
+      if (mpfr_sgn (df) <= 0)
+        {
+          s = ADH_ERANGE;
+          goto done;
+        }
+      mpfr_div (t, f, df, MPFR_RNDN);
+      mpfr_sub (a, a, t, MPFR_RNDN);
+      if (mpfr_sgn (a) <= 0)
+        {
+          s = ADH_ERANGE;
+          goto done;
+        }
+      if (mpfr_zero_p (t)
+          || mpfr_get_exp (t) < mpfr_get_exp (a) - (mpfr_exp_t) p + 8)
+        {
+          found = 1;
+          break;
+        }
+    }
+  if (!found)
+    {
+      s = ADH_EPREC;
+      goto done;
+    }
+  /* bracket: P_2(a (1 - eps)) < P < P_2(a (1 + eps)), verified; the
+     continuity of P_2 puts a root between */
+  s = ADH_EROUND;
+  for (mpfr_exp_t k = (mpfr_exp_t) st->bits + 4; k > (mpfr_exp_t) st->bits / 2;
+       k -= 16)
+    {
+      mpfr_set_ui_2exp (t, 1, -k, MPFR_RNDN);
+      mpfr_ui_sub (t, 1, t, MPFR_RNDN);
+      mpfr_mul (f, a, t, MPFR_RNDD);
+      mpfr_get_q (alo, f);
+      mpfr_set_ui_2exp (t, 1, -k, MPFR_RNDN);
+      mpfr_add_ui (t, t, 1, MPFR_RNDN);
+      mpfr_mul (f, a, t, MPFR_RNDU);
+      mpfr_get_q (ahi, f);
+      if ((s = adh_strip_load (pt, st, alo, ADH_LOAD_FORM_217)) != ADH_OK)
+        goto done;
+      if (!ball_vs (&pt->P2, P, -1))
+        {
+          s = ADH_EROUND;
+          continue;
+        }
+      if ((s = adh_strip_load (pt, st, ahi, ADH_LOAD_FORM_217)) != ADH_OK)
+        goto done;
+      if (!ball_vs (&pt->P2, P, +1))
+        {
+          s = ADH_EROUND;
+          continue;
+        }
+      /* the root as a ball: the midpoint of the bracket, half its width */
+      mpq_add (q, alo, ahi);
+      mpq_div_2exp (q, q, 1);
+      adh_xball_set_q (&pt->a, q);
+      mpq_sub (q, ahi, alo);
+      mpq_div_2exp (q, q, 1);
+      mpfr_set_q (t, q, MPFR_RNDU);
+      mpfr_add (pt->a.rad, pt->a.rad, t, MPFR_RNDU);
+      /* and the rest of the row at the midpoint, for the table */
+      mpq_add (q, alo, ahi);
+      mpq_div_2exp (q, q, 1);
+      s = adh_strip_load (pt, st, q, ADH_LOAD_FORM_217);
+      if (s == ADH_OK)
+        {
+          /* uniqueness: P_2 increases on [0, a_hi] */
+          mpfr_t X;
+          mpfr_init2 (X, 64);
+          adh_xball_mag (X, &st->mu);
+          mpfr_mul_q (X, X, ahi, MPFR_RNDU);
+          if (!(adh_load_slope_lower (st->ser, mpfr_get_d (X, MPFR_RNDU)) > 0))
+            s = ADH_ERANGE;
+          mpfr_clear (X);
+        }
+      break;
+    }
+done:
+  mpfr_clears (a, c, G, dG, x, f, df, t, (mpfr_ptr) 0);
+  mpq_clears (q, alo, ahi, (mpq_ptr) 0);
+  return s;
+}
