@@ -115,6 +115,34 @@ typedef struct
   mpfr_exp_t rad_exp;
 } adh_ball;
 
+/* Ball arithmetic (ball.c).  Each operation returns a ball containing
+   the exact result for any points of its operands' balls, the rounding
+   of the midpoint included; the result may alias an operand.  The
+   midpoint keeps the precision the result was initialised with. */
+void adh_ball_init (adh_ball *b, mpfr_prec_t prec);   /* 0 +- 0 */
+void adh_ball_clear (adh_ball *b);
+void adh_ball_set (adh_ball *rop, const adh_ball *op);
+void adh_ball_set_q (adh_ball *rop, const mpq_t q);
+void adh_ball_set_si (adh_ball *rop, long v);
+/* mid = v (rounded), rad = |err|. */
+void adh_ball_set_fr_err (adh_ball *rop, const mpfr_t v, const mpfr_t err);
+void adh_ball_const_pi (adh_ball *rop);
+/* rad += |err|. */
+void adh_ball_add_error (adh_ball *b, const mpfr_t err);
+/* The radius as an MPFR number (rounded up to rop's precision), and the
+   radius set from one (rounded up to 53 bits). */
+void adh_ball_get_rad (mpfr_t rop, const adh_ball *b);
+void adh_ball_set_rad (adh_ball *b, const mpfr_t rad);
+/* |mid| + rad rounded up: an upper bound of |x| over the ball. */
+void adh_ball_abs_bound (mpfr_t rop, const adh_ball *b);
+void adh_ball_add (adh_ball *rop, const adh_ball *a, const adh_ball *b);
+void adh_ball_sub (adh_ball *rop, const adh_ball *a, const adh_ball *b);
+void adh_ball_mul (adh_ball *rop, const adh_ball *a, const adh_ball *b);
+void adh_ball_mul_q (adh_ball *rop, const adh_ball *a, const mpq_t q);
+void adh_ball_mul_2si (adh_ball *rop, const adh_ball *a, long k);
+/* ADH_EROUND when the ball b contains 0 (rop unchanged then). */
+int adh_ball_div (adh_ball *rop, const adh_ball *a, const adh_ball *b);
+
 /* Round b to the precision of rop in direction rnd.  ADH_OK when rop is
    then the correctly rounded exact value; ADH_EROUND when b is too wide to
    decide (rop is unspecified then). */
@@ -142,33 +170,6 @@ mpfr_prec_t adh_digits_to_bits (int digits);
    printed with adh_ball_get_str at `digits` digits (it covers the guard
    digits of the rounding test). */
 mpfr_prec_t adh_target_bits_for_digits (int digits);
-
-/* ---------------------------------------------------------------- */
-/* Balls with an MPFR radius (xball.c).                              */
-
-typedef struct
-{
-  mpfr_t mid;   /* at the working precision */
-  mpfr_t rad;   /* 64 bits, rounded up: |exact - mid| <= rad */
-} adh_xball;
-
-void adh_xball_init (adh_xball *b, mpfr_prec_t prec);   /* 0 +- 0 */
-void adh_xball_clear (adh_xball *b);
-void adh_xball_set (adh_xball *r, const adh_xball *a);
-void adh_xball_set_ball (adh_xball *r, const adh_ball *b);
-void adh_xball_set_q (adh_xball *r, const mpq_t q);
-void adh_xball_set_si (adh_xball *r, long v);
-void adh_xball_set_fr_err (adh_xball *r, const mpfr_t v, const mpfr_t err);
-void adh_xball_pi (adh_xball *r);
-void adh_xball_mag (mpfr_t rop, const adh_xball *a);  /* |mid| + rad, up */
-void adh_xball_add (adh_xball *r, const adh_xball *a, const adh_xball *b);
-void adh_xball_sub (adh_xball *r, const adh_xball *a, const adh_xball *b);
-void adh_xball_mul (adh_xball *r, const adh_xball *a, const adh_xball *b);
-void adh_xball_mul_q (adh_xball *r, const adh_xball *a, const mpq_t q);
-/* ADH_EROUND when b contains 0 (r unchanged then). */
-int adh_xball_div (adh_xball *r, const adh_xball *a, const adh_xball *b);
-/* Into an adh_ball (rop->mid initialised: its precision is kept). */
-void adh_xball_get_ball (adh_ball *rop, const adh_xball *a);
 
 /* ---------------------------------------------------------------- */
 /* The engine: a stream of rows n = 0..nmax.                         */

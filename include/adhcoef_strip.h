@@ -179,8 +179,8 @@ int adh_load_series_new (adh_load_series **s, const adh_material *m,
 void adh_load_series_free (adh_load_series *s);
 long adh_load_series_count (const adh_load_series *s);  /* terms stored */
 double adh_load_series_rho (const adh_load_series *s);
-void adh_load_series_delta1 (adh_xball *rop, const adh_load_series *s);
-void adh_load_series_rK (adh_xball *rop, const adh_load_series *s);
+void adh_load_series_delta1 (adh_ball *rop, const adh_load_series *s);
+void adh_load_series_rK (adh_ball *rop, const adh_load_series *s);
 
 /* The coefficients of Psi(u) = a^-1 R psi(a u) = sum_k w[k] |u|^(k+1)
    at x = mu a, in double: w[k] = x^k A_{k+1}^0 for k < N (the series) or
@@ -193,14 +193,14 @@ long adh_load_series_psi (double *w, double *cK, long N,
 /* G(x) = P_2/(m a^2/(2R)) as a ball (G initialised), x = mu a a ball;
    *terms (may be NULL) the terms summed.  ADH_ERANGE beyond the radius,
    ADH_ELIMIT if |x| needs more terms than stored (|x| > xmax). */
-int adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
-                const adh_xball *x, int form);
+int adh_load_G (adh_ball *G, long *terms, const adh_load_series *s,
+                const adh_ball *x, int form);
 
 /* The series truncated after N terms, without its tail (for the tests
    of convergence); ADH_ERANGE for the closed form or N beyond the terms
    stored. */
-int adh_load_G_truncated (adh_xball *G, const adh_load_series *s,
-                          const adh_xball *x, long N, int form);
+int adh_load_G_truncated (adh_ball *G, const adh_load_series *s,
+                          const adh_ball *x, long N, int form);
 
 /* G and G' from the midpoints, form (2.17): for Newton's method. */
 void adh_load_G_approx (mpfr_t G, mpfr_t dG, const adh_load_series *s,
@@ -219,7 +219,7 @@ typedef struct adh_order2 adh_order2;
    the material's adh_radius rho. */
 typedef struct
 {
-  adh_xball m, inv_R, mu, beta1, beta2;
+  adh_ball m, inv_R, mu, beta1, beta2;
   double rho;
 } adh_order2_input;
 
@@ -233,7 +233,7 @@ void adh_order2_free (adh_order2 *o);
 long adh_order2_count (const adh_order2 *o);
 /* P_2(a) as a ball, *terms the terms summed; ADH_ERANGE, ADH_ELIMIT as
    adh_load_G. */
-int adh_order2_load (adh_xball *P2, long *terms, const adh_order2 *o,
+int adh_order2_load (adh_ball *P2, long *terms, const adh_order2 *o,
                      const mpq_t a);
 /* In double, for the stresses: psi[k] = p_k (psi(x) = sum p_k x^k,
    k < N), and M_1(a), c(a), rho(a) from N terms. */
@@ -249,12 +249,12 @@ typedef struct
   mpq_t E, h, R;          /* exact */
   mpfr_prec_t bits, prec; /* target and working precision */
   long K;                 /* 0, or the closed form's K */
-  adh_xball chi_c12;      /* quadrature, radius as strip.c says */
-  adh_xball mu;           /* chi c_12/h */
-  adh_xball mfac;         /* m/(2R) */
-  adh_xball delta1;
+  adh_ball chi_c12;      /* quadrature, radius as strip.c says */
+  adh_ball mu;           /* chi c_12/h */
+  adh_ball mfac;         /* m/(2R) */
+  adh_ball delta1;
   double b2;              /* b_2, for the model error */
-  adh_xball b1x, b2x;     /* b_1, b_2 as balls (quadrature, as chi c_12) */
+  adh_ball b1x, b2x;     /* b_1, b_2 as balls (quadrature, as chi c_12) */
   int order;              /* 1: the paper's model (1.4); 2: with b_1, b_2 */
   adh_order2 *o2;         /* order 2: built on demand for a <= o2_amax */
   double o2_amax;
@@ -266,9 +266,9 @@ typedef struct
 /* One row of the load table. */
 typedef struct
 {
-  adh_xball a, eta, x, P2, P2_hp, ratio;   /* x = mu a */
+  adh_ball a, eta, x, P2, P2_hp, ratio;   /* x = mu a */
   long terms;
-  adh_xball P2_o2;      /* order 2: P_2 of the O(eta^2) model */
+  adh_ball P2_o2;      /* order 2: P_2 of the O(eta^2) model */
   long terms_o2;
 } adh_strip_point;
 

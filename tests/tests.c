@@ -186,8 +186,7 @@ test_ball_contains (const adh_ball *b, const mpfr_t x, const mpfr_t slack)
   mpfr_inits2 (64, d, r, NULL);
   mpfr_sub (d, b->mid, x, MPFR_RNDA);
   mpfr_abs (d, d, MPFR_RNDN);
-  mpfr_set_d (r, b->rad, MPFR_RNDU);
-  mpfr_mul_2si (r, r, b->rad_exp, MPFR_RNDU);
+  adh_ball_get_rad (r, b);
   mpfr_add (r, r, slack, MPFR_RNDU);
   ok = mpfr_lessequal_p (d, r);
   mpfr_clears (d, r, NULL);

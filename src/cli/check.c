@@ -55,13 +55,6 @@ typedef struct
   char *buf;
 } check_ctx;
 
-/* rad 2^rad_exp as an mpfr number (rounded up). */
-static void
-ball_radius (mpfr_t r, const adh_ball *b)
-{
-  mpfr_set_d (r, b->rad, MPFR_RNDU);
-  mpfr_mul_2si (r, r, b->rad_exp, MPFR_RNDU);
-}
 
 /* |x| rad(y) + |y| rad(x) + rad(x) rad(y), added to tol (rounded up). */
 static void
@@ -109,8 +102,8 @@ check_invariant (check_ctx *c, const adh_row *row)
   if (!c->have_prev || k < 1)
     return;
   mpfr_inits2 (64, rg, rd, rpg, rpd, NULL);
-  ball_radius (rg, &row->gamma);
-  ball_radius (rd, &row->delta);
+  adh_ball_get_rad (rg, &row->gamma);
+  adh_ball_get_rad (rd, &row->delta);
   mpfr_set_d (rpg, c->prad_g, MPFR_RNDU);
   mpfr_mul_2si (rpg, rpg, c->prexp_g, MPFR_RNDU);
   mpfr_set_d (rpd, c->prad_d, MPFR_RNDU);
@@ -125,7 +118,7 @@ check_invariant (check_ctx *c, const adh_row *row)
   add_product_radius (c, c->pg, rpg, row->gamma.mid, rg);
   add_product_radius (c, c->pd, rpd, row->delta.mid, rd);
   mpfr_mul_ui (c->tol, c->tol, (unsigned long) k + 1, MPFR_RNDU);
-  ball_radius (rg, row->delta0);
+  adh_ball_get_rad (rg, row->delta0);
   mpfr_add (c->tol, c->tol, rg, MPFR_RNDU);
   mpfr_mul_2ui (c->tol, c->tol, 1, MPFR_RNDU);   /* the check's roundings */
   q = ratio (c->t, c->tol);
@@ -147,11 +140,11 @@ check_aplus (check_ctx *c, const adh_row *row)
   if (!row->has_rk)
     return;
   mpfr_inits2 (64, ra, rr, rp, rg, rd, q, NULL);
-  ball_radius (ra, &row->A0);
-  ball_radius (rr, &row->r);
-  ball_radius (rp, &row->Aplus);
-  ball_radius (rg, &row->gamma);
-  ball_radius (rd, &row->delta);
+  adh_ball_get_rad (ra, &row->A0);
+  adh_ball_get_rad (rr, &row->r);
+  adh_ball_get_rad (rp, &row->Aplus);
+  adh_ball_get_rad (rg, &row->gamma);
+  adh_ball_get_rad (rd, &row->delta);
   mpfr_div (c->u, row->gamma.mid, row->delta.mid, MPFR_RNDN);
   mpfr_mul (c->t, c->u, row->r.mid, MPFR_RNDN);
   mpfr_sub (c->t, row->A0.mid, c->t, MPFR_RNDN);

@@ -149,12 +149,12 @@ a_value (mpq_t a, const load_args *g, long i)
 
 /* A ball to a string of the chosen digits; ADH_EROUND if undecided. */
 static int
-ball_str (char *buf, const adh_xball *b, int digits, mpfr_prec_t prec)
+ball_str (char *buf, const adh_ball *b, int digits, mpfr_prec_t prec)
 {
   adh_ball t;
   int st;
   mpfr_init2 (t.mid, prec);
-  adh_xball_get_ball (&t, b);
+  adh_ball_set (&t, b);
   st = adh_ball_get_str (buf, &t, digits);
   mpfr_clear (t.mid);
   return st;
@@ -174,7 +174,7 @@ static int
 format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
             const load_args *g)
 {
-  const adh_xball *b[6] = { &pt->a, &pt->eta, &pt->x, &pt->P2, &pt->P2_hp,
+  const adh_ball *b[6] = { &pt->a, &pt->eta, &pt->x, &pt->P2, &pt->P2_hp,
                             &pt->ratio };
   int s = ADH_OK;
   for (int j = 0; j < 6 && s == ADH_OK; j++)
@@ -198,34 +198,35 @@ format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
     {
       /* P2_order2/P2 - 1 from the balls, to 4 digits; refine (Ziv) while
          the balls cannot resolve it (a/h tiny) */
-      adh_xball d;
+      adh_ball d;
       int rs;
-      adh_xball_init (&d, st->prec);
-      adh_xball_sub (&d, &pt->P2_o2, &pt->P2);
-      rs = adh_xball_div (&d, &d, &pt->P2);
-      if (rs == ADH_OK && !mpfr_zero_p (d.rad))
+      adh_ball_init (&d, st->prec);
+      adh_ball_sub (&d, &pt->P2_o2, &pt->P2);
+      rs = adh_ball_div (&d, &d, &pt->P2);
+      if (rs == ADH_OK && d.rad != 0)
         {
           /* resolved: radius below 1e-5 of the value */
-          mpfr_t t;
-          mpfr_init2 (t, 64);
+          mpfr_t t, r;
+          mpfr_inits2 (64, t, r, (mpfr_ptr) 0);
           mpfr_abs (t, d.mid, MPFR_RNDD);
           mpfr_mul_d (t, t, 1e-5, MPFR_RNDD);
-          if (mpfr_cmp (d.rad, t) > 0)
+          adh_ball_get_rad (r, &d);
+          if (mpfr_cmp (r, t) > 0)
             rs = ADH_EROUND;
-          mpfr_clear (t);
+          mpfr_clears (t, r, (mpfr_ptr) 0);
         }
       if (rs == ADH_OK)
         mpfr_sprintf (r->s[10], "%.3Re", d.mid);
-      adh_xball_clear (&d);
+      adh_ball_clear (&d);
       if (rs != ADH_OK)
         return ADH_EROUND;
     }
   if (g->s.K > 0)
     {
       /* |r_K| |mu a|^(K-1) */
-      adh_xball rk;
+      adh_ball rk;
       mpfr_t t;
-      adh_xball_init (&rk, 64);
+      adh_ball_init (&rk, 64);
       mpfr_init2 (t, 64);
       adh_load_series_rK (&rk, st->ser);
       mpfr_abs (t, pt->x.mid, MPFR_RNDN);
@@ -234,7 +235,7 @@ format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
       mpfr_abs (t, t, MPFR_RNDN);
       mpfr_sprintf (r->s[8], "%.2Re", t);
       mpfr_clear (t);
-      adh_xball_clear (&rk);
+      adh_ball_clear (&rk);
     }
   else
     r->s[8][0] = '\0';
@@ -305,7 +306,7 @@ compute (load_row *rows, long *nrows, const load_args *g, mpfr_prec_t bits)
       for (long i = 0; i < g->count && s == ADH_OK; i++)
         {
           a_value (a, g, i);
-          adh_xball_set_q (&pt.a, a);
+          adh_ball_set_q (&pt.a, a);
           s = adh_strip_load (&pt, &st, a, ADH_LOAD_FORM_217);
           if (s == ADH_OK)
             s = format_row (&rows[i], &pt, &st, g);

@@ -618,25 +618,14 @@ static int
 round_est (char *buf, const mpfr_t v, const mpfr_t err, int digits)
 {
   adh_ball b;
-  long ex;
-  double d;
   int st;
 
   if (!mpfr_number_p (v) || !mpfr_number_p (err) || mpfr_sgn (err) < 0)
     return ADH_EROUND;
   mpfr_init2 (b.mid, mpfr_get_prec (v));
   mpfr_set (b.mid, v, MPFR_RNDN);
-  if (mpfr_zero_p (err))
-    {
-      b.rad = 0.0;
-      b.rad_exp = 0;
-    }
-  else
-    {
-      d = mpfr_get_d_2exp (&ex, err, MPFR_RNDU);
-      b.rad = d;
-      b.rad_exp = (mpfr_exp_t) ex + ADH_CONST_SAFETY_BITS;
-    }
+  adh_ball_set_rad (&b, err);
+  b.rad_exp += ADH_CONST_SAFETY_BITS;
   st = adh_ball_get_str (buf, &b, digits);
   mpfr_clear (b.mid);
   return st;
@@ -763,43 +752,15 @@ adh_const_get_str (char **str, const adh_material *m, int digits,
 int
 adh_const_ball_inv (adh_ball *rop, const adh_ball *x)
 {
-  mpfr_t r, lo, a;
-  long ex;
-  int inex, st = ADH_OK;
+  adh_ball one;
+  int st;
 
   if (!mpfr_regular_p (x->mid) || !isfinite (x->rad) || x->rad < 0)
     return mpfr_zero_p (x->mid) ? ADH_EROUND : ADH_EOVERFLOW;
-  mpfr_inits2 (53, r, lo, a, (mpfr_ptr) 0);
-  inex = mpfr_ui_div (rop->mid, 1, x->mid, MPFR_RNDN);
-  /* |1/X - 1/m| = |X - m|/(|X| |m|) <= r/(|m| (|m| - r)) for r < |m|. */
-  mpfr_set_d (r, x->rad, MPFR_RNDU);
-  mpfr_mul_2si (r, r, x->rad_exp, MPFR_RNDU);
-  mpfr_abs (a, x->mid, MPFR_RNDD);
-  mpfr_sub (lo, a, r, MPFR_RNDD);
-  if (mpfr_sgn (lo) <= 0)
-    st = ADH_EROUND;
-  else
-    {
-      mpfr_mul (lo, lo, a, MPFR_RNDD);
-      mpfr_div (r, r, lo, MPFR_RNDU);
-      if (inex != 0)
-        {
-          mpfr_set_ui_2exp (a, 1, mpfr_get_exp (rop->mid)
-                            - mpfr_get_prec (rop->mid) - 1, MPFR_RNDU);
-          mpfr_add (r, r, a, MPFR_RNDU);
-        }
-      if (mpfr_zero_p (r))
-        {
-          rop->rad = 0.0;
-          rop->rad_exp = 0;
-        }
-      else
-        {
-          rop->rad = mpfr_get_d_2exp (&ex, r, MPFR_RNDU);
-          rop->rad_exp = (mpfr_exp_t) ex;
-        }
-    }
-  mpfr_clears (r, lo, a, (mpfr_ptr) 0);
+  adh_ball_init (&one, 2);
+  adh_ball_set_si (&one, 1);
+  st = adh_ball_div (rop, &one, x);
+  adh_ball_clear (&one);
   return st;
 }
 
@@ -859,20 +820,13 @@ round_interval (char *buf, const mpfr_t lo, const mpfr_t hi, int digits)
 {
   adh_ball b;
   mpfr_t r;
-  long ex;
   int st;
 
   mpfr_init2 (r, 53);
   mpfr_sub (r, hi, lo, MPFR_RNDU);
   mpfr_init2 (b.mid, mpfr_get_prec (lo));
   mpfr_set (b.mid, lo, MPFR_RNDN);
-  if (mpfr_zero_p (r))
-    b.rad = 0.0, b.rad_exp = 0;
-  else
-    {
-      b.rad = mpfr_get_d_2exp (&ex, r, MPFR_RNDU);
-      b.rad_exp = (mpfr_exp_t) ex;
-    }
+  adh_ball_set_rad (&b, r);
   st = adh_ball_get_str (buf, &b, digits);
   mpfr_clears (b.mid, r, (mpfr_ptr) 0);
   return st;

@@ -43,16 +43,16 @@ struct adh_load_series
   mpfr_prec_t prec;
   long K;                  /* 0: the series; odd >= 3: the closed form */
   long n, alloc;           /* terms stored: tI[0..n-1], tII[0..n-1] */
-  adh_xball *tI, *tII;
+  adh_ball *tI, *tII;
   mpfr_t *A;               /* A[k] = A_{k+1}^0 (midpoints), for psi */
-  adh_xball tau, delta0, delta1, delta2, half_c;   /* half_c = delta_0 (1 + tau^2)/2 */
-  adh_xball eI, eII, rK;   /* closed form: the x^(K-1) terms and r_K */
+  adh_ball tau, delta0, delta1, delta2, half_c;   /* half_c = delta_0 (1 + tau^2)/2 */
+  adh_ball eI, eII, rK;   /* closed form: the x^(K-1) terms and r_K */
   double rho, log_B, log_C[2];
   double target;           /* ln of the absolute tolerance of the sums */
   double xmax;
   int tau_zero;
   /* the engine's stream */
-  adh_xball A_prev, d_prev, g_K, d_K, Aplus_K;
+  adh_ball A_prev, d_prev, g_K, d_K, Aplus_K;
   int status;
 };
 
@@ -60,8 +60,8 @@ static int
 grow (adh_load_series *s)
 {
   long alloc = s->alloc ? 2 * s->alloc : 64;
-  adh_xball *a = realloc (s->tI, (size_t) alloc * sizeof *a);
-  adh_xball *b;
+  adh_ball *a = realloc (s->tI, (size_t) alloc * sizeof *a);
+  adh_ball *b;
   if (a == NULL)
     return ADH_ENOMEM;
   s->tI = a;
@@ -75,8 +75,8 @@ grow (adh_load_series *s)
   s->A = c;
   for (long i = s->alloc; i < alloc; i++)
     {
-      adh_xball_init (&s->tI[i], s->prec);
-      adh_xball_init (&s->tII[i], s->prec);
+      adh_ball_init (&s->tI[i], s->prec);
+      adh_ball_init (&s->tII[i], s->prec);
       mpfr_init2 (s->A[i], s->prec);
     }
   s->alloc = alloc;
@@ -85,13 +85,13 @@ grow (adh_load_series *s)
 
 /* ln(|mid| + rad), -inf for 0. */
 static double
-log_mag (const adh_xball *b)
+log_mag (const adh_ball *b)
 {
   mpfr_t t;
   long e;
   double d;
   mpfr_init2 (t, 64);
-  adh_xball_mag (t, b);
+  adh_ball_abs_bound (t, b);
   d = mpfr_get_d_2exp (&e, t, MPFR_RNDU);
   mpfr_clear (t);
   return d == 0 ? -INFINITY : log (d) + (double) e * ADH_LN2;
@@ -117,32 +117,32 @@ take_row (void *vs, const adh_row *row)
 {
   adh_load_series *s = (adh_load_series *) vs;
   long n = row->n, k = n - 2;
-  adh_xball g, d, t;
+  adh_ball g, d, t;
   int st = ADH_OK;
 
-  adh_xball_init (&g, s->prec);
-  adh_xball_init (&d, s->prec);
-  adh_xball_init (&t, s->prec);
-  adh_xball_set_ball (&g, &row->gamma);
-  adh_xball_set_ball (&d, &row->delta);
+  adh_ball_init (&g, s->prec);
+  adh_ball_init (&d, s->prec);
+  adh_ball_init (&t, s->prec);
+  adh_ball_set (&g, &row->gamma);
+  adh_ball_set (&d, &row->delta);
   if (n == 0)
     {
-      adh_xball_set_ball (&s->tau, row->tau);
-      adh_xball_set_ball (&s->delta0, row->delta0);
+      adh_ball_set (&s->tau, row->tau);
+      adh_ball_set (&s->delta0, row->delta0);
     }
   else if (n == 1)
-    adh_xball_set (&s->delta1, &d);
+    adh_ball_set (&s->delta1, &d);
   else if (n == 2)
-    adh_xball_set (&s->delta2, &d);
+    adh_ball_set (&s->delta2, &d);
   if (k >= 0 && (s->K == 0 || k <= s->K - 2))
     {
       if (s->n == s->alloc && (st = grow (s)) != ADH_OK)
         goto done;
       /* tI_k = A_{k+1} (tau delta_{k+1} - gamma_{k+2}), tII_k = A_{k+1} gamma_{k+2} */
-      adh_xball_mul (&t, &s->tau, &s->d_prev);
-      adh_xball_sub (&t, &t, &g);
-      adh_xball_mul (&s->tI[k], &s->A_prev, &t);
-      adh_xball_mul (&s->tII[k], &s->A_prev, &g);
+      adh_ball_mul (&t, &s->tau, &s->d_prev);
+      adh_ball_sub (&t, &t, &g);
+      adh_ball_mul (&s->tI[k], &s->A_prev, &t);
+      adh_ball_mul (&s->tII[k], &s->A_prev, &g);
       mpfr_set (s->A[k], s->A_prev.mid, MPFR_RNDN);
       for (int f = 0; f < 2; f++)
         {
@@ -156,32 +156,32 @@ take_row (void *vs, const adh_row *row)
     }
   if (s->K > 0 && n == s->K)
     {
-      adh_xball_set_ball (&s->rK, &row->r);
-      adh_xball_set_ball (&s->Aplus_K, &row->Aplus);
-      adh_xball_set (&s->g_K, &g);
-      adh_xball_set (&s->d_K, &d);
+      adh_ball_set (&s->rK, &row->r);
+      adh_ball_set (&s->Aplus_K, &row->Aplus);
+      adh_ball_set (&s->g_K, &g);
+      adh_ball_set (&s->d_K, &d);
     }
   if (s->K > 0 && n == s->K + 1)
     {
       /* eI = r_K (delta_{K+1} + tau gamma_K) + A_K^+ (tau delta_K - gamma_{K+1}) */
-      adh_xball u;
-      adh_xball_init (&u, s->prec);
-      adh_xball_mul (&t, &s->tau, &s->g_K);
-      adh_xball_add (&t, &t, &d);
-      adh_xball_mul (&s->eI, &s->rK, &t);
-      adh_xball_mul (&t, &s->tau, &s->d_K);
-      adh_xball_sub (&t, &t, &g);
-      adh_xball_mul (&u, &s->Aplus_K, &t);
-      adh_xball_add (&s->eI, &s->eI, &u);
+      adh_ball u;
+      adh_ball_init (&u, s->prec);
+      adh_ball_mul (&t, &s->tau, &s->g_K);
+      adh_ball_add (&t, &t, &d);
+      adh_ball_mul (&s->eI, &s->rK, &t);
+      adh_ball_mul (&t, &s->tau, &s->d_K);
+      adh_ball_sub (&t, &t, &g);
+      adh_ball_mul (&u, &s->Aplus_K, &t);
+      adh_ball_add (&s->eI, &s->eI, &u);
       /* eII = r_K delta_{K+1} - A_K^+ gamma_{K+1} */
-      adh_xball_mul (&s->eII, &s->rK, &d);
-      adh_xball_mul (&u, &s->Aplus_K, &g);
-      adh_xball_sub (&s->eII, &s->eII, &u);
-      adh_xball_clear (&u);
+      adh_ball_mul (&s->eII, &s->rK, &d);
+      adh_ball_mul (&u, &s->Aplus_K, &g);
+      adh_ball_sub (&s->eII, &s->eII, &u);
+      adh_ball_clear (&u);
     }
   if (row->has_A0)
-    adh_xball_set_ball (&s->A_prev, &row->A0);
-  adh_xball_set (&s->d_prev, &d);
+    adh_ball_set (&s->A_prev, &row->A0);
+  adh_ball_set (&s->d_prev, &d);
   /* enough terms for |x| <= xmax, counted twice over */
   if (s->K == 0 && k >= 8)
     {
@@ -191,21 +191,21 @@ take_row (void *vs, const adh_row *row)
         st = LOAD_DONE;
     }
 done:
-  adh_xball_clear (&g);
-  adh_xball_clear (&d);
-  adh_xball_clear (&t);
+  adh_ball_clear (&g);
+  adh_ball_clear (&d);
+  adh_ball_clear (&t);
   return st;
 }
 
 /* r = 1 + a, as balls. */
 static void
-one_plus (adh_xball *r, const adh_xball *a)
+one_plus (adh_ball *r, const adh_ball *a)
 {
-  adh_xball one;
-  adh_xball_init (&one, 2);
-  adh_xball_set_si (&one, 1);
-  adh_xball_add (r, &one, a);
-  adh_xball_clear (&one);
+  adh_ball one;
+  adh_ball_init (&one, 2);
+  adh_ball_set_si (&one, 1);
+  adh_ball_add (r, &one, a);
+  adh_ball_clear (&one);
 }
 
 void
@@ -215,18 +215,18 @@ adh_load_series_free (adh_load_series *s)
     return;
   for (long i = 0; i < s->alloc; i++)
     {
-      adh_xball_clear (&s->tI[i]);
-      adh_xball_clear (&s->tII[i]);
+      adh_ball_clear (&s->tI[i]);
+      adh_ball_clear (&s->tII[i]);
       mpfr_clear (s->A[i]);
     }
   free (s->tI);
   free (s->tII);
   free (s->A);
-  adh_xball *b[] = { &s->tau, &s->delta0, &s->delta1, &s->delta2, &s->half_c,
+  adh_ball *b[] = { &s->tau, &s->delta0, &s->delta1, &s->delta2, &s->half_c,
                      &s->eI, &s->eII, &s->rK, &s->A_prev, &s->d_prev,
                      &s->g_K, &s->d_K, &s->Aplus_K };
   for (size_t i = 0; i < sizeof b / sizeof *b; i++)
-    adh_xball_clear (b[i]);
+    adh_ball_clear (b[i]);
   free (s);
 }
 
@@ -251,11 +251,11 @@ adh_load_series_new (adh_load_series **sp, const adh_material *m,
   s->K = K;
   s->xmax = xmax;
   s->target = -((double) bits + 8) * ADH_LN2;
-  adh_xball *b[] = { &s->tau, &s->delta0, &s->delta1, &s->delta2, &s->half_c,
+  adh_ball *b[] = { &s->tau, &s->delta0, &s->delta1, &s->delta2, &s->half_c,
                      &s->eI, &s->eII, &s->rK, &s->A_prev, &s->d_prev,
                      &s->g_K, &s->d_K, &s->Aplus_K };
   for (size_t i = 0; i < sizeof b / sizeof *b; i++)
-    adh_xball_init (b[i], s->prec);
+    adh_ball_init (b[i], s->prec);
   s->tau_zero = adh_material_tau_is_zero (m);
   s->log_C[0] = s->log_C[1] = -INFINITY;
 
@@ -303,11 +303,10 @@ adh_load_series_new (adh_load_series **sp, const adh_material *m,
       return st;
     }
   /* half_c = delta_0 (1 + tau^2)/2 */
-  adh_xball_mul (&s->half_c, &s->tau, &s->tau);
+  adh_ball_mul (&s->half_c, &s->tau, &s->tau);
   one_plus (&s->half_c, &s->half_c);
-  adh_xball_mul (&s->half_c, &s->half_c, &s->delta0);
-  mpfr_div_2ui (s->half_c.mid, s->half_c.mid, 1, MPFR_RNDN);
-  mpfr_div_2ui (s->half_c.rad, s->half_c.rad, 1, MPFR_RNDU);
+  adh_ball_mul (&s->half_c, &s->half_c, &s->delta0);
+  adh_ball_mul_2si (&s->half_c, &s->half_c, -1);
   *sp = s;
   return ADH_OK;
 }
@@ -325,15 +324,15 @@ adh_load_series_rho (const adh_load_series *s)
 }
 
 void
-adh_load_series_delta1 (adh_xball *rop, const adh_load_series *s)
+adh_load_series_delta1 (adh_ball *rop, const adh_load_series *s)
 {
-  adh_xball_set (rop, &s->delta1);
+  adh_ball_set (rop, &s->delta1);
 }
 
 void
-adh_load_series_rK (adh_xball *rop, const adh_load_series *s)
+adh_load_series_rK (adh_ball *rop, const adh_load_series *s)
 {
-  adh_xball_set (rop, &s->rK);
+  adh_ball_set (rop, &s->rK);
 }
 
 long
@@ -366,68 +365,66 @@ adh_load_series_psi (double *w, double *cK, long N, const adh_load_series *s,
 
 /* sum_{n < N} x^n t_n by Horner, in balls. */
 static void
-horner (adh_xball *S, const adh_xball *t, long N, const adh_xball *x)
+horner (adh_ball *S, const adh_ball *t, long N, const adh_ball *x)
 {
-  mpfr_set_zero (S->mid, 1);
-  mpfr_set_zero (S->rad, 1);
+  adh_ball_set_si (S, 0);
   for (long n = N - 1; n >= 0; n--)
     {
-      adh_xball_mul (S, S, x);
-      adh_xball_add (S, S, &t[n]);
+      adh_ball_mul (S, S, x);
+      adh_ball_add (S, S, &t[n]);
     }
 }
 
 /* G from the first N terms, plus `tail` (an MPFR bound) in the radius
    when it is not NULL. */
 static int
-G_from_terms (adh_xball *G, const adh_load_series *s, const adh_xball *x,
+G_from_terms (adh_ball *G, const adh_load_series *s, const adh_ball *x,
               long N, const mpfr_t tail, int form)
 {
-  adh_xball S, t;
+  adh_ball S, t;
   int st;
 
-  adh_xball_init (&S, s->prec);
-  adh_xball_init (&t, s->prec);
+  adh_ball_init (&S, s->prec);
+  adh_ball_init (&t, s->prec);
   horner (&S, form ? s->tII : s->tI, N, x);
   if (s->K > 0)
     {
       /* + x^(K-1) e */
-      adh_xball_set_si (&t, 1);
+      adh_ball_set_si (&t, 1);
       for (long i = 0; i < s->K - 1; i++)
-        adh_xball_mul (&t, &t, x);
-      adh_xball_mul (&t, &t, form ? &s->eII : &s->eI);
+        adh_ball_mul (&t, &t, x);
+      adh_ball_mul (&t, &t, form ? &s->eII : &s->eI);
       if (form)
-        adh_xball_sub (&S, &S, &t);
+        adh_ball_sub (&S, &S, &t);
       else
-        adh_xball_add (&S, &S, &t);
+        adh_ball_add (&S, &S, &t);
     }
   if (tail)
-    mpfr_add (S.rad, S.rad, tail, MPFR_RNDU);
+    adh_ball_add_error (&S, tail);
   if (form == ADH_LOAD_FORM_217)
     {
       /* G = (2/delta_0) (delta_0 (1 + tau^2)/2 + S) */
-      adh_xball_add (&S, &S, &s->half_c);
-      st = adh_xball_div (G, &S, &s->delta0);
+      adh_ball_add (&S, &S, &s->half_c);
+      st = adh_ball_div (G, &S, &s->delta0);
     }
   else
     {
       /* G = 2 (delta_2 - S)/(delta_0 (1 + tau x)) */
-      adh_xball_sub (&S, &s->delta2, &S);
-      adh_xball_mul (&t, &s->tau, x);
+      adh_ball_sub (&S, &s->delta2, &S);
+      adh_ball_mul (&t, &s->tau, x);
       one_plus (&t, &t);
-      adh_xball_mul (&t, &t, &s->delta0);
-      st = adh_xball_div (G, &S, &t);
+      adh_ball_mul (&t, &t, &s->delta0);
+      st = adh_ball_div (G, &S, &t);
     }
-  mpfr_mul_2ui (G->mid, G->mid, 1, MPFR_RNDN);
-  mpfr_mul_2ui (G->rad, G->rad, 1, MPFR_RNDU);
-  adh_xball_clear (&S);
-  adh_xball_clear (&t);
+  adh_ball_mul_2si (G, G, 1);
+  adh_ball_clear (&S);
+  adh_ball_clear (&t);
   return st;
 }
 
 int
-adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
-            const adh_xball *x, int form)
+adh_load_G (adh_ball *G, long *terms, const adh_load_series *s,
+            const adh_ball *x, int form)
 {
   mpfr_t mag;
   long N = s->n;
@@ -437,7 +434,7 @@ adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
   if (s->K == 0 && !s->tau_zero)
     {
       double q, l;
-      adh_xball_mag (mag, x);
+      adh_ball_abs_bound (mag, x);
       q = mpfr_get_d (mag, MPFR_RNDU) * exp (s->log_B);
       N = terms_needed (s->log_C[form], q, s->target);
       if (N < 0 || 2 * N + 8 > s->n)
@@ -462,8 +459,8 @@ adh_load_G (adh_xball *G, long *terms, const adh_load_series *s,
 }
 
 int
-adh_load_G_truncated (adh_xball *G, const adh_load_series *s,
-                      const adh_xball *x, long N, int form)
+adh_load_G_truncated (adh_ball *G, const adh_load_series *s,
+                      const adh_ball *x, long N, int form)
 {
   if (s->K > 0 || N < 0 || N > s->n)
     return ADH_ERANGE;

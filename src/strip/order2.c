@@ -34,29 +34,29 @@ struct adh_order2
 {
   mpfr_prec_t prec;
   long n;                   /* coefficients 0..n-1 */
-  adh_xball *P, *M, *p, *c, *rho;
+  adh_ball *P, *M, *p, *c, *rho;
   double log_B, log_C;     /* |P_k| <= (m/(2R)) C B^k, assumed beyond n */
   double log_scale;        /* ln(m/(2R)) */
   double target;           /* relative: the tail below e^target P_2 */
 };
 
 static void
-xb_array_free (adh_xball *a, long n)
+xb_array_free (adh_ball *a, long n)
 {
   if (a == NULL)
     return;
   for (long i = 0; i < n; i++)
-    adh_xball_clear (&a[i]);
+    adh_ball_clear (&a[i]);
   free (a);
 }
 
-static adh_xball *
+static adh_ball *
 xb_array (long n, mpfr_prec_t prec)
 {
-  adh_xball *a = malloc ((size_t) n * sizeof *a);
+  adh_ball *a = malloc ((size_t) n * sizeof *a);
   if (a)
     for (long i = 0; i < n; i++)
-      adh_xball_init (&a[i], prec);
+      adh_ball_init (&a[i], prec);
   return a;
 }
 
@@ -76,17 +76,17 @@ adh_order2_free (adh_order2 *o)
 /* The engine's gamma_n, delta_n for n <= nmax, as balls. */
 typedef struct
 {
-  adh_xball *g, *d, tau;
+  adh_ball *g, *d, tau;
 } rows_ctx;
 
 static int
 keep_row (void *vc, const adh_row *row)
 {
   rows_ctx *c = (rows_ctx *) vc;
-  adh_xball_set_ball (&c->g[row->n], &row->gamma);
-  adh_xball_set_ball (&c->d[row->n], &row->delta);
+  adh_ball_set (&c->g[row->n], &row->gamma);
+  adh_ball_set (&c->d[row->n], &row->delta);
   if (row->n == 0)
-    adh_xball_set_ball (&c->tau, row->tau);
+    adh_ball_set (&c->tau, row->tau);
   return ADH_OK;
 }
 
@@ -139,13 +139,13 @@ build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
   rows_ctx rc;
   int st = ADH_OK;
   mpfr_prec_t prec = o->prec;
-  adh_xball t, u, v, w, k6, half_c;
+  adh_ball t, u, v, w, k6, half_c;
 
   arrays_free (o);
   o->n = N;
   rc.g = xb_array (N + 3, prec);
   rc.d = xb_array (N + 3, prec);
-  adh_xball_init (&rc.tau, prec);
+  adh_ball_init (&rc.tau, prec);
   o->P = xb_array (N, prec);
   o->M = xb_array (N, prec);
   o->p = xb_array (N, prec);
@@ -155,84 +155,82 @@ build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
     st = ADH_ENOMEM;
   else
     st = adh_run (m, N + 2, prec, keep_row, &rc);
-  adh_xball_init (&t, prec);
-  adh_xball_init (&u, prec);
-  adh_xball_init (&v, prec);
-  adh_xball_init (&w, prec);
-  adh_xball_init (&k6, prec);
-  adh_xball_init (&half_c, prec);
+  adh_ball_init (&t, prec);
+  adh_ball_init (&u, prec);
+  adh_ball_init (&v, prec);
+  adh_ball_init (&w, prec);
+  adh_ball_init (&k6, prec);
+  adh_ball_init (&half_c, prec);
   if (st == ADH_OK)
     {
-      const adh_xball *tau = &rc.tau, *d0 = &rc.d[0];
-      adh_xball m_d0, td0;   /* m/delta_0, tau delta_0 */
-      adh_xball_init (&m_d0, prec);
-      adh_xball_init (&td0, prec);
-      st = adh_xball_div (&m_d0, &in->m, d0);
-      adh_xball_mul (&td0, tau, d0);
+      const adh_ball *tau = &rc.tau, *d0 = &rc.d[0];
+      adh_ball m_d0, td0;   /* m/delta_0, tau delta_0 */
+      adh_ball_init (&m_d0, prec);
+      adh_ball_init (&td0, prec);
+      st = adh_ball_div (&m_d0, &in->m, d0);
+      adh_ball_mul (&td0, tau, d0);
       /* k6 = tau (1 + tau^2) delta_0/6, half_c = (1 + tau^2)/2 */
-      adh_xball_mul (&half_c, tau, tau);
-      adh_xball_set_si (&t, 1);
-      adh_xball_add (&half_c, &half_c, &t);
-      adh_xball_mul (&k6, &half_c, tau);
-      adh_xball_mul (&k6, &k6, d0);
-      adh_xball_set_si (&t, 6);
-      adh_xball_div (&k6, &k6, &t);
-      adh_xball_set_si (&t, 2);
-      adh_xball_div (&half_c, &half_c, &t);
+      adh_ball_mul (&half_c, tau, tau);
+      adh_ball_set_si (&t, 1);
+      adh_ball_add (&half_c, &half_c, &t);
+      adh_ball_mul (&k6, &half_c, tau);
+      adh_ball_mul (&k6, &k6, d0);
+      adh_ball_set_si (&t, 6);
+      adh_ball_div (&k6, &k6, &t);
+      adh_ball_set_si (&t, 2);
+      adh_ball_div (&half_c, &half_c, &t);
       o->log_C = -INFINITY;
       for (long k = 0; k < N && st == ADH_OK; k++)
         {
           /* P_k = (m/delta_0) [delta_2 rho_{k-2} - p_{k-1} gamma_k
                                 - c_{k-1} tau delta_0] */
-          mpfr_set_zero (u.mid, 1);
-          mpfr_set_zero (u.rad, 1);
+          adh_ball_set_si (&u, 0);
           if (k >= 2)
-            adh_xball_mul (&u, &rc.d[2], &o->rho[k - 2]);
+            adh_ball_mul (&u, &rc.d[2], &o->rho[k - 2]);
           if (k >= 1)
             {
-              adh_xball_mul (&t, &o->p[k - 1], &rc.g[k]);
-              adh_xball_sub (&u, &u, &t);
-              adh_xball_mul (&t, &o->c[k - 1], &td0);
-              adh_xball_sub (&u, &u, &t);
+              adh_ball_mul (&t, &o->p[k - 1], &rc.g[k]);
+              adh_ball_sub (&u, &u, &t);
+              adh_ball_mul (&t, &o->c[k - 1], &td0);
+              adh_ball_sub (&u, &u, &t);
             }
-          adh_xball_mul (&o->P[k], &m_d0, &u);
+          adh_ball_mul (&o->P[k], &m_d0, &u);
           /* M_k = -(m/delta_0) [-rho_{k-3} k6 + p_{k-2} (delta_k
                    + tau gamma_{k-1} - (1 + tau^2) delta_{k-2}/2)] */
-          mpfr_set_zero (u.mid, 1);
-          mpfr_set_zero (u.rad, 1);
+          adh_ball_set_si (&u, 0);
           if (k >= 3)
             {
-              adh_xball_mul (&t, &o->rho[k - 3], &k6);
-              adh_xball_sub (&u, &u, &t);
+              adh_ball_mul (&t, &o->rho[k - 3], &k6);
+              adh_ball_sub (&u, &u, &t);
             }
           if (k >= 2)
             {
-              adh_xball_mul (&v, tau, &rc.g[k - 1]);
-              adh_xball_add (&v, &v, &rc.d[k]);
-              adh_xball_mul (&w, &half_c, &rc.d[k - 2]);
-              adh_xball_sub (&v, &v, &w);
-              adh_xball_mul (&t, &o->p[k - 2], &v);
-              adh_xball_add (&u, &u, &t);
+              adh_ball_mul (&v, tau, &rc.g[k - 1]);
+              adh_ball_add (&v, &v, &rc.d[k]);
+              adh_ball_mul (&w, &half_c, &rc.d[k - 2]);
+              adh_ball_sub (&v, &v, &w);
+              adh_ball_mul (&t, &o->p[k - 2], &v);
+              adh_ball_add (&u, &u, &t);
             }
-          adh_xball_mul (&o->M[k], &m_d0, &u);
+          adh_ball_mul (&o->M[k], &m_d0, &u);
           mpfr_neg (o->M[k].mid, o->M[k].mid, MPFR_RNDN);
           /* rho_k = beta_2 P_k/m (+ 1/R at k = 0), c_k = (mu P_k + beta_1 M_k)/m */
-          adh_xball_mul (&t, &in->beta2, &o->P[k]);
-          st = adh_xball_div (&o->rho[k], &t, &in->m);
+          adh_ball_mul (&t, &in->beta2, &o->P[k]);
+          st = adh_ball_div (&o->rho[k], &t, &in->m);
           if (k == 0)
-            adh_xball_add (&o->rho[0], &o->rho[0], &in->inv_R);
-          adh_xball_mul (&t, &in->mu, &o->P[k]);
-          adh_xball_mul (&u, &in->beta1, &o->M[k]);
-          adh_xball_add (&t, &t, &u);
+            adh_ball_add (&o->rho[0], &o->rho[0], &in->inv_R);
+          adh_ball_mul (&t, &in->mu, &o->P[k]);
+          adh_ball_mul (&u, &in->beta1, &o->M[k]);
+          adh_ball_add (&t, &t, &u);
           if (st == ADH_OK)
-            st = adh_xball_div (&o->c[k], &t, &in->m);
+            st = adh_ball_div (&o->c[k], &t, &in->m);
           /* p_k = -delta_0 (tau rho_{k-1} + c_k)/delta_k, k >= 1 */
           if (k >= 1 && st == ADH_OK)
             {
-              adh_xball_mul (&t, tau, &o->rho[k - 1]);
-              adh_xball_add (&t, &t, &o->c[k]);
-              adh_xball_mul (&t, &t, d0);
-              st = adh_xball_div (&o->p[k], &t, &rc.d[k]);
+              adh_ball_mul (&t, tau, &o->rho[k - 1]);
+              adh_ball_add (&t, &t, &o->c[k]);
+              adh_ball_mul (&t, &t, d0);
+              st = adh_ball_div (&o->p[k], &t, &rc.d[k]);
               mpfr_neg (o->p[k].mid, o->p[k].mid, MPFR_RNDN);
             }
           {
@@ -240,25 +238,25 @@ build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
             long e;
             double dd;
             mpfr_init2 (mg, 64);
-            adh_xball_mag (mg, &o->P[k]);
+            adh_ball_abs_bound (mg, &o->P[k]);
             dd = mpfr_get_d_2exp (&e, mg, MPFR_RNDU);
             if (dd > 0)
               o->log_C = fmax (o->log_C, log (dd) + e * ADH_LN2 - o->log_scale - k * o->log_B);
             mpfr_clear (mg);
           }
         }
-      adh_xball_clear (&m_d0);
-      adh_xball_clear (&td0);
+      adh_ball_clear (&m_d0);
+      adh_ball_clear (&td0);
     }
-  adh_xball_clear (&t);
-  adh_xball_clear (&u);
-  adh_xball_clear (&v);
-  adh_xball_clear (&w);
-  adh_xball_clear (&k6);
-  adh_xball_clear (&half_c);
+  adh_ball_clear (&t);
+  adh_ball_clear (&u);
+  adh_ball_clear (&v);
+  adh_ball_clear (&w);
+  adh_ball_clear (&k6);
+  adh_ball_clear (&half_c);
   xb_array_free (rc.g, N + 3);
   xb_array_free (rc.d, N + 3);
-  adh_xball_clear (&rc.tau);
+  adh_ball_clear (&rc.tau);
   return st;
 }
 
@@ -279,10 +277,10 @@ adh_order2_new (adh_order2 **op, const adh_material *m,
   o->target = -((double) bits + 8) * ADH_LN2;
   mpfr_inits2 (64, r, r2, (mpfr_ptr) 0);
   rho = in->rho;
-  adh_xball_mag (r, &in->mu);
+  adh_ball_abs_bound (r, &in->mu);
   q = mpfr_get_d (r, MPFR_RNDU) / rho;
-  adh_xball_mag (r, &in->beta1);
-  adh_xball_mag (r2, &in->beta2);
+  adh_ball_abs_bound (r, &in->beta1);
+  adh_ball_abs_bound (r2, &in->beta2);
   q += sqrt (fmax (mpfr_get_d (r, MPFR_RNDU), mpfr_get_d (r2, MPFR_RNDU)));
   /* ln(m/(2R)) */
   mpfr_mul (r, in->m.mid, in->inv_R.mid, MPFR_RNDN);
@@ -328,24 +326,23 @@ adh_order2_new (adh_order2 **op, const adh_material *m,
 
 /* sum_k c_k a^k by Horner over N terms. */
 static void
-series_at (adh_xball *S, const adh_xball *c, long N, const mpq_t a,
+series_at (adh_ball *S, const adh_ball *c, long N, const mpq_t a,
            mpfr_prec_t prec)
 {
-  adh_xball x;
-  adh_xball_init (&x, prec);
-  adh_xball_set_q (&x, a);
-  mpfr_set_zero (S->mid, 1);
-  mpfr_set_zero (S->rad, 1);
+  adh_ball x;
+  adh_ball_init (&x, prec);
+  adh_ball_set_q (&x, a);
+  adh_ball_set_si (S, 0);
   for (long k = N - 1; k >= 0; k--)
     {
-      adh_xball_mul (S, S, &x);
-      adh_xball_add (S, S, &c[k]);
+      adh_ball_mul (S, S, &x);
+      adh_ball_add (S, S, &c[k]);
     }
-  adh_xball_clear (&x);
+  adh_ball_clear (&x);
 }
 
 int
-adh_order2_load (adh_xball *P2, long *terms, const adh_order2 *o,
+adh_order2_load (adh_ball *P2, long *terms, const adh_order2 *o,
                  const mpq_t a)
 {
   double la = log_q (a), l;
@@ -365,7 +362,7 @@ adh_order2_load (adh_xball *P2, long *terms, const adh_order2 *o,
       mpfr_init2 (t, 64);
       mpfr_set_d (t, l + 1e-9 * (1 + fabs (l)), MPFR_RNDU);
       mpfr_exp (t, t, MPFR_RNDU);
-      mpfr_add (P2->rad, P2->rad, t, MPFR_RNDU);
+      adh_ball_add_error (P2, t);
       mpfr_clear (t);
     }
   if (terms)
@@ -383,8 +380,8 @@ void
 adh_order2_state (double *psi, double *M1, double *c, double *rho,
                   const adh_order2 *o, const mpq_t a, long N)
 {
-  adh_xball S;
-  adh_xball_init (&S, o->prec);
+  adh_ball S;
+  adh_ball_init (&S, o->prec);
   if (N > o->n)
     N = o->n;
   for (long k = 0; k < N; k++)
@@ -395,5 +392,5 @@ adh_order2_state (double *psi, double *M1, double *c, double *rho,
   *c = mpfr_get_d (S.mid, MPFR_RNDN);
   series_at (&S, o->rho, N, a, o->prec);
   *rho = mpfr_get_d (S.mid, MPFR_RNDN);
-  adh_xball_clear (&S);
+  adh_ball_clear (&S);
 }

@@ -47,14 +47,14 @@ set_nu_factor (mpq_t f, const adh_material *m)
 
 /* chi c_12, b_1, b_2 at precision prec as balls, checked as above. */
 static int
-kernel_balls (adh_xball *chi_c12, adh_xball *b1, adh_xball *b2,
+kernel_balls (adh_ball *chi_c12, adh_ball *b1, adh_ball *b2,
               const adh_material *m, mpfr_prec_t prec)
 {
   mpfr_t v1[ADH_CONST_N], e1[ADH_CONST_N], v2[ADH_CONST_N], e2[ADH_CONST_N];
   mpfr_t d, s;
   int st1, st2, st = ADH_OK;
   const int which[3] = { ADH_CONST_CHI_C12, ADH_CONST_B1, ADH_CONST_B2 };
-  adh_xball *out[3] = { chi_c12, b1, b2 };
+  adh_ball *out[3] = { chi_c12, b1, b2 };
 
   for (int j = 0; j < ADH_CONST_N; j++)
     {
@@ -82,7 +82,7 @@ kernel_balls (adh_xball *chi_c12, adh_xball *b1, adh_xball *b2,
       mpfr_max (d, d, e1[i], MPFR_RNDU);
       mpfr_max (d, d, e2[i], MPFR_RNDU);
       mpfr_mul_2ui (d, d, ADH_CONST_SAFETY_BITS, MPFR_RNDU);
-      adh_xball_set_fr_err (out[k], v2[i], d);
+      adh_ball_set_fr_err (out[k], v2[i], d);
     }
   for (int j = 0; j < ADH_CONST_N; j++)
     mpfr_clears (v1[j], v2[j], e1[j], e2[j], (mpfr_ptr) 0);
@@ -95,7 +95,7 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
                 const mpq_t h, const mpq_t R, mpfr_prec_t bits, long K)
 {
   mpq_t f;
-  adh_xball pi;
+  adh_ball pi;
   int s;
 
   st->prec = bits + 32;
@@ -112,21 +112,21 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   mpq_set (st->E, E);
   mpq_set (st->h, h);
   mpq_set (st->R, R);
-  adh_xball_init (&st->chi_c12, st->prec);
-  adh_xball_init (&st->mfac, st->prec);
-  adh_xball_init (&st->mu, st->prec);
-  adh_xball_init (&st->delta1, st->prec);
-  adh_xball_init (&st->b1x, st->prec);
-  adh_xball_init (&st->b2x, st->prec);
-  adh_xball_init (&pi, st->prec);
+  adh_ball_init (&st->chi_c12, st->prec);
+  adh_ball_init (&st->mfac, st->prec);
+  adh_ball_init (&st->mu, st->prec);
+  adh_ball_init (&st->delta1, st->prec);
+  adh_ball_init (&st->b1x, st->prec);
+  adh_ball_init (&st->b2x, st->prec);
+  adh_ball_init (&pi, st->prec);
   /* m/(2R) = pi E f/(4 R) */
   set_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_div (f, f, R);
   mpq_div_2exp (f, f, 2);
-  adh_xball_pi (&pi);
-  adh_xball_mul_q (&st->mfac, &pi, f);
-  adh_xball_clear (&pi);
+  adh_ball_const_pi (&pi);
+  adh_ball_mul_q (&st->mfac, &pi, f);
+  adh_ball_clear (&pi);
   mpq_clear (f);
   st->rho = adh_radius (adh_material_tau_d (m), NULL);
   s = kernel_balls (&st->chi_c12, &st->b1x, &st->b2x, m, st->prec);
@@ -136,7 +136,7 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
       mpq_t ih;
       mpq_init (ih);
       mpq_inv (ih, h);
-      adh_xball_mul_q (&st->mu, &st->chi_c12, ih);
+      adh_ball_mul_q (&st->mu, &st->chi_c12, ih);
       mpq_clear (ih);
     }
   return s;
@@ -147,14 +147,14 @@ adh_strip_clear (adh_strip *st)
 {
   adh_load_series_free (st->ser);
   adh_order2_free (st->o2);
-  adh_xball_clear (&st->b1x);
-  adh_xball_clear (&st->b2x);
+  adh_ball_clear (&st->b1x);
+  adh_ball_clear (&st->b2x);
   adh_material_clear (&st->mat);
   mpq_clears (st->E, st->h, st->R, (mpq_ptr) 0);
-  adh_xball_clear (&st->chi_c12);
-  adh_xball_clear (&st->mfac);
-  adh_xball_clear (&st->mu);
-  adh_xball_clear (&st->delta1);
+  adh_ball_clear (&st->chi_c12);
+  adh_ball_clear (&st->mfac);
+  adh_ball_clear (&st->mu);
+  adh_ball_clear (&st->delta1);
 }
 
 /* An upper bound of |mu| a as a double. */
@@ -164,7 +164,7 @@ x_upper (const adh_strip *st, const mpq_t a)
   mpfr_t t;
   double d;
   mpfr_init2 (t, 64);
-  adh_xball_mag (t, &st->mu);
+  adh_ball_abs_bound (t, &st->mu);
   mpfr_mul_q (t, t, a, MPFR_RNDU);
   d = mpfr_get_d (t, MPFR_RNDU);
   mpfr_clear (t);
@@ -184,22 +184,22 @@ prepare_order2 (adh_strip *st, const mpq_t amax)
     return ADH_OK;
   adh_order2_free (st->o2);
   st->o2 = NULL;
-  adh_xball *b[] = { &in.m, &in.inv_R, &in.mu, &in.beta1, &in.beta2 };
+  adh_ball *b[] = { &in.m, &in.inv_R, &in.mu, &in.beta1, &in.beta2 };
   for (int i = 0; i < 5; i++)
-    adh_xball_init (b[i], st->prec);
+    adh_ball_init (b[i], st->prec);
   mpq_init (t);
   /* m = 2 R (m/(2R)), beta_j = 2 b_j/h^2 */
   mpq_mul_2exp (t, st->R, 1);
-  adh_xball_mul_q (&in.m, &st->mfac, t);
+  adh_ball_mul_q (&in.m, &st->mfac, t);
   mpq_inv (t, st->R);
-  adh_xball_set_q (&in.inv_R, t);
-  adh_xball_set (&in.mu, &st->mu);
+  adh_ball_set_q (&in.inv_R, t);
+  adh_ball_set (&in.mu, &st->mu);
   in.rho = st->rho;
   mpq_mul (t, st->h, st->h);
   mpq_inv (t, t);
   mpq_mul_2exp (t, t, 1);
-  adh_xball_mul_q (&in.beta1, &st->b1x, t);
-  adh_xball_mul_q (&in.beta2, &st->b2x, t);
+  adh_ball_mul_q (&in.beta1, &st->b1x, t);
+  adh_ball_mul_q (&in.beta2, &st->b2x, t);
   mpq_clear (t);
   s = adh_order2_new (&st->o2, &st->mat, &in, st->bits, a * 1.0625);
   if (s == ADH_ERANGE || s == ADH_ELIMIT)   /* the room was too much */
@@ -209,7 +209,7 @@ prepare_order2 (adh_strip *st, const mpq_t amax)
   if (s == ADH_OK)
     st->o2_amax = a;
   for (int i = 0; i < 5; i++)
-    adh_xball_clear (b[i]);
+    adh_ball_clear (b[i]);
   return s;
 }
 
@@ -242,32 +242,32 @@ adh_strip_prepare (adh_strip *st, const mpq_t amax)
 int
 adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a, int form)
 {
-  adh_xball a2;
+  adh_ball a2;
   mpq_t q;
   int s;
 
   if ((s = adh_strip_prepare (st, a)) != ADH_OK)
     return s;
   mpq_init (q);
-  adh_xball_init (&a2, st->prec);
+  adh_ball_init (&a2, st->prec);
   /* x = mu a */
-  adh_xball_mul_q (&pt->x, &st->mu, a);
+  adh_ball_mul_q (&pt->x, &st->mu, a);
   s = adh_load_G (&pt->ratio, &pt->terms, st->ser, &pt->x, form);
   if (s == ADH_OK)
     {
       /* P2 = (m/(2R)) a^2 G, P2_halfplane = (m/(2R)) a^2/delta_1,
          ratio = delta_1 G */
       mpq_mul (q, a, a);
-      adh_xball_mul_q (&a2, &st->mfac, q);
-      adh_xball_mul (&pt->P2, &a2, &pt->ratio);
-      s = adh_xball_div (&pt->P2_hp, &a2, &st->delta1);
-      adh_xball_mul (&pt->ratio, &pt->ratio, &st->delta1);
+      adh_ball_mul_q (&a2, &st->mfac, q);
+      adh_ball_mul (&pt->P2, &a2, &pt->ratio);
+      s = adh_ball_div (&pt->P2_hp, &a2, &st->delta1);
+      adh_ball_mul (&pt->ratio, &pt->ratio, &st->delta1);
       mpq_div (q, a, st->h);
-      adh_xball_set_q (&pt->eta, q);
+      adh_ball_set_q (&pt->eta, q);
       if (st->order == 2)
         s = adh_order2_load (&pt->P2_o2, &pt->terms_o2, st->o2, a);
     }
-  adh_xball_clear (&a2);
+  adh_ball_clear (&a2);
   mpq_clear (q);
   return s;
 }
@@ -275,13 +275,13 @@ adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a, int form)
 void
 adh_strip_point_init (adh_strip_point *pt, mpfr_prec_t prec)
 {
-  adh_xball_init (&pt->x, prec);
-  adh_xball_init (&pt->P2, prec);
-  adh_xball_init (&pt->P2_hp, prec);
-  adh_xball_init (&pt->ratio, prec);
-  adh_xball_init (&pt->eta, prec);
-  adh_xball_init (&pt->a, prec);
-  adh_xball_init (&pt->P2_o2, prec);
+  adh_ball_init (&pt->x, prec);
+  adh_ball_init (&pt->P2, prec);
+  adh_ball_init (&pt->P2_hp, prec);
+  adh_ball_init (&pt->ratio, prec);
+  adh_ball_init (&pt->eta, prec);
+  adh_ball_init (&pt->a, prec);
+  adh_ball_init (&pt->P2_o2, prec);
   pt->terms_o2 = 0;
   pt->terms = 0;
 }
@@ -289,33 +289,35 @@ adh_strip_point_init (adh_strip_point *pt, mpfr_prec_t prec)
 void
 adh_strip_point_clear (adh_strip_point *pt)
 {
-  adh_xball_clear (&pt->x);
-  adh_xball_clear (&pt->P2);
-  adh_xball_clear (&pt->P2_hp);
-  adh_xball_clear (&pt->ratio);
-  adh_xball_clear (&pt->eta);
-  adh_xball_clear (&pt->a);
-  adh_xball_clear (&pt->P2_o2);
+  adh_ball_clear (&pt->x);
+  adh_ball_clear (&pt->P2);
+  adh_ball_clear (&pt->P2_hp);
+  adh_ball_clear (&pt->ratio);
+  adh_ball_clear (&pt->eta);
+  adh_ball_clear (&pt->a);
+  adh_ball_clear (&pt->P2_o2);
 }
 
 /* Is the verified P2 ball of pt strictly below (dir < 0) or above P? */
 static int
-ball_vs (const adh_xball *b, const mpq_t P, int dir)
+ball_vs (const adh_ball *b, const mpq_t P, int dir)
 {
-  mpfr_t t;
+  mpfr_t t, r;
   int ok;
   mpfr_init2 (t, mpfr_get_prec (b->mid) + 64);
+  mpfr_init2 (r, 64);
+  adh_ball_get_rad (r, b);
   if (dir < 0)
     {
-      mpfr_add (t, b->mid, b->rad, MPFR_RNDU);
+      mpfr_add (t, b->mid, r, MPFR_RNDU);
       ok = mpfr_cmp_q (t, P) < 0;
     }
   else
     {
-      mpfr_sub (t, b->mid, b->rad, MPFR_RNDD);
+      mpfr_sub (t, b->mid, r, MPFR_RNDD);
       ok = mpfr_cmp_q (t, P) > 0;
     }
-  mpfr_clear (t);
+  mpfr_clears (t, r, (mpfr_ptr) 0);
   return ok;
 }
 
@@ -409,11 +411,11 @@ adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P)
       /* the root as a ball: the midpoint of the bracket, half its width */
       mpq_add (q, alo, ahi);
       mpq_div_2exp (q, q, 1);
-      adh_xball_set_q (&pt->a, q);
+      adh_ball_set_q (&pt->a, q);
       mpq_sub (q, ahi, alo);
       mpq_div_2exp (q, q, 1);
       mpfr_set_q (t, q, MPFR_RNDU);
-      mpfr_add (pt->a.rad, pt->a.rad, t, MPFR_RNDU);
+      adh_ball_add_error (&pt->a, t);
       /* and the rest of the row at the midpoint, for the table */
       mpq_add (q, alo, ahi);
       mpq_div_2exp (q, q, 1);
@@ -423,7 +425,7 @@ adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P)
           /* uniqueness: P_2 increases on [0, a_hi] */
           mpfr_t X;
           mpfr_init2 (X, 64);
-          adh_xball_mag (X, &st->mu);
+          adh_ball_abs_bound (X, &st->mu);
           mpfr_mul_q (X, X, ahi, MPFR_RNDU);
           if (!(adh_load_slope_lower (st->ser, mpfr_get_d (X, MPFR_RNDU)) > 0))
             s = ADH_ERANGE;

@@ -78,39 +78,42 @@ fix_clear (fixture *f)
 }
 
 static int
-overlap (const adh_xball *a, const adh_xball *b)
+overlap (const adh_ball *a, const adh_ball *b)
 {
-  mpfr_t d, r;
+  mpfr_t d, r, rb;
   int ok;
-  mpfr_inits2 (mpfr_get_prec (a->mid) + 64, d, r, (mpfr_ptr) 0);
+  mpfr_inits2 (mpfr_get_prec (a->mid) + 64, d, r, rb, (mpfr_ptr) 0);
   mpfr_sub (d, a->mid, b->mid, MPFR_RNDN);
   mpfr_abs (d, d, MPFR_RNDN);
-  mpfr_add (r, a->rad, b->rad, MPFR_RNDU);
+  adh_ball_get_rad (r, a);
+  adh_ball_get_rad (rb, b);
+  mpfr_add (r, r, rb, MPFR_RNDU);
   ok = mpfr_cmp (d, r) <= 0;
-  mpfr_clears (d, r, (mpfr_ptr) 0);
+  mpfr_clears (d, r, rb, (mpfr_ptr) 0);
   return ok;
 }
 
 /* rad <= 2^-bits |mid| */
 static int
-tight (const adh_xball *b, long bits)
+tight (const adh_ball *b, long bits)
 {
-  mpfr_t t;
+  mpfr_t t, r;
   int ok;
-  mpfr_init2 (t, 64);
+  mpfr_inits2 (64, t, r, (mpfr_ptr) 0);
   mpfr_abs (t, b->mid, MPFR_RNDN);
   mpfr_mul_2si (t, t, -bits, MPFR_RNDN);
-  ok = mpfr_cmp (b->rad, t) <= 0;
-  mpfr_clear (t);
+  adh_ball_get_rad (r, b);
+  ok = mpfr_cmp (r, t) <= 0;
+  mpfr_clears (t, r, (mpfr_ptr) 0);
   return ok;
 }
 
 static void
-str_of (char *buf, const adh_xball *b, int digits)
+str_of (char *buf, const adh_ball *b, int digits)
 {
   adh_ball t;
   mpfr_init2 (t.mid, mpfr_get_prec (b->mid));
-  adh_xball_get_ball (&t, b);
+  adh_ball_set (&t, b);
   if (adh_ball_get_str (buf, &t, digits) != ADH_OK)
     strcpy (buf, "(undecided)");
   mpfr_clear (t.mid);
@@ -185,12 +188,12 @@ check_forms_and_convergence (const char *nu, const char *h)
 {
   const char *as[] = { "1/10", "1/2", "1", "3/2" };
   fixture f;
-  adh_xball G1, G2, GN;
+  adh_ball G1, G2, GN;
 
   fix_init (&f, nu, h, 0);
-  adh_xball_init (&G1, f.st.prec);
-  adh_xball_init (&G2, f.st.prec);
-  adh_xball_init (&GN, f.st.prec);
+  adh_ball_init (&G1, f.st.prec);
+  adh_ball_init (&G2, f.st.prec);
+  adh_ball_init (&GN, f.st.prec);
   for (int i = 0; i < 4; i++)
     {
       double xabs, q, prev = INFINITY;
@@ -200,9 +203,9 @@ check_forms_and_convergence (const char *nu, const char *h)
       adh_load_G (&G1, NULL, f.st.ser, &f.pt.x, ADH_LOAD_FORM_217);
       adh_load_G (&G2, NULL, f.st.ser, &f.pt.x, ADH_LOAD_FORM_P);
       if (!overlap (&G1, &G2) || !tight (&G1, BITS - 8) || !tight (&G2, BITS - 8))
-        mpfr_printf ("FAIL nu = %s, h = %s, a = %s: G (2.17) = %.40Re +- %.3Re,"
-                     " G (P) = %.40Re +- %.3Re\n", nu, h, as[i], G1.mid,
-                     G1.rad, G2.mid, G2.rad), test_fail ("(above)");
+        mpfr_printf ("FAIL nu = %s, h = %s, a = %s: G (2.17) = %.40Re +- %.3e 2^%ld,"
+                     " G (P) = %.40Re +- %.3e 2^%ld\n", nu, h, as[i], G1.mid,
+                     G1.rad, (long) G1.rad_exp, G2.mid, G2.rad, (long) G2.rad_exp), test_fail ("(above)");
       xabs = fabs (mpfr_get_d (f.pt.x.mid, MPFR_RNDN));
       q = 2 * xabs * ADH_RADIUS_MARGIN / f.st.rho;
       for (long N = 2; N <= 32; N *= 2)
@@ -221,9 +224,9 @@ check_forms_and_convergence (const char *nu, const char *h)
           prev = e;
         }
     }
-  adh_xball_clear (&G1);
-  adh_xball_clear (&G2);
-  adh_xball_clear (&GN);
+  adh_ball_clear (&G1);
+  adh_ball_clear (&G2);
+  adh_ball_clear (&GN);
   fix_clear (&f);
 }
 
@@ -245,11 +248,11 @@ check_closed_form (const char *nu)
   for (int i = 0; i < 4; i++)
     {
       fixture f;
-      adh_xball G1, G2;
+      adh_ball G1, G2;
       const char *as[] = { "1/2", "3" };   /* within and beyond the radius */
       fix_init (&f, nu, "30", Ks[i]);
-      adh_xball_init (&G1, f.st.prec);
-      adh_xball_init (&G2, f.st.prec);
+      adh_ball_init (&G1, f.st.prec);
+      adh_ball_init (&G2, f.st.prec);
       for (int j = 0; j < 2; j++)
         {
           q_set (f.a, as[j]);
@@ -263,8 +266,8 @@ check_closed_form (const char *nu)
           adh_load_G (&G2, NULL, f.st.ser, &f.pt.x, ADH_LOAD_FORM_P);
           if (!overlap (&G1, &G2) || !tight (&G1, BITS - 8))
             mpfr_printf ("FAIL nu = %s, K = %ld, a = %s: closed form G (2.17)"
-                         " = %.40Re +- %.3Re, G (P) = %.40Re +- %.3Re\n", nu,
-                         Ks[i], as[j], G1.mid, G1.rad, G2.mid, G2.rad),
+                         " = %.40Re +- %.3e 2^%ld, G (P) = %.40Re +- %.3e 2^%ld\n", nu,
+                         Ks[i], as[j], G1.mid, G1.rad, (long) G1.rad_exp, G2.mid, G2.rad, (long) G2.rad_exp),
               test_fail ("(above)");
           if (j == 0)
             {
@@ -278,8 +281,8 @@ check_closed_form (const char *nu)
               prev = e;
             }
         }
-      adh_xball_clear (&G1);
-      adh_xball_clear (&G2);
+      adh_ball_clear (&G1);
+      adh_ball_clear (&G2);
       fix_clear (&f);
     }
   if (!(prev < 1e-25))
@@ -337,16 +340,16 @@ check_published (void)
   q_set (f.a, "2");
   adh_strip_load (&f.pt, &f.st, f.a, 0);
   {
-    adh_xball one;
-    adh_xball_init (&one, 2);
-    adh_xball_set_si (&one, 1);
+    adh_ball one;
+    adh_ball_init (&one, 2);
+    adh_ball_set_si (&one, 1);
     st = overlap (&f.pt.ratio, &one) && tight (&f.pt.ratio, BITS - 8)
       && overlap (&f.pt.P2, &f.pt.P2_hp);
-    adh_xball_clear (&one);
+    adh_ball_clear (&one);
   }
   if (!st)
-    mpfr_printf ("FAIL nu = 1/2: ratio %.30Re +- %.3Re\n", f.pt.ratio.mid,
-                 f.pt.ratio.rad), test_fail ("(above)");
+    mpfr_printf ("FAIL nu = 1/2: ratio %.30Re +- %.3e 2^%ld\n", f.pt.ratio.mid,
+                 f.pt.ratio.rad, (long) f.pt.ratio.rad_exp), test_fail ("(above)");
   fix_clear (&f);
 }
 
@@ -355,7 +358,7 @@ check_refusals (void)
 {
   fixture f;
   adh_load_series *s;
-  adh_xball G;
+  adh_ball G;
   int st;
 
   fix_init (&f, "3/10", "30", 0);
@@ -370,14 +373,14 @@ check_refusals (void)
   else if (s != NULL)
     test_fail ("refused series left allocated");
   st = adh_load_series_new (&s, &f.m, 64, 0.001, 0, 0);
-  adh_xball_init (&G, 100);
+  adh_ball_init (&G, 100);
   mpfr_set_d (f.pt.x.mid, -0.02, MPFR_RNDN);
-  mpfr_set_zero (f.pt.x.rad, 1);
+  f.pt.x.rad = 0;  /* exact */
   if (st != ADH_OK || adh_load_G (&G, NULL, s, &f.pt.x, 0) != ADH_ELIMIT)
     test_fail ("a series built for |x| <= 0.001 must refuse x = -0.02");
   if (!(adh_load_slope_lower (s, 0.001) > 0))
     test_fail ("P_2 not seen increasing for |x| <= 0.001");
-  adh_xball_clear (&G);
+  adh_ball_clear (&G);
   adh_load_series_free (s);
   fix_clear (&f);
 }
@@ -388,7 +391,7 @@ check_order2 (void)
   fixture f;
   adh_order2 *o;
   adh_order2_input in;
-  adh_xball P, G1, G2;
+  adh_ball P, G1, G2;
   mpq_t t;
   int st;
 
@@ -396,26 +399,26 @@ check_order2 (void)
   fix_init (&f, "3/10", "30", 0);
   q_set (f.a, "1");
   adh_strip_load (&f.pt, &f.st, f.a, 0);
-  adh_xball *b[] = { &in.m, &in.inv_R, &in.mu, &in.beta1, &in.beta2 };
+  adh_ball *b[] = { &in.m, &in.inv_R, &in.mu, &in.beta1, &in.beta2 };
   for (int i = 0; i < 5; i++)
-    adh_xball_init (b[i], f.st.prec);
-  adh_xball_init (&P, f.st.prec);
+    adh_ball_init (b[i], f.st.prec);
+  adh_ball_init (&P, f.st.prec);
   mpq_init (t);
   mpq_mul_2exp (t, f.R, 1);
-  adh_xball_mul_q (&in.m, &f.st.mfac, t);
+  adh_ball_mul_q (&in.m, &f.st.mfac, t);
   mpq_inv (t, f.R);
-  adh_xball_set_q (&in.inv_R, t);
-  adh_xball_set (&in.mu, &f.st.mu);
+  adh_ball_set_q (&in.inv_R, t);
+  adh_ball_set (&in.mu, &f.st.mu);
   in.rho = f.st.rho;
   st = adh_order2_new (&o, &f.m, &in, BITS, 1.0);
   if (st != ADH_OK || adh_order2_load (&P, NULL, o, f.a) != ADH_OK
       || !overlap (&P, &f.pt.P2) || !tight (&P, BITS - 8))
-    mpfr_printf ("FAIL order 2 with beta = 0: P = %.40Re +- %.3Re, the series "
-                 "%.40Re (status %d)\n", P.mid, P.rad, f.pt.P2.mid, st),
+    mpfr_printf ("FAIL order 2 with beta = 0: P = %.40Re +- %.3e 2^%ld, the series "
+                 "%.40Re (status %d)\n", P.mid, P.rad, (long) P.rad_exp, f.pt.P2.mid, st),
       test_fail ("(above)");
   adh_order2_free (o);
   for (int i = 0; i < 5; i++)
-    adh_xball_clear (b[i]);
+    adh_ball_clear (b[i]);
   mpq_clear (t);
   fix_clear (&f);
 
@@ -424,26 +427,26 @@ check_order2 (void)
   f.st.order = 2;
   q_set (f.a, "2");
   st = adh_strip_load (&f.pt, &f.st, f.a, 0);
-  adh_xball_init (&G1, f.st.prec);
-  adh_xball_init (&G2, f.st.prec);
+  adh_ball_init (&G1, f.st.prec);
+  adh_ball_init (&G2, f.st.prec);
   /* G1 = 1 - b_2 (a/h)^2, G2 = P2 (order 1) / G1 */
   {
     mpq_t e;
     mpq_init (e);
     mpq_div (e, f.a, f.h);
     mpq_mul (e, e, e);
-    adh_xball_mul_q (&G1, &f.st.b2x, e);
-    adh_xball_set_si (&G2, 1);
-    adh_xball_sub (&G1, &G2, &G1);
-    adh_xball_div (&G2, &f.pt.P2, &G1);
+    adh_ball_mul_q (&G1, &f.st.b2x, e);
+    adh_ball_set_si (&G2, 1);
+    adh_ball_sub (&G1, &G2, &G1);
+    adh_ball_div (&G2, &f.pt.P2, &G1);
     mpq_clear (e);
   }
   if (st != ADH_OK || !overlap (&G2, &f.pt.P2_o2) || !tight (&f.pt.P2_o2, BITS - 8))
-    mpfr_printf ("FAIL order 2 at nu = 1/2: P = %.40Re +- %.3Re, closed form "
-                 "%.40Re (status %d)\n", f.pt.P2_o2.mid, f.pt.P2_o2.rad, G2.mid,
+    mpfr_printf ("FAIL order 2 at nu = 1/2: P = %.40Re +- %.3e 2^%ld, closed form "
+                 "%.40Re (status %d)\n", f.pt.P2_o2.mid, f.pt.P2_o2.rad, (long) f.pt.P2_o2.rad_exp, G2.mid,
                  st), test_fail ("(above)");
-  adh_xball_clear (&G1);
-  adh_xball_clear (&G2);
+  adh_ball_clear (&G1);
+  adh_ball_clear (&G2);
   fix_clear (&f);
 
   /* nu = 3/10, h = 30, a = 1: up by about b_2 eta^2 */
@@ -458,7 +461,7 @@ check_order2 (void)
       test_fail ("order 2, nu = 3/10, a/h = 1/30: the load moves by %.3g, "
                  "b_2 eta^2 = %.3g", r, e);
   }
-  adh_xball_clear (&P);
+  adh_ball_clear (&P);
   fix_clear (&f);
 }
 
