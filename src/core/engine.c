@@ -9,9 +9,11 @@
    Ziv's strategy: the working precision starts at the target plus a guard
    that covers the growth of the bounds (about 2 log2 n bits, measured in
    bench/); when a bound becomes unusable or a consumer cannot round a
-   value, adh_engine_refine doubles the guard and replays the rows up to
-   the current one.  The cap is 2 p0 + 4096 bits for an initial working
-   precision p0. */
+   value, adh_engine_refine raises the precision by the library's one
+   Ziv rule (ziv.c: the first step is the guard, each next step double the
+   one before, so the guard doubles) and replays the rows up to the
+   current one, up to ADH_ZIV_CAP(p0) for an initial working precision
+   p0. */
 #include <stdlib.h>
 #include "impl.h"
 
@@ -19,7 +21,8 @@ struct adh_engine
 {
   adh_material mat;
   long nmax, n;
-  mpfr_prec_t target, prec, prec0, cap;
+  mpfr_prec_t target, prec;
+  adh_ziv ziv;
   long restarts;
   int ready, pending;  /* pending: status of the last setup */
   adh_scalars s;
@@ -178,9 +181,9 @@ adh_engine_new (adh_engine **ep, const adh_material *m, long nmax,
   adh_material_set (&e->mat, m);
   e->nmax = nmax;
   e->target = target_bits;
-  e->prec0 = target_bits + initial_guard (m, nmax);
-  e->cap = 2 * e->prec0 + 4096;
-  e->pending = state_setup (e, e->prec0);
+  adh_ziv_init (&e->ziv, target_bits + initial_guard (m, nmax),
+                initial_guard (m, nmax));
+  e->pending = state_setup (e, e->ziv.prec);
   *ep = e;
   return e->pending == ADH_EROUND ? ADH_OK : e->pending;
 }
@@ -353,12 +356,10 @@ adh_engine_refine (adh_engine *e, const adh_row **row)
   *row = NULL;
   do
     {
-      mpfr_prec_t guard = e->prec - e->target;
-      mpfr_prec_t p = e->prec + (guard > 64 ? guard : 64);
-      if (p > e->cap)
+      if (!adh_ziv_next (&e->ziv, 0))
         return ADH_EPREC;
       e->restarts++;
-      st = e->pending = state_setup (e, p);
+      st = e->pending = state_setup (e, e->ziv.prec);
       while (st == ADH_OK && e->n < n)
         st = step_row (e);
     }
@@ -377,7 +378,7 @@ adh_engine_prec (const adh_engine *e)
 mpfr_prec_t
 adh_engine_prec_cap (const adh_engine *e)
 {
-  return e->cap;
+  return e->ziv.cap;
 }
 
 long

@@ -61,6 +61,7 @@
 #include "core/impl.h"
 #include "adhcoef_strip.h"
 #include "adhcoef_quad.h"
+#include "strip/impl.h"
 
 #define NINT 7          /* integrands per quadrature */
 #define KERN_EXTRA 8    /* bits beyond the quadrature's working precision
@@ -612,52 +613,60 @@ done:
 /* ---------------------------------------------------------------- */
 /* Verified digits: two precisions and the error estimate.           */
 
-/* buf = v rounded to `digits` digits as if v were a ball of radius
-   err 2^ADH_CONST_SAFETY_BITS. */
-static int
-round_est (char *buf, const mpfr_t v, const mpfr_t err, int digits)
+/* The one acceptance rule for a value known only from estimates: two
+   independent evaluations (v1, e1) and (v2, e2) must agree within the sum
+   of their estimated errors; the value is then the ball
+       v2 +- max(|v1 - v2|, e1, e2) 2^ADH_CONST_SAFETY_BITS,
+   which contains both evaluations with their estimates (times 2 at
+   least), so whatever it rounds to, both round to.  ADH_EPREC when they
+   disagree, ADH_EROUND when a value is not a number. */
+int
+adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
+                  const mpfr_t v2, const mpfr_t e2)
 {
-  adh_ball b;
-  int st;
+  mpfr_t d, s;
+  int consistent;
 
-  if (!mpfr_number_p (v) || !mpfr_number_p (err) || mpfr_sgn (err) < 0)
+  if (!mpfr_number_p (v1) || !mpfr_number_p (v2) || !mpfr_number_p (e1)
+      || !mpfr_number_p (e2))
     return ADH_EROUND;
-  mpfr_init2 (b.mid, mpfr_get_prec (v));
-  mpfr_set (b.mid, v, MPFR_RNDN);
-  adh_ball_set_rad (&b, err);
-  b.rad_exp += ADH_CONST_SAFETY_BITS;
-  st = adh_ball_get_str (buf, &b, digits);
-  mpfr_clear (b.mid);
-  return st;
+  mpfr_inits2 (64, d, s, (mpfr_ptr) 0);
+  mpfr_sub (d, v1, v2, MPFR_RNDA);
+  mpfr_abs (d, d, MPFR_RNDU);
+  mpfr_abs (s, e1, MPFR_RNDU);
+  mpfr_add (s, s, e2, MPFR_RNDU);
+  consistent = mpfr_lessequal_p (d, s);
+  mpfr_max (d, d, e1, MPFR_RNDU);
+  mpfr_max (d, d, e2, MPFR_RNDU);
+  mpfr_mul_2ui (d, d, ADH_CONST_SAFETY_BITS, MPFR_RNDU);
+  adh_ball_set_fr_err (b, v2, d);
+  mpfr_clears (d, s, (mpfr_ptr) 0);
+  return consistent ? ADH_OK : ADH_EPREC;
 }
 
 /* Constant i verified from (v1, e1) at p1 and (v2, e2) at p2: ADH_OK with
    out filled, or ADH_EROUND with *more = the bits p1 should grow by. */
 static int
-verify_one (char *out, char *tmp, const mpfr_t v1, const mpfr_t e1,
-            const mpfr_t v2, const mpfr_t e2, int digits, mpfr_prec_t *more)
+verify_one (char *out, const mpfr_t v1, const mpfr_t e1, const mpfr_t v2,
+            const mpfr_t e2, int digits, mpfr_prec_t *more)
 {
-  mpfr_t d, s;
-  int st1, st2, consistent;
+  adh_ball b;
   long short_bits;
+  int st;
 
   *more = 64;
-  if (!mpfr_number_p (v1) || !mpfr_number_p (v2) || !mpfr_number_p (e1)
-      || !mpfr_number_p (e2))
-    return ADH_EROUND;
-  mpfr_inits2 (53, d, s, (mpfr_ptr) 0);
-  mpfr_sub (d, v1, v2, MPFR_RNDA);
-  mpfr_abs (d, d, MPFR_RNDU);
-  mpfr_add (s, e1, e2, MPFR_RNDU);
-  consistent = mpfr_lessequal_p (d, s);
-  mpfr_clears (d, s, (mpfr_ptr) 0);
-  st1 = round_est (out, v1, e1, digits);
-  st2 = round_est (tmp, v2, e2, digits);
-  if (consistent && st1 == ADH_OK && st2 == ADH_OK && strcmp (out, tmp) == 0)
+  adh_ball_init (&b, mpfr_get_prec (v2));
+  st = adh_const_accept (&b, v1, e1, v2, e2);
+  if (st == ADH_OK)
+    /* error bound: the radius of the accepted ball */
+    st = adh_ball_get_str (out, &b, digits);
+  adh_ball_clear (&b);
+  if (st == ADH_OK)
     return ADH_OK;
   /* Bits missing at p1: the estimate (times the safety factor) against
      a unit of the last digit, 2^(EXP(v) - bits(digits)). */
-  if (!mpfr_zero_p (v1) && !mpfr_zero_p (e1))
+  if (mpfr_number_p (v1) && mpfr_number_p (e1) && !mpfr_zero_p (v1)
+      && !mpfr_zero_p (e1))
     {
       short_bits = (long) mpfr_get_exp (e1) + ADH_CONST_SAFETY_BITS
         - ((long) mpfr_get_exp (v1) - (long) adh_digits_to_bits (digits)) + 8;
@@ -671,39 +680,34 @@ int
 adh_const_get_str (char **str, const adh_material *m, int digits,
                    adh_const_info *info)
 {
-  mpfr_prec_t bits, p1, p2, cap, more, raise;
+  mpfr_prec_t bits, p2 = 0, more, raise;
   mpfr_t v1[ADH_CONST_N], e1[ADH_CONST_N], v2[ADH_CONST_N], e2[ADH_CONST_N];
-  char *tmp;
-  int i, st, attempt, ok;
+  adh_ziv z;
+  int i, st, ok;
 
   if (digits < 1 || digits > ADH_CONST_DIGITS_LIMIT)
     return ADH_ELIMIT;
-  tmp = (char *) malloc (ADH_STR_SIZE (digits));
-  if (tmp == NULL)
-    return ADH_ENOMEM;
   bits = adh_digits_to_bits (digits);
-  p1 = bits + 32;
-  cap = 2 * bits + 4096;
   for (i = 0; i < ADH_CONST_N; i++)
     {
       mpfr_inits2 (53, v1[i], v2[i], e1[i], e2[i], (mpfr_ptr) 0);
       str[i][0] = '\0';
     }
-  for (attempt = 1;; attempt++)
+  for (adh_ziv_init (&z, bits + 32, (bits + 32) / 2);;)
     {
-      p2 = p1 + 64;
+      p2 = z.prec + 64;
       for (i = 0; i < ADH_CONST_N; i++)
         {
-          mpfr_set_prec (v1[i], p1 + 32);
+          mpfr_set_prec (v1[i], z.prec + 32);
           mpfr_set_prec (v2[i], p2 + 32);
         }
-      st = adh_const_eval (v1, e1, m, p1, ADH_CONST_FORM_HALFLINE);
+      st = adh_const_eval (v1, e1, m, z.prec, ADH_CONST_FORM_HALFLINE);
       if (st == ADH_OK || st == ADH_EPREC)
         st = adh_const_eval (v2, e2, m, p2, ADH_CONST_FORM_SPLIT);
       if (st != ADH_OK && st != ADH_EPREC)
         break;
       ok = 1;
-      raise = p1 / 2 > 64 ? p1 / 2 : 64;   /* geometric, as Ziv's loop */
+      raise = 0;
       for (i = 0; i < ADH_CONST_N; i++)
         {
           if (!adh_const_defined (m, i))
@@ -711,7 +715,8 @@ adh_const_get_str (char **str, const adh_material *m, int digits,
               str[i][0] = '\0';
               continue;
             }
-          if (verify_one (str[i], tmp, v1[i], e1[i], v2[i], e2[i], digits,
+          /* error bound: two forms at two precisions, adh_const_accept */
+          if (verify_one (str[i], v1[i], e1[i], v2[i], e2[i], digits,
                           &more) != ADH_OK)
             {
               ok = 0;
@@ -724,25 +729,23 @@ adh_const_get_str (char **str, const adh_material *m, int digits,
           st = ADH_OK;
           break;
         }
-      if (p1 + raise > cap)
+      if (!adh_ziv_next (&z, raise))
         {
           st = ADH_EPREC;
           break;
         }
-      p1 += raise;
     }
   if (info != NULL)
     {
-      info->p1 = p1;
+      info->p1 = z.prec;
       info->p2 = p2;
-      info->attempts = attempt;
+      info->attempts = z.attempts;
     }
   if (st != ADH_OK)
     for (i = 0; i < ADH_CONST_N; i++)
       str[i][0] = '\0';
   for (i = 0; i < ADH_CONST_N; i++)
     mpfr_clears (v1[i], v2[i], e1[i], e2[i], (mpfr_ptr) 0);
-  free (tmp);
   return st;
 }
 
@@ -837,14 +840,14 @@ adh_const_kappa_chi_str (char *kappa, char *chi, const adh_material *m,
                          int digits)
 {
   mpfr_prec_t p = adh_target_bits_for_digits (digits) + 16;
-  mpfr_prec_t cap = 2 * p + 4096;
   mpfr_t tl, th, pl, ph;
+  adh_ziv z;
   int st;
 
   if (!m->tau_exact)
     return ADH_ERANGE;
   mpfr_inits2 (p, tl, th, pl, ph, (mpfr_ptr) 0);
-  for (;;)
+  for (adh_ziv_init (&z, p, p / 2);;)
     {
       /* tau >= 0 and pi > 0: the products, exp and tanh are monotone. */
       mpfr_set_q (tl, m->tau, MPFR_RNDD);
@@ -855,6 +858,7 @@ adh_const_kappa_chi_str (char *kappa, char *chi, const adh_material *m,
       mpfr_mul (th, th, ph, MPFR_RNDU);
       mpfr_exp (pl, tl, MPFR_RNDD);
       mpfr_exp (ph, th, MPFR_RNDU);
+      /* error bound: none, [pl, ph] encloses kappa */
       st = round_interval (kappa, pl, ph, digits);
       if (st == ADH_OK)
         {
@@ -866,12 +870,12 @@ adh_const_kappa_chi_str (char *kappa, char *chi, const adh_material *m,
         }
       if (st != ADH_EROUND)
         break;
-      p += p / 2;
-      if (p > cap)
+      if (!adh_ziv_next (&z, 0))
         {
           st = ADH_EPREC;
           break;
         }
+      p = z.prec;
       mpfr_set_prec (tl, p);
       mpfr_set_prec (th, p);
       mpfr_set_prec (pl, p);

@@ -15,7 +15,7 @@
      documented there). */
 #include <math.h>
 #include <stdlib.h>
-#include "adhcoef_strip.h"
+#include "strip/impl.h"
 
 static void
 set_nu_factor (mpq_t f, const adh_material *m)
@@ -51,7 +51,6 @@ kernel_balls (adh_ball *chi_c12, adh_ball *b1, adh_ball *b2,
               const adh_material *m, mpfr_prec_t prec)
 {
   mpfr_t v1[ADH_CONST_N], e1[ADH_CONST_N], v2[ADH_CONST_N], e2[ADH_CONST_N];
-  mpfr_t d, s;
   int st1, st2, st = ADH_OK;
   const int which[3] = { ADH_CONST_CHI_C12, ADH_CONST_B1, ADH_CONST_B2 };
   adh_ball *out[3] = { chi_c12, b1, b2 };
@@ -63,7 +62,6 @@ kernel_balls (adh_ball *chi_c12, adh_ball *b1, adh_ball *b2,
       mpfr_init2 (e1[j], 64);
       mpfr_init2 (e2[j], 64);
     }
-  mpfr_inits2 (64, d, s, (mpfr_ptr) 0);
   st1 = adh_const_eval (v1, e1, m, prec, ADH_CONST_FORM_HALFLINE);
   st2 = adh_const_eval (v2, e2, m, prec + 64, ADH_CONST_FORM_SPLIT);
   if (st1 == ADH_ENOMEM || st2 == ADH_ENOMEM)
@@ -73,20 +71,12 @@ kernel_balls (adh_ball *chi_c12, adh_ball *b1, adh_ball *b2,
   for (int k = 0; k < 3 && st == ADH_OK; k++)
     {
       int i = which[k];
-      /* the two forms must agree within their estimates */
-      mpfr_sub (d, v1[i], v2[i], MPFR_RNDA);
-      mpfr_abs (d, d, MPFR_RNDU);
-      mpfr_add (s, e1[i], e2[i], MPFR_RNDU);
-      if (mpfr_cmp (d, s) > 0)
+      st = adh_const_accept (out[k], v1[i], e1[i], v2[i], e2[i]);
+      if (st == ADH_EROUND)
         st = ADH_EPREC;
-      mpfr_max (d, d, e1[i], MPFR_RNDU);
-      mpfr_max (d, d, e2[i], MPFR_RNDU);
-      mpfr_mul_2ui (d, d, ADH_CONST_SAFETY_BITS, MPFR_RNDU);
-      adh_ball_set_fr_err (out[k], v2[i], d);
     }
   for (int j = 0; j < ADH_CONST_N; j++)
     mpfr_clears (v1[j], v2[j], e1[j], e2[j], (mpfr_ptr) 0);
-  mpfr_clears (d, s, (mpfr_ptr) 0);
   return st;
 }
 

@@ -1,0 +1,13 @@
+/* impl.h -- declarations private to the strip module. */
+#ifndef ADH_STRIP_IMPL_H
+#define ADH_STRIP_IMPL_H
+
+#include "core/impl.h"
+#include "adhcoef_strip.h"
+
+/* The acceptance rule for values known from two independent
+   evaluations with estimated errors (constants.c). */
+int adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
+                      const mpfr_t v2, const mpfr_t e2);
+
+#endif /* ADH_STRIP_IMPL_H */
