@@ -14,7 +14,8 @@ pkgconfig_DATA = adhcoef.pc
 CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
   src/core/material.c src/core/bounds.c src/core/gamma0.c \
   src/core/scalars.c src/core/chain.c src/core/coef.c src/core/engine.c \
-  src/core/round.c src/core/decimal.c src/core/run.c src/core/ball.c src/core/ziv.c
+  src/core/round.c src/core/decimal.c src/core/run.c src/core/ball.c src/core/ziv.c \
+  src/core/value.c
 EMIT_SOURCES = src/emit/header.c src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
@@ -42,7 +43,7 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
   export top_srcdir top_builddir;
 check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-decimal tests/core/t-engine-api tests/core/t-invariant \
-  tests/core/t-residual tests/emit/t-symbolic tests/emit/t-stability \
+  tests/core/t-residual tests/core/t-value tests/emit/t-symbolic tests/emit/t-stability \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
 check_HEADERS = tests/tests.h tests/ref-digamma.h
@@ -62,6 +63,7 @@ tests_core_t_rounding_LDADD = $(TESTLIBS)
 tests_core_t_bounds_LDADD = $(TESTLIBS)
 tests_core_t_residual_LDADD = $(TESTLIBS)
 tests_core_t_decimal_LDADD = $(TESTLIBS)
+tests_core_t_value_LDADD = $(TESTLIBS)
 tests_emit_t_symbolic_LDADD = $(TESTLIBS)
 tests_emit_t_stability_LDADD = $(TESTLIBS)
 tests_strip_t_constants_LDADD = $(TESTLIBS)

@@ -36,9 +36,27 @@ extern "C" {
 #define ADH_VERSION_MAJOR 0
 #define ADH_VERSION_MINOR 1
 #define ADH_VERSION_PATCH 0
+#define ADH_VERSION_NUM(major, minor, patch) \
+  (((major) << 16) | ((minor) << 8) | (patch))
+#define ADH_VERSION \
+  ADH_VERSION_NUM (ADH_VERSION_MAJOR, ADH_VERSION_MINOR, ADH_VERSION_PATCH)
 
-/* The library's version, "MAJOR.MINOR.PATCH". */
+/* The library's version, "MAJOR.MINOR.PATCH", and as ADH_VERSION_NUM:
+   compare it with ADH_VERSION, the header's, to detect a program built
+   against one version and run with another. */
 const char *adh_version (void);
+long adh_version_num (void);
+/* Non-zero when the library that runs is compatible with the header
+   the caller was compiled with (same major version, minor at least the
+   header's). */
+#define ADH_VERSION_OK() \
+  (adh_version_num () >> 16 == ADH_VERSION_MAJOR \
+   && ((adh_version_num () >> 8) & 0xff) >= ADH_VERSION_MINOR)
+
+/* Non-zero when distinct engines may run in distinct threads: true when
+   MPFR was built thread-safe (mpfr_buildopt_tls_p), which the library
+   then relies on for its only shared state, MPFR's caches. */
+int adh_thread_safe (void);
 
 enum adh_status
 {
@@ -100,6 +118,11 @@ int adh_parse_rational (mpq_t rop, const char *s);
 int adh_material_set_nu (adh_material *m, const char *nu, adh_plane plane);
 int adh_material_set_kappa (adh_material *m, const char *kappa);
 int adh_material_set_tau (adh_material *m, const char *tau);
+/* The same from exact rationals (no parsing; the same ranges, limits and
+   statuses; m is unchanged on error). */
+int adh_material_set_nu_q (adh_material *m, const mpq_t nu, adh_plane plane);
+int adh_material_set_kappa_q (adh_material *m, const mpq_t kappa);
+int adh_material_set_tau_q (adh_material *m, const mpq_t tau);
 
 /* tau == 0 exactly (nu = 1/2 in plane strain, kappa = 1, or tau = 0). */
 int adh_material_tau_is_zero (const adh_material *m);
@@ -143,10 +166,13 @@ void adh_ball_mul_2si (adh_ball *rop, const adh_ball *a, long k);
 /* ADH_EROUND when the ball b contains 0 (rop unchanged then). */
 int adh_ball_div (adh_ball *rop, const adh_ball *a, const adh_ball *b);
 
-/* Round b to the precision of rop in direction rnd.  ADH_OK when rop is
-   then the correctly rounded exact value; ADH_EROUND when b is too wide to
-   decide (rop is unspecified then). */
-int adh_ball_get_fr (mpfr_t rop, const adh_ball *b, mpfr_rnd_t rnd);
+/* Round b to the precision of rop in direction rnd (any of MPFR_RNDN,
+   RNDZ, RNDU, RNDD, RNDA).  ADH_OK when rop is then the correctly rounded
+   exact value, with *inex (if inex is not NULL) MPFR's ternary value:
+   the sign of rop - exact; ADH_EROUND when b is too wide to decide (rop
+   and *inex are unspecified then); ADH_ERANGE for another rnd. */
+int adh_ball_get_fr (mpfr_t rop, int *inex, const adh_ball *b,
+                     mpfr_rnd_t rnd);
 
 /* The exact value of b rounded to nearest with `digits` significant
    decimal digits, written as "-1.760251559e-01" (printf %e style, at least
@@ -216,6 +242,28 @@ long adh_engine_restarts (const adh_engine *e);        /* refinements so far */
 typedef int (*adh_row_fn) (void *ctx, const adh_row *row);
 int adh_run (const adh_material *m, long nmax, mpfr_prec_t target_bits,
              adh_row_fn fn, void *ctx);
+
+/* One value with MPFR semantics, Ziv's loop inside. */
+typedef enum
+{
+  ADH_GAMMA,   /* gamma_n, n >= 0 */
+  ADH_DELTA,   /* delta_n, n >= 0 */
+  ADH_A0,      /* A_n^0, n >= 1 */
+  ADH_R,       /* r_n, odd n >= 3 */
+  ADH_APLUS    /* A_n^+, odd n >= 3 */
+} adh_quantity;
+
+/* rop = the exact value of q at index n for material m, rounded to the
+   precision of rop in direction rnd (any of the five MPFR modes);
+   *inex (if inex is not NULL) MPFR's ternary value.  Returns ADH_OK,
+   ADH_ERANGE (n outside q's range above, an unknown q or rnd),
+   ADH_ELIMIT (n > ADH_NMAX_LIMIT or the precision of rop beyond
+   ADH_BITS_LIMIT), ADH_EPREC (not decided within the precision cap: an
+   exact value at a rounding boundary that is not known exactly) or
+   ADH_EOVERFLOW.  The cost is that of the engine up to row n: O(n)
+   operations at about the precision of rop. */
+int adh_value (mpfr_t rop, int *inex, adh_quantity q, long n,
+               const adh_material *m, mpfr_rnd_t rnd);
 
 #ifdef __cplusplus
 }

@@ -69,7 +69,7 @@ check_ball (const adh_ball *b, mpfr_prec_t bits)
   mpfr_t x;
   int st;
   mpfr_init2 (x, bits);
-  st = adh_ball_get_fr (x, b, MPFR_RNDN);
+  st = adh_ball_get_fr (x, NULL, b, MPFR_RNDN);
   mpfr_clear (x);
   return st;
 }

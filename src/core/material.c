@@ -105,38 +105,34 @@ kappa_within_limit (const mpq_t kappa)
 }
 
 int
-adh_material_set_nu (adh_material *m, const char *s, adh_plane plane)
+adh_material_set_nu_q (adh_material *m, const mpq_t nu, adh_plane plane)
 {
-  mpq_t nu, kappa, t;
+  mpq_t kappa, t;
   int st = ADH_OK;
 
-  mpq_init (nu);
+  if (plane != ADH_PLANE_STRAIN && plane != ADH_PLANE_STRESS)
+    return ADH_ERANGE;
+  if (cmp_si (nu, -1, 1) <= 0 || cmp_si (nu, 1, 2) > 0)
+    return ADH_ERANGE;
   mpq_init (kappa);
   mpq_init (t);
-  if (adh_parse_rational (nu, s) != ADH_OK)
-    st = ADH_EPARSE;
-  else if (cmp_si (nu, -1, 1) <= 0 || cmp_si (nu, 1, 2) > 0)
-    st = ADH_ERANGE;
+  if (plane == ADH_PLANE_STRAIN)
+    {
+      mpq_set_si (t, 4, 1);          /* kappa = 3 - 4 nu */
+      mpq_mul (t, t, nu);
+      mpq_set_si (kappa, 3, 1);
+      mpq_sub (kappa, kappa, t);
+    }
   else
     {
-      if (plane == ADH_PLANE_STRAIN)
-        {
-          mpq_set_si (t, 4, 1);          /* kappa = 3 - 4 nu */
-          mpq_mul (t, t, nu);
-          mpq_set_si (kappa, 3, 1);
-          mpq_sub (kappa, kappa, t);
-        }
-      else
-        {
-          mpq_set_si (t, 3, 1);          /* kappa = (3 - nu)/(1 + nu) */
-          mpq_sub (kappa, t, nu);
-          mpq_set_si (t, 1, 1);
-          mpq_add (t, t, nu);
-          mpq_div (kappa, kappa, t);
-        }
-      if (!kappa_within_limit (kappa))
-        st = ADH_ELIMIT;
+      mpq_set_si (t, 3, 1);          /* kappa = (3 - nu)/(1 + nu) */
+      mpq_sub (kappa, t, nu);
+      mpq_set_si (t, 1, 1);
+      mpq_add (t, t, nu);
+      mpq_div (kappa, kappa, t);
     }
+  if (!kappa_within_limit (kappa))
+    st = ADH_ELIMIT;
   if (st == ADH_OK)
     {
       m->input = ADH_INPUT_NU;
@@ -144,62 +140,90 @@ adh_material_set_nu (adh_material *m, const char *s, adh_plane plane)
       mpq_set (m->given, nu);
       set_from_kappa (m, kappa);
     }
-  mpq_clear (nu);
   mpq_clear (kappa);
   mpq_clear (t);
   return st;
 }
 
 int
+adh_material_set_kappa_q (adh_material *m, const mpq_t kappa)
+{
+  if (cmp_si (kappa, 1, 1) < 0)
+    return ADH_ERANGE;
+  if (!kappa_within_limit (kappa))
+    return ADH_ELIMIT;
+  m->input = ADH_INPUT_KAPPA;
+  m->plane = ADH_PLANE_STRAIN;
+  mpq_set (m->given, kappa);
+  set_from_kappa (m, kappa);
+  return ADH_OK;
+}
+
+int
+adh_material_set_tau_q (adh_material *m, const mpq_t tau)
+{
+  if (mpq_sgn (tau) < 0)
+    return ADH_ERANGE;
+  if (cmp_si (tau, ADH_TAU_LIMIT, 1) > 0 || !tau_within_limit (tau))
+    return ADH_ELIMIT;
+  m->input = ADH_INPUT_TAU;
+  m->plane = ADH_PLANE_STRAIN;
+  mpq_set (m->given, tau);
+  mpq_set (m->tau, tau);
+  m->tau_exact = 1;
+  m->kappa_exact = (mpq_sgn (tau) == 0);
+  mpq_set_ui (m->kappa, 1, 1);
+  mpq_set_ui (m->chi, 0, 1);
+  return ADH_OK;
+}
+
+/* The string setters: parse exactly, then the rational setter. */
+typedef int (*set_q_fn) (adh_material *, const mpq_t, adh_plane);
+
+static int
+set_from_string (adh_material *m, const char *s, adh_plane plane,
+                 set_q_fn set)
+{
+  mpq_t q;
+  int st;
+  mpq_init (q);
+  st = adh_parse_rational (q, s);
+  if (st == ADH_OK)
+    st = set (m, q, plane);
+  mpq_clear (q);
+  return st;
+}
+
+static int
+kappa_q (adh_material *m, const mpq_t q, adh_plane plane)
+{
+  (void) plane;
+  return adh_material_set_kappa_q (m, q);
+}
+
+static int
+tau_q (adh_material *m, const mpq_t q, adh_plane plane)
+{
+  (void) plane;
+  return adh_material_set_tau_q (m, q);
+}
+
+int
+adh_material_set_nu (adh_material *m, const char *s, adh_plane plane)
+{
+  return set_from_string (m, s, plane, adh_material_set_nu_q);
+}
+
+int
 adh_material_set_kappa (adh_material *m, const char *s)
 {
-  mpq_t kappa;
-  int st = ADH_OK;
-
-  mpq_init (kappa);
-  if (adh_parse_rational (kappa, s) != ADH_OK)
-    st = ADH_EPARSE;
-  else if (cmp_si (kappa, 1, 1) < 0)
-    st = ADH_ERANGE;
-  else if (!kappa_within_limit (kappa))
-    st = ADH_ELIMIT;
-  if (st == ADH_OK)
-    {
-      m->input = ADH_INPUT_KAPPA;
-      m->plane = ADH_PLANE_STRAIN;
-      mpq_set (m->given, kappa);
-      set_from_kappa (m, kappa);
-    }
-  mpq_clear (kappa);
-  return st;
+  return set_from_string (m, s, ADH_PLANE_STRAIN, kappa_q);
 }
 
 int
 adh_material_set_tau (adh_material *m, const char *s)
 {
-  mpq_t tau;
-  int st = ADH_OK;
-
-  mpq_init (tau);
-  if (adh_parse_rational (tau, s) != ADH_OK)
-    st = ADH_EPARSE;
-  else if (mpq_sgn (tau) < 0)
-    st = ADH_ERANGE;
-  else if (cmp_si (tau, ADH_TAU_LIMIT, 1) > 0 || !tau_within_limit (tau))
-    st = ADH_ELIMIT;
-  if (st == ADH_OK)
-    {
-      m->input = ADH_INPUT_TAU;
-      m->plane = ADH_PLANE_STRAIN;
-      mpq_set (m->given, tau);
-      mpq_set (m->tau, tau);
-      m->tau_exact = 1;
-      m->kappa_exact = (mpq_sgn (tau) == 0);
-      mpq_set_ui (m->kappa, 1, 1);
-      mpq_set_ui (m->chi, 0, 1);
-    }
-  mpq_clear (tau);
-  return st;
+  return set_from_string (m, s, ADH_PLANE_STRAIN, tau_q);
 }
 
 int

@@ -11,6 +11,18 @@ adh_version (void)
     ADH_STR (ADH_VERSION_PATCH);
 }
 
+long
+adh_version_num (void)
+{
+  return ADH_VERSION;
+}
+
+int
+adh_thread_safe (void)
+{
+  return mpfr_buildopt_tls_p ();
+}
+
 const char *
 adh_strerror (int status)
 {

@@ -89,7 +89,7 @@ round_to_format (mpfr_t x, const adh_ball *b, int t, int *st)
 {
   mpfr_exp_t e;
   mpfr_set_prec (x, fmt[t].prec);
-  *st = adh_ball_get_fr (x, b, MPFR_RNDN);
+  *st = adh_ball_get_fr (x, NULL, b, MPFR_RNDN);
   if (*st != ADH_OK || mpfr_zero_p (x))
     return 0;
   e = mpfr_get_exp (x);

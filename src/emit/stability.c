@@ -275,7 +275,7 @@ adh_stepper_precision (int arith, mpfr_prec_t bits)
 static int
 start_value (mpfr_t x, const adh_ball *b)
 {
-  return adh_ball_get_fr (x, b, MPFR_RNDN);
+  return adh_ball_get_fr (x, NULL, b, MPFR_RNDN);
 }
 
 int

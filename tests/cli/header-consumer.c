@@ -838,7 +838,7 @@ expect (ctx_t *c, const adh_ball *b)
 {
   int t, st;
   for (t = 0; t < 4; t++)
-    if ((st = adh_ball_get_fr (c->x[t], b, MPFR_RNDN)) != ADH_OK)
+    if ((st = adh_ball_get_fr (c->x[t], NULL, b, MPFR_RNDN)) != ADH_OK)
       return st;
 #ifdef HAS_DEC
   if ((st = adh_ball_get_str (c->s, b, DIGITS)) != ADH_OK

@@ -117,13 +117,13 @@ check_near_zero (void)
       mpfr_inits2 (bits[i], x, y, NULL);
       for (long n = 600; n <= 700; n++)
         {
-          adh_ball_get_fr (x, &t.A0[n], MPFR_RNDN);
-          adh_ball_get_fr (y, &ref.A0[n], MPFR_RNDN);
+          adh_ball_get_fr (x, NULL, &t.A0[n], MPFR_RNDN);
+          adh_ball_get_fr (y, NULL, &ref.A0[n], MPFR_RNDN);
           if (!mpfr_equal_p (x, y))
             test_fail ("nu = 0, %d bits: A_%ld^0 rounds differently", bits[i],
                        n);
-          adh_ball_get_fr (x, &t.delta[n], MPFR_RNDN);
-          adh_ball_get_fr (y, &ref.delta[n], MPFR_RNDN);
+          adh_ball_get_fr (x, NULL, &t.delta[n], MPFR_RNDN);
+          adh_ball_get_fr (y, NULL, &ref.delta[n], MPFR_RNDN);
           if (!mpfr_equal_p (x, y))
             test_fail ("nu = 0, %d bits: delta_%ld rounds differently",
                        bits[i], n);

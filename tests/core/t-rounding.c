@@ -122,8 +122,8 @@ compare_binary (const adh_ball *lo, const adh_ball *hi, mpfr_prec_t B,
   mpfr_t x, y, z;
   mpfr_inits2 (B, x, y, NULL);
   mpfr_init2 (z, 2 * B);
-  if (adh_ball_get_fr (x, lo, MPFR_RNDN) != ADH_OK
-      || adh_ball_get_fr (z, hi, MPFR_RNDN) != ADH_OK)
+  if (adh_ball_get_fr (x, NULL, lo, MPFR_RNDN) != ADH_OK
+      || adh_ball_get_fr (z, NULL, hi, MPFR_RNDN) != ADH_OK)
     test_fail ("nu = %s B = %ld %s_%ld: not roundable", nu, (long) B, what, n);
   else
     {

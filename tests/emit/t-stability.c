@@ -90,13 +90,13 @@ ref_row (void *ctx, const adh_row *row)
   mpfr_init2 (x, 53);
   if (row->n == 0)
     {
-      if ((st = adh_ball_get_fr (x, row->tau, MPFR_RNDN)) != ADH_OK)
+      if ((st = adh_ball_get_fr (x, NULL, row->tau, MPFR_RNDN)) != ADH_OK)
         goto out;
       t->tau = mpfr_get_d (x, MPFR_RNDN);
-      if ((st = adh_ball_get_fr (x, row->gamma0, MPFR_RNDN)) != ADH_OK)
+      if ((st = adh_ball_get_fr (x, NULL, row->gamma0, MPFR_RNDN)) != ADH_OK)
         goto out;
       t->g0 = mpfr_get_d (x, MPFR_RNDN);
-      if ((st = adh_ball_get_fr (x, row->delta0, MPFR_RNDN)) != ADH_OK)
+      if ((st = adh_ball_get_fr (x, NULL, row->delta0, MPFR_RNDN)) != ADH_OK)
         goto out;
       t->d0 = mpfr_get_d (x, MPFR_RNDN);
     }

@@ -31,7 +31,7 @@ expect_in_ball (const adh_ball *b, const mpfr_t ref, const mpfr_t slack,
     mpfr_printf ("FAIL nu = %s %s_%ld: engine %.50Rg, reference %.50Rg\n", nu,
                  what, n, b->mid, ref), test_fail ("(above)");
   mpfr_init2 (x, 200);
-  if (adh_ball_get_fr (x, b, MPFR_RNDN) != ADH_OK)
+  if (adh_ball_get_fr (x, NULL, b, MPFR_RNDN) != ADH_OK)
     test_fail ("nu = %s %s_%ld: not roundable to 200 bits", nu, what, n);
   else if (!test_close_rel (x, ref, 199))
     mpfr_printf ("FAIL nu = %s %s_%ld: 200-bit value %.50Rg vs %.50Rg\n", nu,
