@@ -20,10 +20,19 @@ EMIT_SOURCES = src/emit/header.c src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
   src/strip/strip.c src/strip/stress.c src/strip/order2.c
-src_libadhcoef_la_SOURCES = $(CORE_SOURCES) $(EMIT_SOURCES) \
+# Every object goes into one convenience library; the installed library
+# is made of it and exports the public API alone (adh_*; internals are
+# _adh_*, and tests/cli/t-symbols.sh compares the exports with the
+# installed headers).  The CLI and the tests link the convenience
+# library statically: the in-tree programs are real binaries, not
+# libtool wrapper scripts, and the tests may reach the internals.
+noinst_LTLIBRARIES = src/libadhcoef-objs.la tests/libtests.la
+src_libadhcoef_objs_la_SOURCES = $(CORE_SOURCES) $(EMIT_SOURCES) \
   $(QUAD_SOURCES) $(STRIP_SOURCES)
-src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined
-src_libadhcoef_la_LIBADD = -lmpfr -lgmp -lm
+src_libadhcoef_la_SOURCES =
+src_libadhcoef_la_LIBADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
+src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
+  -export-symbols-regex '^adh_'
 
 # Command-line tool: one file per subcommand, built on the installed
 # headers alone (no -I$(top_srcdir)/src for it).
@@ -34,7 +43,7 @@ src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/check.c src/cli/stability.c src/cli/constants.c \
   src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c \
   src/cli/radius.c
-src_adhcoef_LDADD = src/libadhcoef.la -lmpfr -lgmp -lm
+src_adhcoef_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
 
 # Tests.
 TEST_EXTENSIONS = .sh
@@ -50,10 +59,10 @@ check_HEADERS = tests/tests.h tests/ref-digamma.h
 CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
   tests/cli/t-constants-cli.sh tests/cli/t-load-cli.sh \
-  tests/cli/t-header.sh tests/cli/t-gen.sh
+  tests/cli/t-header.sh tests/cli/t-gen.sh tests/cli/t-symbols.sh \
+  tests/cli/t-pkgconfig.sh
 TESTS = $(check_PROGRAMS) $(CLI_TESTS)
-TESTLIBS = tests/libtests.la src/libadhcoef.la -lmpfr -lgmp -lm
-noinst_LTLIBRARIES = tests/libtests.la
+TESTLIBS = tests/libtests.la src/libadhcoef-objs.la -lmpfr -lgmp -lm
 tests_libtests_la_SOURCES = tests/tests.c tests/ref-digamma.c
 tests_core_t_parse_LDADD = $(TESTLIBS)
 tests_quad_t_quad_LDADD = $(TESTLIBS)

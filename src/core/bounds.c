@@ -2,7 +2,7 @@
 #include "impl.h"
 
 double
-adh_abs_to_rel (const mpfr_t v, double e_abs, mpfr_prec_t p)
+_adh_abs_to_rel (const mpfr_t v, double e_abs, mpfr_prec_t p)
 {
   long e;
   double m, rel;
@@ -23,7 +23,7 @@ adh_abs_to_rel (const mpfr_t v, double e_abs, mpfr_prec_t p)
 }
 
 double
-adh_rel_to_abs (const mpfr_t v, double e_rel)
+_adh_rel_to_abs (const mpfr_t v, double e_rel)
 {
   if (e_rel == 0.0 || mpfr_zero_p (v))
     return 0.0;

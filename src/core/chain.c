@@ -14,7 +14,7 @@
 
 
 void
-adh_chain_init (adh_chain *c, int kind, int parity, mpfr_prec_t p)
+_adh_chain_init (adh_chain *c, int kind, int parity, mpfr_prec_t p)
 {
   c->kind = kind;
   c->m = parity;
@@ -23,7 +23,7 @@ adh_chain_init (adh_chain *c, int kind, int parity, mpfr_prec_t p)
 }
 
 void
-adh_chain_clear (adh_chain *c)
+_adh_chain_clear (adh_chain *c)
 {
   mpfr_clears (c->x, c->d, NULL);
 }
@@ -31,7 +31,7 @@ adh_chain_clear (adh_chain *c)
 /* X_0 and X_1: gamma_0, delta_0 from the scalars; gamma_1 = tau delta_0
    and delta_1 = 1 - tau gamma_0 by integration by parts. */
 void
-adh_chain_start (adh_chain *c, const adh_scalars *s)
+_adh_chain_start (adh_chain *c, const adh_scalars *s)
 {
   int inex;
 
@@ -135,7 +135,7 @@ div_2ui_factors (mpfr_t rop, const mpfr_t op, unsigned long a,
 }
 
 int
-adh_chain_step (adh_chain *c, const adh_scalars *s, mpfr_t tmp)
+_adh_chain_step (adh_chain *c, const adh_scalars *s, mpfr_t tmp)
 {
   mpfr_prec_t p = mpfr_get_prec (c->x);
   unsigned long n = (unsigned long) c->m;

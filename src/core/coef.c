@@ -10,15 +10,15 @@
 
 /* A_1^0 = -tau delta_0/delta_1. */
 double
-adh_coef_A1 (mpfr_t A, const adh_scalars *s, const mpfr_t d1, double e_d1)
+_adh_coef_A1 (mpfr_t A, const adh_scalars *s, const mpfr_t d1, double e_d1)
 {
   mpfr_prec_t p = mpfr_get_prec (A);
   double rho;
   int inex;
 
-  rho = adh_abs_to_rel (s->tau, s->e_tau, p)
-    + adh_abs_to_rel (s->delta0, s->e_delta0, p)
-    + adh_abs_to_rel (d1, e_d1, p);
+  rho = _adh_abs_to_rel (s->tau, s->e_tau, p)
+    + _adh_abs_to_rel (s->delta0, s->e_delta0, p)
+    + _adh_abs_to_rel (d1, e_d1, p);
   inex = mpfr_mul (A, s->tau, s->delta0, MPFR_RNDN);
   rho += adh_round_rel (inex);
   inex = mpfr_div (A, A, d1, MPFR_RNDN);
@@ -29,15 +29,15 @@ adh_coef_A1 (mpfr_t A, const adh_scalars *s, const mpfr_t d1, double e_d1)
 /* A_2^0 = -delta_0/(2 delta_1 delta_2): the bracket of (2.24),
    (1 - tau^2) delta_1 + 2 tau gamma_2, is exactly 1. */
 double
-adh_coef_A2 (mpfr_t A, const adh_scalars *s, const mpfr_t d1, double e_d1,
+_adh_coef_A2 (mpfr_t A, const adh_scalars *s, const mpfr_t d1, double e_d1,
              const mpfr_t d2, double e_d2)
 {
   mpfr_prec_t p = mpfr_get_prec (A);
   double rho;
   int inex;
 
-  rho = adh_abs_to_rel (s->delta0, s->e_delta0, p)
-    + adh_abs_to_rel (d1, e_d1, p) + adh_abs_to_rel (d2, e_d2, p);
+  rho = _adh_abs_to_rel (s->delta0, s->e_delta0, p)
+    + _adh_abs_to_rel (d1, e_d1, p) + _adh_abs_to_rel (d2, e_d2, p);
   inex = mpfr_mul (A, d1, d2, MPFR_RNDN);
   rho += adh_round_rel (inex);
   inex = mpfr_div (A, s->delta0, A, MPFR_RNDN);
@@ -48,7 +48,7 @@ adh_coef_A2 (mpfr_t A, const adh_scalars *s, const mpfr_t d1, double e_d1,
 
 /* A <- -num A / delta_n, num = tau delta_{n-1} - gamma_n. */
 double
-adh_coef_An (mpfr_t A, double rho_A, const mpfr_t num, double rho_num,
+_adh_coef_An (mpfr_t A, double rho_A, const mpfr_t num, double rho_num,
              const mpfr_t dn, double rho_dn)
 {
   int inex1, inex2;
@@ -64,7 +64,7 @@ adh_coef_An (mpfr_t A, double rho_A, const mpfr_t num, double rho_num,
    r_k = F (gamma_{k+1} - tau delta_k) = -F num_{k+1} and
    A_k^+ = F (delta_{k+1} + tau gamma_k) = F w_k. */
 double
-adh_coef_F (mpfr_t F, long k, const mpfr_t dk, double rho_dk,
+_adh_coef_F (mpfr_t F, long k, const mpfr_t dk, double rho_dk,
             const mpfr_t A, double rho_A, const adh_scalars *s)
 {
   mpfr_prec_t p = mpfr_get_prec (F);
@@ -73,14 +73,14 @@ adh_coef_F (mpfr_t F, long k, const mpfr_t dk, double rho_dk,
   i1 = mpfr_mul (F, dk, A, MPFR_RNDN);
   i2 = mpfr_mul_ui (F, F, (unsigned long) k + 1, MPFR_RNDN);
   i3 = mpfr_div (F, F, s->delta0, MPFR_RNDN);
-  return ADH_UP (rho_dk + rho_A + adh_abs_to_rel (s->delta0, s->e_delta0, p)
+  return ADH_UP (rho_dk + rho_A + _adh_abs_to_rel (s->delta0, s->e_delta0, p)
                  + adh_round_rel (i1) + adh_round_rel (i2)
                  + adh_round_rel (i3));
 }
 
 /* rop = sign F x. */
 double
-adh_coef_times (mpfr_t rop, int sign, const mpfr_t F, double rho_F,
+_adh_coef_times (mpfr_t rop, int sign, const mpfr_t F, double rho_F,
                 const mpfr_t x, double rho_x)
 {
   int inex = mpfr_mul (rop, F, x, MPFR_RNDN);

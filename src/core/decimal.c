@@ -274,7 +274,7 @@ get_str_fast (char *buf, const adh_ball *b, int D, adh_pow10 *c)
 
 /* The reference conversion, by MPFR, for what the fast one declines. */
 int
-adh_ball_get_str_mpfr (char *buf, const adh_ball *b, int D)
+_adh_ball_get_str_mpfr (char *buf, const adh_ball *b, int D)
 {
   int nd = D + ADH_GUARD_DIGITS, neg;
   mpfr_exp_t e10;
@@ -331,13 +331,13 @@ adh_ball_get_str_cached (char *buf, const adh_ball *b, int digits,
   if (b->rad == 0.0)
     return get_str_exact (buf, b, digits);
   if (!ADH_FAST_DECIMAL)
-    return adh_ball_get_str_mpfr (buf, b, digits);
+    return _adh_ball_get_str_mpfr (buf, b, digits);
   if (c == NULL && (c = adh_pow10_new ()) == NULL)
     return ADH_ENOMEM;
   st = get_str_fast (buf, b, digits, c);
   if (c != cache)
     adh_pow10_free (c);
-  return st >= 0 ? st : adh_ball_get_str_mpfr (buf, b, digits);
+  return st >= 0 ? st : _adh_ball_get_str_mpfr (buf, b, digits);
 }
 
 int

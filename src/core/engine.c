@@ -71,11 +71,11 @@ state_clear (adh_engine *e)
   int i;
   if (!e->ready)
     return;
-  adh_scalars_clear (&e->s);
+  _adh_scalars_clear (&e->s);
   for (i = 0; i < 2; i++)
     {
-      adh_chain_clear (&e->g[i]);
-      adh_chain_clear (&e->d[i]);
+      _adh_chain_clear (&e->g[i]);
+      _adh_chain_clear (&e->d[i]);
       mpfr_clear (e->num[i]);
     }
   mpfr_clears (e->delta1, e->w, e->A, e->F, e->tmp, NULL);
@@ -93,11 +93,11 @@ state_setup (adh_engine *e, mpfr_prec_t p)
 
   state_clear (e);
   e->prec = p;
-  adh_scalars_init (&e->s, p);
+  _adh_scalars_init (&e->s, p);
   for (i = 0; i < 2; i++)
     {
-      adh_chain_init (&e->g[i], ADH_CHAIN_GAMMA, i, p);
-      adh_chain_init (&e->d[i], ADH_CHAIN_DELTA, i, p);
+      _adh_chain_init (&e->g[i], ADH_CHAIN_GAMMA, i, p);
+      _adh_chain_init (&e->d[i], ADH_CHAIN_DELTA, i, p);
       mpfr_init2 (e->num[i], p);
       e->e_num[i] = 0.0;
     }
@@ -116,7 +116,7 @@ state_setup (adh_engine *e, mpfr_prec_t p)
   e->ready = 1;
   e->n = -1;
 
-  st = adh_scalars_compute (&e->s, &e->mat);
+  st = _adh_scalars_compute (&e->s, &e->mat);
   if (st != ADH_OK)
     return st;
   ball_set_abs (&e->tau, e->s.tau, e->s.e_tau, p);
@@ -126,8 +126,8 @@ state_setup (adh_engine *e, mpfr_prec_t p)
     ball_set_exact_si (&e->tau, 0), ball_set_exact_si (&e->gamma0, 0);
   for (i = 0; i < 2; i++)
     {
-      adh_chain_start (&e->g[i], &e->s);
-      adh_chain_start (&e->d[i], &e->s);
+      _adh_chain_start (&e->g[i], &e->s);
+      _adh_chain_start (&e->d[i], &e->s);
     }
   mpfr_set (e->delta1, e->d[1].x, MPFR_RNDN);
   e->e_delta1 = e->d[1].ex;
@@ -181,7 +181,7 @@ adh_engine_new (adh_engine **ep, const adh_material *m, long nmax,
   adh_material_set (&e->mat, m);
   e->nmax = nmax;
   e->target = target_bits;
-  adh_ziv_init (&e->ziv, target_bits + initial_guard (m, nmax),
+  _adh_ziv_init (&e->ziv, target_bits + initial_guard (m, nmax),
                 initial_guard (m, nmax));
   e->pending = state_setup (e, e->ziv.prec);
   *ep = e;
@@ -208,11 +208,11 @@ advance_index (adh_engine *e, long k)
   adh_chain *g1 = &e->g[1 - q], *d1 = &e->d[1 - q];
   int tau_zero = e->s.tau_zero;
 
-  if (adh_chain_step (d, &e->s, e->tmp) != ADH_OK)
+  if (_adh_chain_step (d, &e->s, e->tmp) != ADH_OK)
     return ADH_EROUND;
   if (tau_zero)
     return ADH_OK;  /* gamma_n and all of A_n^0 for n >= 3 are exactly 0 */
-  if (adh_chain_step (g, &e->s, e->tmp) != ADH_OK)
+  if (_adh_chain_step (g, &e->s, e->tmp) != ADH_OK)
     return ADH_EROUND;
   if (k >= 3)
     {
@@ -246,16 +246,16 @@ fill_coefficients (adh_engine *e, long n)
   mpfr_prec_t p = e->prec;
   adh_row *r = &e->row;
   const adh_chain *dn = &e->d[n & 1];
-  double rho_dn = adh_abs_to_rel (dn->x, dn->ex, p), rho_F, rho;
+  double rho_dn = _adh_abs_to_rel (dn->x, dn->ex, p), rho_F, rho;
 
   if (n == 1)
-    e->rho_A = adh_coef_A1 (e->A, &e->s, e->delta1, e->e_delta1);
+    e->rho_A = _adh_coef_A1 (e->A, &e->s, e->delta1, e->e_delta1);
   else if (n == 2)
-    e->rho_A = adh_coef_A2 (e->A, &e->s, e->delta1, e->e_delta1, dn->x,
+    e->rho_A = _adh_coef_A2 (e->A, &e->s, e->delta1, e->e_delta1, dn->x,
                             dn->ex);
   else
-    e->rho_A = adh_coef_An (e->A, e->rho_A, e->num[n & 1],
-                            adh_abs_to_rel (e->num[n & 1], e->e_num[n & 1], p),
+    e->rho_A = _adh_coef_An (e->A, e->rho_A, e->num[n & 1],
+                            _adh_abs_to_rel (e->num[n & 1], e->e_num[n & 1], p),
                             dn->x, rho_dn);
   if (!adh_bound_ok (e->rho_A, p))
     return ADH_EROUND;
@@ -263,15 +263,15 @@ fill_coefficients (adh_engine *e, long n)
   if (!r->has_rk)
     return ADH_OK;
 
-  rho_F = adh_coef_F (e->F, n, dn->x, rho_dn, e->A, e->rho_A, &e->s);
-  rho = adh_coef_times (e->tmp, -1, e->F, rho_F, e->num[(n + 1) & 1],
-                        adh_abs_to_rel (e->num[(n + 1) & 1],
+  rho_F = _adh_coef_F (e->F, n, dn->x, rho_dn, e->A, e->rho_A, &e->s);
+  rho = _adh_coef_times (e->tmp, -1, e->F, rho_F, e->num[(n + 1) & 1],
+                        _adh_abs_to_rel (e->num[(n + 1) & 1],
                                         e->e_num[(n + 1) & 1], p));
   if (!adh_bound_ok (rho, p))
     return ADH_EROUND;
   ball_set_rel (&r->r, e->tmp, rho, p);
-  rho = adh_coef_times (e->tmp, 1, e->F, rho_F, e->w,
-                        adh_abs_to_rel (e->w, e->e_w, p));
+  rho = _adh_coef_times (e->tmp, 1, e->F, rho_F, e->w,
+                        _adh_abs_to_rel (e->w, e->e_w, p));
   if (!adh_bound_ok (rho, p))
     return ADH_EROUND;
   ball_set_rel (&r->Aplus, e->tmp, rho, p);
@@ -356,7 +356,7 @@ adh_engine_refine (adh_engine *e, const adh_row **row)
   *row = NULL;
   do
     {
-      if (!adh_ziv_next (&e->ziv, 0))
+      if (!_adh_ziv_next (&e->ziv, 0))
         return ADH_EPREC;
       e->restarts++;
       st = e->pending = state_setup (e, e->ziv.prec);

@@ -27,7 +27,7 @@ cvz_terms (mpfr_prec_t p)
 }
 
 double
-adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
+_adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
 {
   mpfr_prec_t p = mpfr_get_prec (rop);
   unsigned long n = cvz_terms (p), k;

@@ -67,15 +67,15 @@ adh_bound_ok (double e, mpfr_prec_t p)
 
 /* Relative bound of a value from its absolute bound; +inf when the ball
    contains zero or the result is not usable. */
-double adh_abs_to_rel (const mpfr_t v, double e_abs, mpfr_prec_t p);
+double _adh_abs_to_rel (const mpfr_t v, double e_abs, mpfr_prec_t p);
 
 /* Absolute bound from a relative one: |v| rel <= rel 2^EXP(v). */
-double adh_rel_to_abs (const mpfr_t v, double e_rel);
+double _adh_rel_to_abs (const mpfr_t v, double e_rel);
 
 /* gamma_0 by the Cohen-Rodriguez Villegas-Zagier acceleration of
    2 tau sum (-1)^k/((2k+1)^2 + tau^2); rop at precision p, error bound
    returned in absolute units of 2^-p, tau taken as exact. */
-double adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau);
+double _adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau);
 
 /* The scalars of a run at precision p, with absolute bounds. */
 typedef struct
@@ -86,9 +86,9 @@ typedef struct
   int tau_zero;
 } adh_scalars;
 
-void adh_scalars_init (adh_scalars *s, mpfr_prec_t p);
-void adh_scalars_clear (adh_scalars *s);
-int adh_scalars_compute (adh_scalars *s, const adh_material *m);
+void _adh_scalars_init (adh_scalars *s, mpfr_prec_t p);
+void _adh_scalars_clear (adh_scalars *s);
+int _adh_scalars_compute (adh_scalars *s, const adh_material *m);
 
 /* One chain of the difference form: X_m and Delta_m = X_m - X_{m-2},
    with absolute bounds, for X = gamma or delta and m of one parity. */
@@ -101,43 +101,43 @@ typedef struct
   double ex, ed;
 } adh_chain;
 
-void adh_chain_init (adh_chain *c, int kind, int parity, mpfr_prec_t p);
-void adh_chain_clear (adh_chain *c);
+void _adh_chain_init (adh_chain *c, int kind, int parity, mpfr_prec_t p);
+void _adh_chain_clear (adh_chain *c);
 /* X_m for m = parity (0 or 1) from the scalars. */
-void adh_chain_start (adh_chain *c, const adh_scalars *s);
+void _adh_chain_start (adh_chain *c, const adh_scalars *s);
 /* Advance a chain from m to m + 2; ADH_OK, or ADH_EROUND when the bound
    is no longer usable. */
-int adh_chain_step (adh_chain *c, const adh_scalars *s, mpfr_t tmp);
+int _adh_chain_step (adh_chain *c, const adh_scalars *s, mpfr_t tmp);
 
 /* The coefficients (coef.c); each returns a relative bound, +inf if an
    input ball contains zero. */
-double adh_coef_A1 (mpfr_t A, const adh_scalars *s, const mpfr_t d1,
+double _adh_coef_A1 (mpfr_t A, const adh_scalars *s, const mpfr_t d1,
                     double e_d1);
-double adh_coef_A2 (mpfr_t A, const adh_scalars *s, const mpfr_t d1,
+double _adh_coef_A2 (mpfr_t A, const adh_scalars *s, const mpfr_t d1,
                     double e_d1, const mpfr_t d2, double e_d2);
-double adh_coef_An (mpfr_t A, double rho_A, const mpfr_t num,
+double _adh_coef_An (mpfr_t A, double rho_A, const mpfr_t num,
                     double rho_num, const mpfr_t dn, double rho_dn);
-double adh_coef_F (mpfr_t F, long k, const mpfr_t dk, double rho_dk,
+double _adh_coef_F (mpfr_t F, long k, const mpfr_t dk, double rho_dk,
                    const mpfr_t A, double rho_A, const adh_scalars *s);
-double adh_coef_times (mpfr_t rop, int sign, const mpfr_t F, double rho_F,
+double _adh_coef_times (mpfr_t rop, int sign, const mpfr_t F, double rho_F,
                        const mpfr_t x, double rho_x);
 
 /* adh_ball_get_str by mpfr_get_str alone: the fallback of the fast
    conversion, and its reference in the tests (rad > 0, mid != 0). */
-int adh_ball_get_str_mpfr (char *buf, const adh_ball *b, int digits);
+int _adh_ball_get_str_mpfr (char *buf, const adh_ball *b, int digits);
 
-/* Ziv's loop (ziv.c): start at p0; on failure adh_ziv_next raises prec
+/* Ziv's loop (ziv.c): start at p0; on failure _adh_ziv_next raises prec
    by the current step (at least `at_least` bits, the first step at least
    max(64, step0)), doubling the step each time, and answers 0 once the
    next precision would pass ADH_ZIV_CAP(p0): give up with ADH_EPREC.
    Use:
        adh_ziv z;
-       for (adh_ziv_init (&z, p0, p0 / 2);; )
+       for (_adh_ziv_init (&z, p0, p0 / 2);; )
          {
            compute at z.prec; bound the error;
            / * error bound: ... * /
            if (roundable) break;
-           if (!adh_ziv_next (&z, 0)) return ADH_EPREC;
+           if (!_adh_ziv_next (&z, 0)) return ADH_EPREC;
          }  */
 #define ADH_ZIV_CAP(p0) (2 * (p0) + 4096)
 typedef struct
@@ -145,7 +145,7 @@ typedef struct
   mpfr_prec_t prec, step, cap;
   int attempts;
 } adh_ziv;
-void adh_ziv_init (adh_ziv *z, mpfr_prec_t p0, mpfr_prec_t step0);
-int adh_ziv_next (adh_ziv *z, mpfr_prec_t at_least);
+void _adh_ziv_init (adh_ziv *z, mpfr_prec_t p0, mpfr_prec_t step0);
+int _adh_ziv_next (adh_ziv *z, mpfr_prec_t at_least);
 
 #endif /* ADH_IMPL_H */

@@ -8,7 +8,7 @@
 
 
 void
-adh_scalars_init (adh_scalars *s, mpfr_prec_t p)
+_adh_scalars_init (adh_scalars *s, mpfr_prec_t p)
 {
   mpfr_inits2 (p, s->tau, s->c, s->delta0, s->gamma0, NULL);
   mpfr_init2 (s->one, 2);
@@ -16,7 +16,7 @@ adh_scalars_init (adh_scalars *s, mpfr_prec_t p)
 }
 
 void
-adh_scalars_clear (adh_scalars *s)
+_adh_scalars_clear (adh_scalars *s)
 {
   mpfr_clears (s->tau, s->c, s->delta0, s->gamma0, s->one, NULL);
 }
@@ -70,14 +70,14 @@ delta0_closed_form (mpfr_t d0, const mpfr_t tau, double etau, mpfr_prec_t p)
   inex = mpfr_div (d0, pi, ch, MPFR_RNDN);
   mpfr_div_2ui (d0, d0, 1, MPFR_RNDN);
   /* Relative errors add under division; ch >= 1. */
-  rel = adh_abs_to_rel (pi, epi, p) + adh_abs_to_rel (ch, ech, p)
+  rel = _adh_abs_to_rel (pi, epi, p) + _adh_abs_to_rel (ch, ech, p)
     + adh_round_rel (inex);
   mpfr_clears (pi, y, ch, NULL);
-  return adh_rel_to_abs (d0, ADH_UP (rel));
+  return _adh_rel_to_abs (d0, ADH_UP (rel));
 }
 
 int
-adh_scalars_compute (adh_scalars *s, const adh_material *m)
+_adh_scalars_compute (adh_scalars *s, const adh_material *m)
 {
   mpfr_prec_t p = mpfr_get_prec (s->tau);
   int inex;
@@ -108,7 +108,7 @@ adh_scalars_compute (adh_scalars *s, const adh_material *m)
   else
     /* The CVZ sum takes tau as exact; tau's own error moves gamma_0 by at
        most |d gamma_0/d tau| <= int_0^oo s/ch s ds = 2G < 1.832. */
-    s->e_gamma0 = ADH_UP (adh_gamma0_cvz (s->gamma0, s->tau)
+    s->e_gamma0 = ADH_UP (_adh_gamma0_cvz (s->gamma0, s->tau)
                           + 1.832 * s->e_tau);
 
   if (!adh_bound_ok (s->e_tau, p) || !adh_bound_ok (s->e_delta0, p)

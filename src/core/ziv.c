@@ -12,7 +12,7 @@
 #include "impl.h"
 
 void
-adh_ziv_init (adh_ziv *z, mpfr_prec_t p0, mpfr_prec_t step0)
+_adh_ziv_init (adh_ziv *z, mpfr_prec_t p0, mpfr_prec_t step0)
 {
   z->prec = p0;
   z->step = step0 > 64 ? step0 : 64;
@@ -21,7 +21,7 @@ adh_ziv_init (adh_ziv *z, mpfr_prec_t p0, mpfr_prec_t step0)
 }
 
 int
-adh_ziv_next (adh_ziv *z, mpfr_prec_t at_least)
+_adh_ziv_next (adh_ziv *z, mpfr_prec_t at_least)
 {
   mpfr_prec_t step = z->step > at_least ? z->step : at_least;
   if (z->prec + step > z->cap)

@@ -621,7 +621,7 @@ done:
    least), so whatever it rounds to, both round to.  ADH_EPREC when they
    disagree, ADH_EROUND when a value is not a number. */
 int
-adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
+_adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
                   const mpfr_t v2, const mpfr_t e2)
 {
   mpfr_t d, s;
@@ -656,7 +656,7 @@ verify_one (char *out, const mpfr_t v1, const mpfr_t e1, const mpfr_t v2,
 
   *more = 64;
   adh_ball_init (&b, mpfr_get_prec (v2));
-  st = adh_const_accept (&b, v1, e1, v2, e2);
+  st = _adh_const_accept (&b, v1, e1, v2, e2);
   if (st == ADH_OK)
     /* error bound: the radius of the accepted ball */
     st = adh_ball_get_str (out, &b, digits);
@@ -693,7 +693,7 @@ adh_const_get_str (char **str, const adh_material *m, int digits,
       mpfr_inits2 (53, v1[i], v2[i], e1[i], e2[i], (mpfr_ptr) 0);
       str[i][0] = '\0';
     }
-  for (adh_ziv_init (&z, bits + 32, (bits + 32) / 2);;)
+  for (_adh_ziv_init (&z, bits + 32, (bits + 32) / 2);;)
     {
       p2 = z.prec + 64;
       for (i = 0; i < ADH_CONST_N; i++)
@@ -715,7 +715,7 @@ adh_const_get_str (char **str, const adh_material *m, int digits,
               str[i][0] = '\0';
               continue;
             }
-          /* error bound: two forms at two precisions, adh_const_accept */
+          /* error bound: two forms at two precisions, _adh_const_accept */
           if (verify_one (str[i], v1[i], e1[i], v2[i], e2[i], digits,
                           &more) != ADH_OK)
             {
@@ -729,7 +729,7 @@ adh_const_get_str (char **str, const adh_material *m, int digits,
           st = ADH_OK;
           break;
         }
-      if (!adh_ziv_next (&z, raise))
+      if (!_adh_ziv_next (&z, raise))
         {
           st = ADH_EPREC;
           break;
@@ -847,7 +847,7 @@ adh_const_kappa_chi_str (char *kappa, char *chi, const adh_material *m,
   if (!m->tau_exact)
     return ADH_ERANGE;
   mpfr_inits2 (p, tl, th, pl, ph, (mpfr_ptr) 0);
-  for (adh_ziv_init (&z, p, p / 2);;)
+  for (_adh_ziv_init (&z, p, p / 2);;)
     {
       /* tau >= 0 and pi > 0: the products, exp and tanh are monotone. */
       mpfr_set_q (tl, m->tau, MPFR_RNDD);
@@ -870,7 +870,7 @@ adh_const_kappa_chi_str (char *kappa, char *chi, const adh_material *m,
         }
       if (st != ADH_EROUND)
         break;
-      if (!adh_ziv_next (&z, 0))
+      if (!_adh_ziv_next (&z, 0))
         {
           st = ADH_EPREC;
           break;

@@ -7,7 +7,7 @@
 
 /* The acceptance rule for values known from two independent
    evaluations with estimated errors (constants.c). */
-int adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
+int _adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
                       const mpfr_t v2, const mpfr_t e2);
 
 #endif /* ADH_STRIP_IMPL_H */

@@ -71,7 +71,7 @@ kernel_balls (adh_ball *chi_c12, adh_ball *b1, adh_ball *b2,
   for (int k = 0; k < 3 && st == ADH_OK; k++)
     {
       int i = which[k];
-      st = adh_const_accept (out[k], v1[i], e1[i], v2[i], e2[i]);
+      st = _adh_const_accept (out[k], v1[i], e1[i], v2[i], e2[i]);
       if (st == ADH_EROUND)
         st = ADH_EPREC;
     }

@@ -101,7 +101,7 @@ main (void)
       b.rad_exp = mpfr_get_exp (b.mid) - p + (wide == 3 ? (mpfr_exp_t) (p / 2)
                                               : 0);
       sa = adh_ball_get_str_cached (a, &b, D, cache);
-      sf = adh_ball_get_str_mpfr (f, &b, D);
+      sf = _adh_ball_get_str_mpfr (f, &b, D);
       reference (r, b.mid, D);
       trials++;
       if (wide != 3)

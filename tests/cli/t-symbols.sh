@@ -1,0 +1,42 @@
+#!/bin/sh
+# t-symbols.sh -- the shared library exports its public API and nothing
+# else: every dynamic symbol it defines is a function declared in an
+# installed header (include/*.h), and every function declared there is
+# defined.  Internals are named _adh_* and kept out by
+# -export-symbols-regex '^adh_' (Makefile.am).  Skips (77) when no shared
+# library was built (the sanitizer build is static) or nm is missing.
+: "${top_srcdir:=.}"
+: "${top_builddir:=.}"
+so=$top_builddir/src/.libs/libadhcoef.so
+if [ ! -f "$so" ] || ! command -v nm >/dev/null 2>&1; then
+  echo "skip t-symbols.sh: no shared library or no nm"
+  exit 77
+fi
+T=$(mktemp -d "${TMPDIR:-/tmp}/t-symbols.XXXXXX") || exit 1
+trap 'rm -rf "$T"' 0
+nm -D --defined-only "$so" | awk '$2 != "A" {print $3}' | sed 's/@.*//' \
+  | sort -u >"$T/exported"
+# declarations: an identifier followed by "(" in the installed headers,
+# comments removed first (a comment may mention a function's name)
+cat "$top_srcdir"/include/*.h | sed 's|/\*.*\*/||g' \
+  | awk '/\/\*/ {c = 1} !c {print} /\*\// {c = 0}' | tr '\n' ' ' \
+  | grep -o '\badh_[A-Za-z0-9_]* *(' | sed 's/ *(//' | sort -u >"$T/declared"
+# function-like macros are declarations too, but not symbols
+grep -ho '#define *adh_[A-Za-z0-9_]*' "$top_srcdir"/include/*.h \
+  | sed 's/#define *//' | sort -u >"$T/macros"
+comm -23 "$T/declared" "$T/macros" >"$T/functions"
+fail=0
+extra=$(comm -23 "$T/exported" "$T/functions")
+missing=$(comm -13 "$T/exported" "$T/functions")
+if [ -n "$extra" ]; then
+  echo "FAIL exported but declared in no installed header:"
+  echo "$extra" | sed 's/^/  /'
+  fail=1
+fi
+if [ -n "$missing" ]; then
+  echo "FAIL declared in an installed header but not exported:"
+  echo "$missing" | sed 's/^/  /'
+  fail=1
+fi
+[ "$fail" = 0 ] && echo "ok $(wc -l <"$T/exported") exported symbols, all declared"
+exit $fail
