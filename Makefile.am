@@ -82,7 +82,7 @@ tests_strip_t_stress_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
-  tests/cli/clilib.sh $(CLI_TESTS) docs/stability.md docs/stability-nu-0.svg \
+  tests/cli/clilib.sh $(CLI_TESTS) docs/stability.md docs/conventions.md docs/stability-nu-0.svg \
   docs/stability-nu-0.txt docs/stability-nu-3_10.svg \
   docs/stability-nu-3_10.txt docs/convergence.md docs/convergence.sh docs/math.md \
   docs/convergence.svg \
