@@ -139,3 +139,22 @@ data: src/adhcoef
 	$(SHELL) $(top_srcdir)/data/make-data.sh $(top_builddir)/src/adhcoef \
 	  $(top_srcdir)/data
 .PHONY: data
+
+# Python bindings (ctypes): python/adhcoef, usable in the tree with
+# PYTHONPATH=python, installed into Python's site directory with a
+# _config.py that names the installed library's directory.
+PY_SOURCES = python/adhcoef/__init__.py python/adhcoef/_lib.py
+EXTRA_DIST += $(PY_SOURCES) tests/python/test_adhcoef.py
+TESTS += tests/python/t-python.sh
+EXTRA_DIST += tests/python/t-python.sh
+AM_TESTS_ENVIRONMENT += PYTHON='$(PYTHON)'; export PYTHON;
+if HAVE_PYTHON
+adhcoefpydir = $(pythondir)/adhcoef
+adhcoefpy_PYTHON = $(PY_SOURCES)
+nodist_adhcoefpy_PYTHON = python/adhcoef/_config.py
+python/adhcoef/_config.py: Makefile
+	$(AM_V_GEN)$(MKDIR_P) python/adhcoef && \
+	  echo '# Written by make: where libadhcoef is installed.' >$@ && \
+	  echo 'LIBDIR = "$(libdir)"' >>$@
+CLEANFILES += python/adhcoef/_config.py
+endif

@@ -49,6 +49,10 @@ AC_CHECK_LIB([mpfr], [mpfr_set_float128],
 
 dnl Optional tools for the tests and benchmarks.
 AC_PATH_PROG([VALGRIND], [valgrind])
+dnl The Python package (python/adhcoef) is installed where this Python
+dnl looks for packages; without a Python 3 it is left out.
+AM_PATH_PYTHON([3.7], [], [:])
+AM_CONDITIONAL([HAVE_PYTHON], [test "$PYTHON" != :])
 AC_SUBST([ADH_LIBS], ["-lmpfr -lgmp -lm"])
 
 AC_CONFIG_FILES([Makefile adhcoef.pc])

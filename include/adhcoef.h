@@ -104,6 +104,11 @@ typedef struct
 void adh_material_init (adh_material *m);
 void adh_material_clear (adh_material *m);
 void adh_material_set (adh_material *rop, const adh_material *op);
+/* A material on the heap, initialised (for bindings that cannot know
+   sizeof (adh_material)); NULL if out of memory.  adh_material_free
+   accepts NULL. */
+adh_material *adh_material_new (void);
+void adh_material_free (adh_material *m);
 
 /* Parse a decimal ("0.3", "-5e-1", "12") or a fraction ("3/10") into an
    exact rational.  No binary rounding ever happens.  ADH_EPARSE if s is not

@@ -3,6 +3,7 @@
    Plane strain: kappa = 3 - 4 nu; plane stress: kappa = (3 - nu)/(1 + nu);
    chi = (kappa - 1)/(kappa + 1) in both, and tau = ln(kappa)/pi.  All of
    these but tau are rational when nu or kappa is, and are kept exactly. */
+#include <stdlib.h>
 #include "impl.h"
 
 void
@@ -25,6 +26,24 @@ adh_material_clear (adh_material *m)
   mpq_clear (m->kappa);
   mpq_clear (m->chi);
   mpq_clear (m->tau);
+}
+
+adh_material *
+adh_material_new (void)
+{
+  adh_material *m = (adh_material *) malloc (sizeof *m);
+  if (m != NULL)
+    adh_material_init (m);
+  return m;
+}
+
+void
+adh_material_free (adh_material *m)
+{
+  if (m == NULL)
+    return;
+  adh_material_clear (m);
+  free (m);
 }
 
 void

@@ -1,0 +1,14 @@
+#!/bin/sh
+# t-python.sh -- run tests/python/test_adhcoef.py against the library just
+# built (ADHCOEF_LIBRARY names it, so that a build outside the source tree
+# works too).  Skips (77) without Python 3 or a shared library.
+: "${top_srcdir:=.}"
+: "${top_builddir:=.}"
+py=${PYTHON:-python3}
+so=$top_builddir/src/.libs/libadhcoef.so
+if [ "$py" = : ] || ! command -v "$py" >/dev/null 2>&1 || [ ! -f "$so" ]; then
+  echo "skip t-python.sh: no Python 3 or no shared library"
+  exit 77
+fi
+ADHCOEF_LIBRARY=$so PYTHONPATH=$top_srcdir/python${PYTHONPATH:+:$PYTHONPATH} \
+  PYTHONDONTWRITEBYTECODE=1 exec "$py" "$top_srcdir/tests/python/test_adhcoef.py"

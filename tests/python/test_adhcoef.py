@@ -1,0 +1,178 @@
+"""Tests of the Python bindings (python/adhcoef).
+
+References that share no code with libadhcoef:
+- gamma_n, delta_n by mpmath's quadrature of their integrals
+  int_0^oo th^n(s) {sin, cos}(tau s)/ch(s) ds at 50 digits, tau = ln(kappa)/pi;
+- delta_0 = (pi/2)/ch(pi tau/2) in closed form;
+- A_n^0 and r_k, A_k^+ from those by the formulas of docs/math.md, in mpmath;
+- the invariant (k+1)(gamma_k gamma_{k+1} + delta_k delta_{k+1}) = delta_0;
+- exact values at nu = 1/2 (tau = 0): A_2^0 = -1, everything else 0.
+Exit status: 0 pass, 1 fail, 77 skip (no mpmath).
+"""
+
+import decimal
+import fractions
+import sys
+
+try:
+    import mpmath
+except ImportError:
+    print("skip: no mpmath")
+    sys.exit(77)
+
+import adhcoef
+
+failures = 0
+
+
+def fail(msg):
+    global failures
+    failures += 1
+    print("FAIL " + msg)
+
+
+mpmath.mp.dps = 45
+_refs = {}
+
+
+def reference(nu, nmax):
+    if (nu, nmax) not in _refs:
+        _refs[(nu, nmax)] = _reference(nu, nmax)
+    return _refs[(nu, nmax)]
+
+
+def _reference(nu, nmax):
+    kappa = 3 - 4 * mpmath.mpf(fractions.Fraction(nu).numerator) \
+        / fractions.Fraction(nu).denominator
+    tau = mpmath.log(kappa) / mpmath.pi
+    g, d = [], []
+    for n in range(nmax + 2):
+        g.append(mpmath.quad(lambda s: mpmath.tanh(s) ** n * mpmath.sin(tau * s)
+                             / mpmath.cosh(s), [0, 2, 10, mpmath.inf]))
+        d.append(mpmath.quad(lambda s: mpmath.tanh(s) ** n * mpmath.cos(tau * s)
+                             / mpmath.cosh(s), [0, 2, 10, mpmath.inf]))
+    A = [None, -tau * d[0] / d[1], -d[0] / (2 * d[1] * d[2])]
+    for n in range(3, nmax + 1):
+        A.append(-(tau * d[n - 1] - g[n]) * A[n - 1] / d[n])
+    return tau, g, d, A
+
+
+def close(x, ref, digits):
+    """x (a Decimal of `digits` digits) is ref rounded, within one unit."""
+    x = mpmath.mpf(str(x))
+    if ref == 0:
+        return x == 0
+    return abs(x - ref) <= abs(ref) * mpmath.mpf(10) ** (1 - digits)
+
+
+def test_values():
+    for nu in ("3/10", "0", "49/100"):
+        rows = adhcoef.values(nu=nu, nmax=12, digits=30)
+        tau, g, d, A = reference(nu, 12)
+        if [r["n"] for r in rows] != list(range(13)):
+            fail("nu = %s: rows are not n = 0..12" % nu)
+        for r in rows:
+            n = r["n"]
+            for k in ("gamma", "delta"):
+                if not isinstance(r[k], decimal.Decimal):
+                    fail("nu = %s: %s_%d is not a Decimal" % (nu, k, n))
+            if len(r["delta"].as_tuple().digits) != 30:
+                fail("nu = %s: delta_%d has not 30 digits: %s" % (nu, n, r["delta"]))
+            if not close(r["gamma"], g[n], 30) or not close(r["delta"], d[n], 30):
+                fail("nu = %s: gamma/delta_%d = %s, %s; quadrature %s, %s"
+                     % (nu, n, r["gamma"], r["delta"], g[n], d[n]))
+            if n == 0:
+                if r["A0"] is not None:
+                    fail("A0 at n = 0 must be None")
+            elif not close(r["A0"], A[n], 30):
+                fail("nu = %s: A0_%d = %s, reference %s" % (nu, n, r["A0"], A[n]))
+            has_rk = n >= 3 and n % 2 == 1
+            if has_rk != (r["r"] is not None) or has_rk != (r["Aplus"] is not None):
+                fail("nu = %s: r/Aplus presence wrong at n = %d" % (nu, n))
+            if has_rk:
+                f = (n + 1) * d[n] / d[0] * A[n]
+                if not close(r["r"], f * (g[n + 1] - tau * d[n]), 30) \
+                        or not close(r["Aplus"], f * (d[n + 1] + tau * g[n]), 30):
+                    fail("nu = %s: r/Aplus_%d" % (nu, n))
+        # the invariant, on the Decimals themselves
+        d0 = mpmath.mpf(str(rows[0]["delta"]))
+        for k in range(1, 12):
+            s = (k + 1) * (mpmath.mpf(str(rows[k]["gamma"])) * mpmath.mpf(str(rows[k + 1]["gamma"]))
+                           + mpmath.mpf(str(rows[k]["delta"])) * mpmath.mpf(str(rows[k + 1]["delta"])))
+            if abs(s - d0) > mpmath.mpf(10) ** -27:
+                fail("nu = %s: invariant at k = %d: %s vs %s" % (nu, k, s, d0))
+
+
+def test_exact():
+    rows = adhcoef.values(nu="1/2", nmax=5, digits=10)
+    if rows[2]["A0"] != -1 or rows[3]["gamma"] != 0 or rows[5]["r"] != 0:
+        fail("nu = 1/2: A_2^0 = -1, gamma_n = r_k = 0 exactly: got %s" % rows)
+
+
+def test_value():
+    tau, g, d, A = reference("3/10", 12)
+    # double, round to nearest: the float nearest to the reference
+    x = adhcoef.value("delta", 0, nu="3/10")
+    want = float(mpmath.pi / 2 / mpmath.cosh(mpmath.log(mpmath.mpf(9) / 5) / 2))
+    if not isinstance(x, float) or x != want:
+        fail("value delta_0 (double) = %r, closed form %r" % (x, want))
+    for prec in (24, 64, 113):   # the reference has about 150 bits
+        for q, ref in (("A0", A[12]), ("gamma", g[11]), ("delta", d[3])):
+            n = {"A0": 12, "gamma": 11, "delta": 3}[q]
+            lo = adhcoef.value(q, n, nu="3/10", prec=prec, rnd="D")
+            hi = adhcoef.value(q, n, nu="3/10", prec=prec, rnd="U")
+            ne = adhcoef.value(q, n, nu="3/10", prec=prec, rnd="N")
+            if not (lo < ref < hi):
+                fail("%s_%d at %d bits: [%s, %s] does not bracket %s"
+                     % (q, n, prec, lo, hi, ref))
+            ulp = mpmath.ldexp(1, int(mpmath.floor(mpmath.log(abs(ref), 2))) + 1 - prec)
+            if hi - lo > ulp * 1.0000001:
+                fail("%s_%d at %d bits: RNDD and RNDU more than an ulp apart" % (q, n, prec))
+            if ne not in (lo, hi) or abs(ne - ref) > ulp / 2:
+                fail("%s_%d at %d bits: RNDN %s not the nearest" % (q, n, prec, ne))
+
+
+def test_constants():
+    c = adhcoef.constants(nu="3/10", digits=25)
+    if c["kappa"] != fractions.Fraction(9, 5) or c["chi"] != fractions.Fraction(2, 7):
+        fail("constants: kappa, chi = %s, %s" % (c["kappa"], c["chi"]))
+    tau = mpmath.log(mpmath.mpf(9) / 5) / mpmath.pi
+    if not close(c["tau"], tau, 25):
+        fail("constants: tau = %s, ln(9/5)/pi = %s" % (c["tau"], tau))
+    d0 = mpmath.pi / 2 / mpmath.cosh(mpmath.pi * tau / 2)
+    if not close(c["delta0"], d0, 25):
+        fail("constants: delta0 = %s, closed form %s" % (c["delta0"], d0))
+    if c["c12"] is None or c["chi_c12"] is None:
+        fail("constants: c12 must be defined at nu = 3/10")
+    if adhcoef.constants(nu="1/2", digits=10)["c12"] is not None:
+        fail("constants: c12 must be None at kappa = 1")
+
+
+def test_errors():
+    cases = [
+        (lambda: adhcoef.values(nu="0.7", nmax=3, digits=5), ValueError, "out of range"),
+        (lambda: adhcoef.values(nu="zero", nmax=3, digits=5), ValueError, "malformed"),
+        (lambda: adhcoef.values(nu=0.3, nmax=3, digits=5), TypeError, "exact"),
+        (lambda: adhcoef.values(nu="1/3", kappa="2", nmax=3, digits=5), ValueError, "exactly one"),
+        (lambda: adhcoef.values(nu="1/3", nmax=-1, digits=5), ValueError, "nmax"),
+        (lambda: adhcoef.value("A0", 0, nu="1/3"), ValueError, "out of range"),
+        (lambda: adhcoef.value("r", 4, nu="1/3"), ValueError, "out of range"),
+        (lambda: adhcoef.value("x", 4, nu="1/3"), ValueError, "q must be"),
+        (lambda: adhcoef.values(tau="7", nmax=3, digits=5), ValueError, "limits"),
+    ]
+    for f, exc, text in cases:
+        try:
+            f()
+        except exc as e:
+            if text not in str(e):
+                fail("error message %r lacks %r" % (str(e), text))
+        except Exception as e:
+            fail("expected %s, got %r" % (exc.__name__, e))
+        else:
+            fail("expected %s (%s), got no error" % (exc.__name__, text))
+
+
+for t in (test_values, test_exact, test_value, test_constants, test_errors):
+    t()
+print("%s: %d failure(s)" % ("FAIL" if failures else "ok", failures))
+sys.exit(1 if failures else 0)
