@@ -15,7 +15,8 @@ CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
   src/core/material.c src/core/bounds.c src/core/gamma0.c \
   src/core/scalars.c src/core/chain.c src/core/coef.c src/core/engine.c \
   src/core/round.c src/core/decimal.c src/core/run.c src/core/xball.c
-EMIT_SOURCES = src/emit/header.c src/emit/symbolic.c src/emit/stability.c
+EMIT_SOURCES = src/emit/impl.h src/emit/header.c src/emit/fortran.c \
+  src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
   src/strip/strip.c src/strip/stress.c src/strip/order2.c

@@ -19,6 +19,34 @@ extern "C" {
 #define ADH_TYPE_FLOAT128 8u     /* IEEE binary128 */
 #define ADH_TYPE_DECIMAL 16u     /* strings of `digits` digits */
 
+/* The languages. */
+#define ADH_LANG_C 0         /* a C99 (and C++) header */
+#define ADH_LANG_FORTRAN 1   /* a Fortran 2008 module */
+
+/* Limits of the options (ADH_ELIMIT beyond them). */
+#define ADH_HEADER_PREFIX_MAX 64          /* characters of a C prefix */
+#define ADH_HEADER_FORTRAN_PREFIX_MAX 32  /* of a Fortran one (names <= 63) */
+#define ADH_HEADER_COMMAND_MAX 4096       /* characters of the command */
+
+/* Zero-initialise the options (memset or = { 0 }): zero is C, rounding to
+   nearest, no enclosure.  Every field is checked: ADH_ERANGE for a value
+   outside its domain, ADH_ELIMIT for one beyond the limits above.
+   - types: a non-empty set of ADH_TYPE_* bits; Fortran takes float
+     (real32), double (real64) and float128 (real128) only;
+   - digits: with ADH_TYPE_DECIMAL, 1 <= digits <= ADH_DIGITS_LIMIT
+     (ignored otherwise);
+   - prefix: a C identifier of 1 to ADH_HEADER_PREFIX_MAX characters; in
+     Fortran a letter first and at most ADH_HEADER_FORTRAN_PREFIX_MAX (it
+     also names the module);
+   - command: written verbatim in the banner's comment, so printable ASCII
+     (0x20..0x7e) without "/" "*" and "*" "/" next to each other, at most
+     ADH_HEADER_COMMAND_MAX characters;
+   - rnd: MPFR_RNDN, RNDD, RNDU, RNDZ or RNDA, the direction of every
+     binary entry; decimal strings are rounded to nearest only;
+   - enclosure: instead of one table per type, a pair X_lo, X_hi: the
+     largest value <= and the smallest >= the exact one (rnd must be
+     MPFR_RNDN, no decimal type);
+   - scaled: C only. */
 typedef struct
 {
   unsigned types;       /* ADH_TYPE_* bits */
@@ -26,6 +54,9 @@ typedef struct
   const char *prefix;   /* a C identifier: names prefix_gamma, PREFIX_H... */
   int scaled;           /* tables out of a type's range as { m, e } */
   const char *command;  /* the command line printed in the banner */
+  int lang;             /* ADH_LANG_C or ADH_LANG_FORTRAN */
+  mpfr_rnd_t rnd;       /* the rounding of the binary entries */
+  int enclosure;        /* X_lo and X_hi tables */
 } adh_header_options;
 
 /* Where a table left its type's normal range (without `scaled`). */
@@ -37,9 +68,12 @@ typedef struct
   long nmax_fit;      /* the largest nmax whose tables all fit */
 } adh_header_failure;
 
-/* Write the header for rows 0..nmax to fp.  ADH_ERANGE (with *fail
-   filled) when an entry is outside its type's normal range and
-   opt->scaled is 0: then nothing has been written. */
+/* Write the header (or Fortran module) for rows 0..nmax to fp.
+   ADH_ERANGE (with *fail filled, if fail is not NULL) when an entry is
+   outside its type's normal range and opt->scaled is 0: then nothing has
+   been written.  ADH_EIO when a write to fp fails (fp is flushed at the
+   end and its error indicator checked): what was written is then
+   incomplete.  fp, m and opt are not checked for NULL. */
 int adh_header_write (FILE *fp, const adh_material *m, long nmax,
                       const adh_header_options *opt,
                       adh_header_failure *fail);

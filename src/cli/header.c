@@ -26,18 +26,36 @@ header_usage (FILE *fp)
 {
   fputs ("Usage: adhcoef header (--nu X [--plane-stress] | --kappa K | --tau T)\n"
          "                      --nmax N --type TYPE [--type TYPE...] [--digits D]\n"
-         "                      [--prefix P] [--scaled] [-o FILE]\n"
+         "                      [--prefix P] [--scaled] [--lang c|fortran]\n"
+         "                      [--round nearest|down|up|zero|away | --enclosure]\n"
+         "                      [-o FILE]\n"
          "\n"
-         "Write a C header with the tables gamma_n, delta_n (n = 0..N), A_n^0,\n"
-         "r_k, A_k^+, every entry correctly rounded to nearest in its type.\n"
+         "Write a C header (or a Fortran 2008 module) with the tables gamma_n,\n"
+         "delta_n (n = 0..N), A_n^0, r_k, A_k^+, every entry correctly rounded\n"
+         "to nearest in its type (or in the direction of --round).\n"
          "\n"
          "  --type TYPE   float, double, long-double (x87 80-bit), float128\n"
          "                (IEEE binary128) or decimal (strings); repeat or\n"
          "                separate with commas for several\n"
          "  --digits D    digits of the decimal strings (required with decimal)\n"
-         "  --prefix P    a C identifier (default adh): P_gamma, P_H, ...\n"
+         "  --prefix P    a C identifier (default adh) of at most 64 characters:\n"
+         "                P_gamma, P_H, ...; in Fortran the module's name, a\n"
+         "                letter first and at most 32 characters\n"
+         "  --lang L      c (default) or fortran: a module with real32 (float),\n"
+         "                real64 (double) and real128 (float128) parameter\n"
+         "                arrays P_gamma(0:N), P_delta(0:N), P_A0(1:N),\n"
+         "                P_r(0:J), P_Aplus(0:J) (k = 2 j + 3); tables of more\n"
+         "                than 65535 entries need gfortran's\n"
+         "                -fmax-array-constructor\n"
+         "  --round R     the direction of the binary entries: nearest\n"
+         "                (default), down, up, zero or away (from zero); the\n"
+         "                decimal strings are rounded to nearest only\n"
+         "  --enclosure   tables P_X_lo and P_X_hi (after the type suffix):\n"
+         "                the largest value <= and the smallest >= the exact\n"
+         "                one, for interval codes (not with decimal)\n"
          "  --scaled      tables that leave a type's range as { m, e },\n"
          "                value = m 2^e; without it such a request is refused\n"
+         "                (C only)\n"
          "  --nmax N      0 <= N <= 1000000\n"
          "  -o FILE       write FILE atomically instead of standard output\n",
          fp);
@@ -75,9 +93,10 @@ bad:
 }
 
 static int
-valid_identifier (const char *s)
+valid_identifier (const char *s, int fortran)
 {
-  if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') || *s == '_'))
+  if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z')
+        || (*s == '_' && !fortran)))
     return 0;
   for (; *s; s++)
     if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') || *s == '_'
@@ -95,11 +114,23 @@ type_name (unsigned bit)
   return "?";
 }
 
+static const struct
+{
+  const char *name;
+  mpfr_rnd_t rnd;
+} round_names[] = {
+  { "nearest", MPFR_RNDN }, { "down", MPFR_RNDD }, { "up", MPFR_RNDU },
+  { "zero", MPFR_RNDZ }, { "away", MPFR_RNDA },
+};
+#define NROUNDS (sizeof round_names / sizeof round_names[0])
+
 /* The canonical command line, for the banner: the material as an exact
-   rational, the types in a fixed order, no output path. */
+   rational, the types in a fixed order, no output path; the options of
+   language and rounding only where they are not the default. */
 static char *
 canonical_command (const adh_material *m, long nmax, unsigned types,
-                   int digits, const char *prefix, int scaled)
+                   int digits, const char *prefix, int scaled,
+                   const adh_header_options *o)
 {
   char *q = NULL, *cmd;
   size_t len;
@@ -123,6 +154,14 @@ canonical_command (const adh_material *m, long nmax, unsigned types,
     snprintf (cmd + strlen (cmd), len - strlen (cmd), " --digits %d", digits);
   snprintf (cmd + strlen (cmd), len - strlen (cmd), " --prefix %s%s", prefix,
             scaled ? " --scaled" : "");
+  if (o->lang == ADH_LANG_FORTRAN)
+    strcat (cmd, " --lang fortran");
+  for (size_t i = 1; i < NROUNDS; i++)
+    if (o->rnd == round_names[i].rnd)
+      snprintf (cmd + strlen (cmd), len - strlen (cmd), " --round %s",
+                round_names[i].name);
+  if (o->enclosure)
+    strcat (cmd, " --enclosure");
   {
     void (*freefunc) (void *, size_t);
     mp_get_memory_functions (NULL, NULL, &freefunc);
@@ -141,20 +180,24 @@ cli_header (int argc, char **argv)
     {"type", required_argument, NULL, 'T'},
     {"prefix", required_argument, NULL, 'p'},
     {"scaled", no_argument, NULL, 'S'},
+    {"lang", required_argument, NULL, 'L'},
+    {"round", required_argument, NULL, 'r'},
+    {"enclosure", no_argument, NULL, 'e'},
     {"output", required_argument, NULL, 'o'},
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
   cli_material flags = {NULL, NULL, NULL, 0};
   const char *nmax_s = NULL, *digits_s = NULL, *out_path = NULL,
-    *prefix = "adh";
+    *prefix = "adh", *lang_s = NULL, *round_s = NULL;
   adh_header_options opt;
   adh_header_failure fail;
   adh_material m;
   cli_out out;
   long nmax, digits = 0;
   unsigned types = 0;
-  int ch, st, scaled = 0;
+  int ch, st, scaled = 0, enclosure = 0, fortran = 0;
+  mpfr_rnd_t rnd = MPFR_RNDN;
   char *cmd;
 
   opterr = 0;
@@ -165,6 +208,9 @@ cli_header (int argc, char **argv)
       case 'D': digits_s = optarg; break;
       case 'p': prefix = optarg; break;
       case 'S': scaled = 1; break;
+      case 'L': lang_s = optarg; break;
+      case 'r': round_s = optarg; break;
+      case 'e': enclosure = 1; break;
       case 'o': out_path = optarg; break;
       case 'T':
         if (parse_types (&types, optarg) != CLI_OK)
@@ -196,10 +242,63 @@ cli_header (int argc, char **argv)
     }
   if (digits_s && cli_parse_long (&digits, "--digits", digits_s, 1, 10000))
     return CLI_USAGE;
-  if (!valid_identifier (prefix) || strlen (prefix) > 64)
+  if (lang_s != NULL)
     {
-      cli_error ("--prefix: '%s' is not a C identifier of at most 64 "
-                 "characters", prefix);
+      if (strcmp (lang_s, "fortran") == 0)
+        fortran = 1;
+      else if (strcmp (lang_s, "c") != 0)
+        {
+          cli_error ("--lang: '%s' is not c or fortran", lang_s);
+          return CLI_USAGE;
+        }
+    }
+  if (round_s != NULL)
+    {
+      size_t i;
+      for (i = 0; i < NROUNDS; i++)
+        if (strcmp (round_s, round_names[i].name) == 0)
+          break;
+      if (i == NROUNDS)
+        {
+          cli_error ("--round: '%s' is not nearest, down, up, zero or away",
+                     round_s);
+          return CLI_USAGE;
+        }
+      rnd = round_names[i].rnd;
+    }
+  if (enclosure && round_s != NULL)
+    {
+      cli_error ("header: --enclosure and --round exclude each other");
+      return CLI_USAGE;
+    }
+  if ((types & ADH_TYPE_DECIMAL) && (enclosure || rnd != MPFR_RNDN))
+    {
+      cli_error ("header: --type decimal is rounded to nearest only (no "
+                 "%s)", enclosure ? "--enclosure" : "--round");
+      return CLI_USAGE;
+    }
+  if (fortran && (types & (ADH_TYPE_LONG_DOUBLE | ADH_TYPE_DECIMAL)))
+    {
+      cli_error ("header: --lang fortran takes --type float, double and "
+                 "float128 only");
+      return CLI_USAGE;
+    }
+  if (fortran && scaled)
+    {
+      cli_error ("header: --scaled is for C headers only");
+      return CLI_USAGE;
+    }
+  if (!valid_identifier (prefix, fortran)
+      || strlen (prefix) > (fortran ? ADH_HEADER_FORTRAN_PREFIX_MAX
+                            : ADH_HEADER_PREFIX_MAX))
+    {
+      if (fortran)
+        cli_error ("--prefix: '%s' is not a Fortran name (a letter, then "
+                   "letters, digits, _) of at most %d characters", prefix,
+                   ADH_HEADER_FORTRAN_PREFIX_MAX);
+      else
+        cli_error ("--prefix: '%s' is not a C identifier of at most %d "
+                   "characters", prefix, ADH_HEADER_PREFIX_MAX);
       return CLI_USAGE;
     }
   adh_material_init (&m);
@@ -208,7 +307,12 @@ cli_header (int argc, char **argv)
       adh_material_clear (&m);
       return CLI_USAGE;
     }
-  cmd = canonical_command (&m, nmax, types, (int) digits, prefix, scaled);
+  memset (&opt, 0, sizeof opt);
+  opt.lang = fortran ? ADH_LANG_FORTRAN : ADH_LANG_C;
+  opt.rnd = rnd;
+  opt.enclosure = enclosure;
+  cmd = canonical_command (&m, nmax, types, (int) digits, prefix, scaled,
+                           &opt);
   if (cmd == NULL || cli_out_open (&out, out_path) != CLI_OK)
     {
       free (cmd);

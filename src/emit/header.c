@@ -1,65 +1,83 @@
-/* header.c -- emit the coefficient tables as a self-contained C header.
+/* header.c -- emit the coefficient tables as a self-contained C header
+   (and drive the Fortran writer, fortran.c).
 
-   Every binary entry is derived once from the verified ball: rounded to
-   nearest at the format's precision by adh_ball_get_fr (so nothing is
-   rounded twice), then checked against the format's normal range.  The
-   literal is the exact value of that rounding, as a hex float (C99,
-   C++17) and as a decimal with enough digits to round-trip (C++ before
-   17), chosen by a macro.  binary128 is also given as bit patterns, which
-   every compiler reads.
+   Every binary entry is derived once from the verified ball: rounded in
+   the requested direction at the format's precision by adh_ball_get_fr
+   (so nothing is rounded twice), then checked against the format's normal
+   range.  The literal is the exact value of that rounding, as a hex float
+   (C99, C++17) and as a decimal with enough digits to round-trip (C++
+   before 17), chosen by a macro.  binary128 is also given as bit
+   patterns, which every compiler reads.
 
    Memory stays independent of N: each table is one pass of the engine
    (the rounding of a value is unique, so the passes agree), after a first
-   pass that finds which tables leave their format's range. */
+   pass that finds which tables leave their format's range.
+
+   Every write is checked: the first failure stops the passes and the
+   call answers ADH_EIO. */
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-#include "adhcoef_emit.h"
+#include "impl.h"
 
-enum { Q_GAMMA, Q_DELTA, Q_A0, Q_R, Q_APLUS, Q_COUNT };
-typedef struct emit_ctx emit_ctx;
 static void put (emit_ctx *c, const char *text);
-enum { T_FLOAT, T_DOUBLE, T_LDOUBLE, T_F128, T_DECIMAL, T_COUNT };
 
-static const char *const q_name[Q_COUNT] = { "gamma", "delta", "A0", "r",
-                                             "Aplus" };
+const char *const _adh_emit_q_name[Q_COUNT] = { "gamma", "delta", "A0", "r",
+                                                "Aplus" };
+#define q_name _adh_emit_q_name
 static const char *const t_suffix[T_COUNT] = { "_float", "", "_ldouble",
                                                "_f128", "_dec" };
 static const char *const t_ctype[T_COUNT] = { "float", "double",
                                               "long double", "$p_float128",
                                               "char *const" };
 
-/* The binary formats: precision and the exponent range of normal numbers
-   in MPFR's convention (x = m 2^EXP, 1/2 <= |m| < 1). */
-static const struct
-{
-  mpfr_prec_t prec;
-  mpfr_exp_t emin, emax;
-  int dec_digits;           /* digits of a round-trip decimal */
-  const char *lit_suffix;   /* literal suffix */
-} fmt[4] = {
+const _adh_emit_format _adh_emit_fmt[4] = {
   { 24, -125, 128, 9, "f" },
   { 53, -1021, 1024, 17, "" },
   { 64, -16381, 16384, 21, "L" },
   { 113, -16381, 16384, 36, "" },
 };
+#define fmt _adh_emit_fmt
 
-struct emit_ctx
+/* ---------------------------------------------------------------- */
+/* Checked output.                                                   */
+
+void
+_adh_emit_out (emit_ctx *c, const char *format, ...)
 {
-  const adh_header_options *opt;
-  FILE *fp;
-  int q, t;                 /* the table of this pass, or q < 0 */
-  int scaled;               /* this table in mantissa/exponent form */
-  int bits;                 /* binary128 bit patterns instead of values */
-  long count;               /* entries written */
-  long first_bad[Q_COUNT][4];  /* first index out of range, or -1 */
-  mpfr_t x;
-  char *s, *c;
-  adh_pow10 *pow;
-  adh_header_failure *fail;
-  char tau40[ADH_STR_SIZE (40)];
-  char *scalar[2][T_COUNT];     /* tau, delta_0: literal per type */
-  char scalar_bits[2][64];      /* their binary128 bit patterns */
-};
+  va_list ap;
+  if (c->err)
+    return;
+  va_start (ap, format);
+  if (vfprintf (c->fp, format, ap) < 0)
+    c->err = 1;
+  va_end (ap);
+}
+
+void
+_adh_emit_puts (emit_ctx *c, const char *s)
+{
+  if (!c->err && fputs (s, c->fp) == EOF)
+    c->err = 1;
+}
+#define out _adh_emit_out
+#define outs _adh_emit_puts
+
+/* The same through GMP, for the exact rationals of the banner. */
+static void
+gout (emit_ctx *c, const char *format, ...)
+{
+  va_list ap;
+  if (c->err)
+    return;
+  va_start (ap, format);
+  if (gmp_vfprintf (c->fp, format, ap) < 0)
+    c->err = 1;
+  va_end (ap);
+}
+
+/* ---------------------------------------------------------------- */
+/* Entries.                                                          */
 
 /* The ball of quantity q in row, or NULL where it is not defined. */
 static const adh_ball *
@@ -75,21 +93,20 @@ row_ball (const adh_row *row, int q)
     }
 }
 
-/* Index of a row's entry in its table: n for gamma, delta; n - 1 for A0;
-   (k - 3)/2 for r and Aplus. */
+/* Index of a row's entry in its C table: n for gamma, delta; n - 1 for
+   A0; (k - 3)/2 for r and Aplus. */
 static long
 entry_index (int q, long n)
 {
   return q <= Q_DELTA ? n : q == Q_A0 ? n - 1 : (n - 3) / 2;
 }
 
-/* Round b to format t; 0 if in the normal range (or zero), 1 if not. */
-static int
-round_to_format (mpfr_t x, const adh_ball *b, int t, int *st)
+int
+_adh_emit_round (mpfr_t x, const adh_ball *b, int t, mpfr_rnd_t rnd, int *st)
 {
   mpfr_exp_t e;
   mpfr_set_prec (x, fmt[t].prec);
-  *st = adh_ball_get_fr (x, b, MPFR_RNDN);
+  *st = adh_ball_get_fr (x, b, rnd);
   if (*st != ADH_OK || mpfr_zero_p (x))
     return 0;
   e = mpfr_get_exp (x);
@@ -98,7 +115,7 @@ round_to_format (mpfr_t x, const adh_ball *b, int t, int *st)
 
 /* "0x1.xxxp+e" for a normal x of precision p, exactly. */
 static void
-hex_literal (char *out, const mpfr_t x)
+hex_literal (char *o, const mpfr_t x)
 {
   mpfr_prec_t p = mpfr_get_prec (x);
   mpz_t m;
@@ -108,47 +125,46 @@ hex_literal (char *out, const mpfr_t x)
 
   if (mpfr_zero_p (x))
     {
-      strcpy (out, mpfr_signbit (x) ? "-0x0p+0" : "0x0p+0");
+      strcpy (o, mpfr_signbit (x) ? "-0x0p+0" : "0x0p+0");
       return;
     }
   mpz_init (m);
   e = mpfr_get_z_2exp (m, x);      /* |m| has exactly p bits */
   if (mpz_sgn (m) < 0)
-    *out++ = '-';
+    *o++ = '-';
   mpz_abs (m, m);
   mpz_clrbit (m, (mp_bitcnt_t) p - 1);
   mpz_mul_2exp (m, m, (mp_bitcnt_t) pad);
-  strcpy (out, "0x1");
-  out += 3;
+  strcpy (o, "0x1");
+  o += 3;
   if (nhex > 0 && mpz_sgn (m) != 0)
     {
-      *out++ = '.';
-      h = out;
+      *o++ = '.';
+      h = o;
       gmp_sprintf (h, "%0*Zx", nhex, m);
-      out = h + strlen (h);
-      while (out[-1] == '0')
-        *--out = '\0';
+      o = h + strlen (h);
+      while (o[-1] == '0')
+        *--o = '\0';
     }
-  sprintf (out, "p%+ld", (long) (e + p - 1));
+  sprintf (o, "p%+ld", (long) (e + p - 1));
   mpz_clear (m);
 }
 
-/* A decimal that converts back to exactly x at its precision. */
-static void
-dec_literal (char *out, const mpfr_t x, int digits)
+void
+_adh_emit_dec_literal (char *o, const mpfr_t x, int digits)
 {
   adh_ball b;
   b.mid[0] = x[0];
   b.rad = 0;
   b.rad_exp = 0;
-  adh_ball_get_str (out, &b, digits);
-  if (strcmp (out, "0") == 0)
-    strcpy (out, "0.0");          /* "0f" is not a C literal */
+  adh_ball_get_str (o, &b, digits);
+  if (strcmp (o, "0") == 0)
+    strcpy (o, "0.0");          /* "0f" is not a C literal */
 }
 
 /* "{ 0xhigh, 0xlow }" of binary128 x (113 bits, normal or zero). */
 static void
-f128_bits (char *out, const mpfr_t x)
+f128_bits (char *o, const mpfr_t x)
 {
   mpz_t m, hi, lo;
   mpfr_exp_t e;
@@ -167,42 +183,42 @@ f128_bits (char *out, const mpfr_t x)
     mpz_setbit (m, 127);
   mpz_tdiv_q_2exp (hi, m, 64);
   mpz_tdiv_r_2exp (lo, m, 64);
-  gmp_sprintf (out, "{ 0x%016ZxULL, 0x%016ZxULL }", hi, lo);
+  gmp_sprintf (o, "{ 0x%016ZxULL, 0x%016ZxULL }", hi, lo);
   mpz_clears (m, hi, lo, NULL);
 }
 
 /* The literal of x, rounded to binary format t, as "P_LIT(hex, dec)". */
 static void
-binary_literal (char *out, const mpfr_t x, int t)
+binary_literal (char *o, const mpfr_t x, int t)
 {
   char hex[128], dec[64];
   const char *suf = fmt[t].lit_suffix;
   hex_literal (hex, x);
-  dec_literal (dec, x, fmt[t].dec_digits);
-  sprintf (out, "%s(%s%s, %s%s)", t == T_F128 ? "$P_F128" : "$P_LIT", hex, suf,
+  _adh_emit_dec_literal (dec, x, fmt[t].dec_digits);
+  sprintf (o, "%s(%s%s, %s%s)", t == T_F128 ? "$P_F128" : "$P_LIT", hex, suf,
            dec, suf);
 }
 
-/* "[idx]", or "[idx] n = 1" for A0 and "[idx] k = 3" for r, Aplus. */
-static void
-entry_label (char *out, int q, long idx, long n)
+void
+_adh_emit_label (char *o, int q, long idx, long n)
 {
   if (q <= Q_DELTA)
-    sprintf (out, "[%ld]", idx);
+    sprintf (o, "[%ld]", idx);
   else
-    sprintf (out, "[%ld] %s = %ld", idx, q == Q_A0 ? "n" : "k", n);
+    sprintf (o, "[%ld] %s = %ld", idx, q == Q_A0 ? "n" : "k", n);
 }
 
-/* Write the entry of c->x, already rounded to format c->t, with the
+/* Write the C entry of c->x, already rounded to format c->t, with the
    comment c->c (its value to 7 digits). */
 static void
-write_binary_entry (emit_ctx *c, long idx, long n)
+write_c_entry (emit_ctx *c, long n)
 {
   int t = c->t;
   char lit[256], label[64];
   mpfr_exp_t e = 0;
+  long idx = entry_index (c->q, n);
 
-  entry_label (label, c->q, idx, n);
+  _adh_emit_label (label, c->q, idx, n);
   if (c->scaled && !mpfr_zero_p (c->x))
     {
       e = mpfr_get_exp (c->x);
@@ -213,71 +229,70 @@ write_binary_entry (emit_ctx *c, long idx, long n)
       char bits[64];
       f128_bits (bits, c->x);
       if (c->scaled)
-        fprintf (c->fp, "  { %s, %ld }, /* %s %s */\n", bits, (long) e, label,
-                 c->c);
+        out (c, "  { %s, %ld }, /* %s %s */\n", bits, (long) e, label, c->c);
       else
-        fprintf (c->fp, "  %s, /* %s %s */\n", bits, label, c->c);
+        out (c, "  %s, /* %s %s */\n", bits, label, c->c);
     }
   else if (c->scaled)
     {
       binary_literal (lit, c->x, t);
       put (c, "  { ");
       put (c, lit);
-      fprintf (c->fp, ", %ld }, /* %s %s */\n", (long) e, label, c->c);
+      out (c, ", %ld }, /* %s %s */\n", (long) e, label, c->c);
     }
   else
     {
       binary_literal (lit, c->x, t);
-      fputs ("  ", c->fp);
+      outs (c, "  ");
       put (c, lit);
-      fprintf (c->fp, ", /* %s %s */\n", label, c->c);
+      out (c, ", /* %s %s */\n", label, c->c);
     }
 }
 
-/* tau to 40 digits for the banner, and the literals of tau and delta_0
-   in every requested type. */
+/* tau to 40 digits for the banner, and tau and delta_0 in every
+   requested type and direction. */
 static int
 scan_scalars (emit_ctx *c, const adh_row *row)
 {
   const adh_ball *b[2] = { row->tau, row->delta0 };
-  int st, i, t;
+  int st, i, t, v;
 
   if ((st = adh_ball_get_str (c->tau40, row->tau, 40)) != ADH_OK)
     return st;
   for (i = 0; i < 2; i++)
-    for (t = 0; t < T_COUNT; t++)
-      {
-        if (!(c->opt->types & (1u << t)))
-          continue;
-        if (c->scalar[i][t] == NULL)
-          c->scalar[i][t] = (char *) malloc (ADH_STR_SIZE (c->opt->digits)
-                                             + 256);
-        if (c->scalar[i][t] == NULL)
-          return ADH_ENOMEM;
-        if (t == T_DECIMAL)
-          {
-            st = adh_ball_get_str (c->scalar[i][t], b[i], c->opt->digits);
-            if (st != ADH_OK)
-              return st;
-            continue;
-          }
-        if (round_to_format (c->x, b[i], t, &st) || st != ADH_OK)
-          return st != ADH_OK ? st : ADH_ERANGE;  /* tau < 7, delta_0 < 2 */
-        binary_literal (c->scalar[i][t], c->x, t);
-        if (t == T_F128)
-          f128_bits (c->scalar_bits[i], c->x);
-      }
+    {
+      if (c->opt->types & ADH_TYPE_DECIMAL)
+        {
+          if (c->scalar_dec[i] == NULL)
+            c->scalar_dec[i] = (char *) malloc (ADH_STR_SIZE (c->opt->digits));
+          if (c->scalar_dec[i] == NULL)
+            return ADH_ENOMEM;
+          st = adh_ball_get_str (c->scalar_dec[i], b[i], c->opt->digits);
+          if (st != ADH_OK)
+            return st;
+        }
+      for (v = 0; v < c->nvar; v++)
+        for (t = 0; t < 4; t++)
+          if (c->opt->types & (1u << t))
+            {
+              if (_adh_emit_round (c->scalar_x[v][i][t], b[i], t,
+                                   c->var_rnd[v], &st) || st != ADH_OK)
+                return st != ADH_OK ? st : ADH_ERANGE;  /* tau < 7, delta_0 < 2 */
+            }
+    }
   return ADH_OK;
 }
 
 /* Pass 0 (c->q < 0): find the first entry of each table out of range.
-   Other passes: write the entries of table (c->q, c->t). */
+   Other passes: write the entries of table (c->q, c->t, c->v). */
 static int
 emit_row (void *ctx, const adh_row *row)
 {
   emit_ctx *c = (emit_ctx *) ctx;
-  int st, q, t;
+  int st, q, t, v;
 
+  if (c->err)
+    return ADH_EIO;
   if (c->q < 0)
     {
       if (row->n == 0 && (st = scan_scalars (c, row)) != ADH_OK)
@@ -291,10 +306,14 @@ emit_row (void *ctx, const adh_row *row)
             {
               if (!(c->opt->types & (1u << t)))
                 continue;
-              if (round_to_format (c->x, b, t, &st) && c->first_bad[q][t] < 0)
-                c->first_bad[q][t] = row->n;
-              if (st != ADH_OK)
-                return st;
+              for (v = 0; v < c->nvar; v++)
+                {
+                  if (_adh_emit_round (c->x, b, t, c->var_rnd[v], &st)
+                      && c->first_bad[q][t] < 0)
+                    c->first_bad[q][t] = row->n;
+                  if (st != ADH_OK)
+                    return st;
+                }
             }
           /* the entry comments, so that no later pass can fail to round */
           if ((st = adh_ball_get_str_cached (c->c, b, 7, c->pow)) != ADH_OK)
@@ -307,37 +326,35 @@ emit_row (void *ctx, const adh_row *row)
     }
   {
     const adh_ball *b = row_ball (row, c->q);
-    long idx;
     if (b == NULL)
       return ADH_OK;
-    idx = entry_index (c->q, row->n);
     if (c->t == T_DECIMAL)
       {
+        char label[64];
         if ((st = adh_ball_get_str_cached (c->s, b, c->opt->digits, c->pow))
             != ADH_OK)
           return st;
-        char label[64];
-        entry_label (label, c->q, idx, row->n);
-        fprintf (c->fp, "  \"%s\", /* %s */\n", c->s, label);
+        _adh_emit_label (label, c->q, entry_index (c->q, row->n), row->n);
+        out (c, "  \"%s\", /* %s */\n", c->s, label);
       }
     else
       {
         /* Each pass restarts the engine, which refines only where this
            pass's own roundings fail: a row may come less precise than in
            pass 0, so both roundings are checked again here. */
-        round_to_format (c->x, b, c->t, &st);
+        _adh_emit_round (c->x, b, c->t, c->var_rnd[c->v], &st);
         if (st != ADH_OK
             || (st = adh_ball_get_str_cached (c->c, b, 7, c->pow)) != ADH_OK)
           return st;
-        write_binary_entry (c, idx, row->n);
+        c->write_entry (c, row->n);
       }
     c->count++;
   }
-  return ADH_OK;
+  return c->err ? ADH_EIO : ADH_OK;
 }
 
-static long
-table_length (int q, long nmax)
+long
+_adh_emit_table_length (int q, long nmax)
 {
   if (q <= Q_DELTA)
     return nmax + 1;
@@ -345,13 +362,32 @@ table_length (int q, long nmax)
     return nmax;
   return nmax >= 3 ? (nmax - 3) / 2 + 1 : 0;
 }
+#define table_length _adh_emit_table_length
+
+int
+_adh_emit_table_pass (emit_ctx *c, const adh_material *m, long nmax,
+                      mpfr_prec_t target, int q, int t, int v)
+{
+  int st;
+  c->q = q;
+  c->t = t;
+  c->v = v;
+  c->count = 0;
+  c->len = table_length (q, nmax);
+  st = adh_run (m, nmax, target, emit_row, c);
+  if (st == ADH_OK && c->err)
+    st = ADH_EIO;
+  if (st == ADH_OK && c->count != c->len)
+    st = ADH_EPREC;     /* cannot happen: adh_run delivers every row */
+  return st;
+}
 
 static void
-upper (char *out, const char *s)
+upper (char *o, const char *s)
 {
   for (; *s; s++)
-    *out++ = (char) (*s >= 'a' && *s <= 'z' ? *s - 'a' + 'A' : *s);
-  *out = '\0';
+    *o++ = (char) (*s >= 'a' && *s <= 'z' ? *s - 'a' + 'A' : *s);
+  *o = '\0';
 }
 
 /* Write a fragment of the header's text, with "$p" replaced by the
@@ -360,57 +396,102 @@ static void
 put (emit_ctx *c, const char *text)
 {
   const char *p = c->opt->prefix;
-  char P[256];
-  upper (P, p);
-  for (; *text; text++)
+  for (; *text && !c->err; text++)
     if (text[0] == '$' && (text[1] == 'p' || text[1] == 'P'))
-      fputs (*++text == 'p' ? p : P, c->fp);
-    else
-      fputc (*text, c->fp);
+      outs (c, *++text == 'p' ? p : c->P);
+    else if (fputc (*text, c->fp) == EOF)
+      c->err = 1;
 }
 
-static void
-write_banner (emit_ctx *c, const adh_material *m, long nmax,
-              const char *tau40)
-{
-  FILE *fp = c->fp;
-  const adh_header_options *o = c->opt;
-  char P[256];
+/* ---------------------------------------------------------------- */
+/* The C header.                                                     */
 
-  upper (P, o->prefix);
-  fprintf (fp, "/* Generated by adhcoef %s -- do not edit.\n", adh_version ());
-  fprintf (fp, "   Regenerate with:\n     %s\n", o->command);
-  fprintf (fp, "   MPFR %s, GMP %s.\n\n", mpfr_get_version (), gmp_version);
-  fputs ("   Material: ", fp);
+static const char *
+rnd_words (mpfr_rnd_t rnd)
+{
+  switch (rnd)
+    {
+    case MPFR_RNDD: return "down (toward -infinity)";
+    case MPFR_RNDU: return "up (toward +infinity)";
+    case MPFR_RNDZ: return "toward zero";
+    case MPFR_RNDA: return "away from zero";
+    default: return "to nearest";
+    }
+}
+
+void
+_adh_emit_banner_top (emit_ctx *c, const adh_material *m, const char *first,
+                      const char *lead, const char *empty)
+{
+  const adh_header_options *o = c->opt;
+
+  out (c, "%sGenerated by adhcoef %s -- do not edit.\n", first, adh_version ());
+  out (c, "%sRegenerate with:\n%s  %s\n", lead, lead, o->command);
+  out (c, "%sMPFR %s, GMP %s.\n%s\n", lead, mpfr_get_version (), gmp_version,
+       empty);
+  out (c, "%sMaterial: ", lead);
   switch (m->input)
     {
     case ADH_INPUT_NU:
-      gmp_fprintf (fp, "nu = %Qd (plane %s), kappa = %Qd exactly,\n", m->given,
-                   m->plane == ADH_PLANE_STRESS ? "stress" : "strain",
-                   m->kappa);
+      gout (c, "nu = %Qd (plane %s), kappa = %Qd exactly,\n", m->given,
+            m->plane == ADH_PLANE_STRESS ? "stress" : "strain", m->kappa);
       break;
     case ADH_INPUT_KAPPA:
-      gmp_fprintf (fp, "kappa = %Qd exactly,\n", m->kappa);
+      gout (c, "kappa = %Qd exactly,\n", m->kappa);
       break;
     default:
-      gmp_fprintf (fp, "tau = %Qd given exactly,\n", m->given);
+      gout (c, "tau = %Qd given exactly,\n", m->given);
     }
-  fprintf (fp, "   tau = ln(kappa)/pi = %s.\n\n", tau40);
-  fputs ("   gamma_n = int_0^oo th^n(s) sin(tau s)/ch(s) ds, delta_n the same "
-         "with cos;\n"
-         "   A_n^0, r_k, A_k^+ as in Prikl. Mat. Mekh. 67(5), 2003 (2.24), "
-         "(2.29), (2.30).\n"
-         "   Every entry is the exact value correctly rounded to nearest in "
-         "its format,\n"
-         "   verified by rigorous error bounds; the comment beside it gives "
-         "its index\n"
-         "   and its value to 7 digits.\n\n", fp);
-  fprintf (fp, "   Indexing (N = %s_NMAX = %ld):\n", P, nmax);
+  out (c, "%stau = ln(kappa)/pi = %s.\n%s\n", lead, c->tau40, empty);
+  out (c, "%sgamma_n = int_0^oo th^n(s) sin(tau s)/ch(s) ds, delta_n the same "
+       "with cos;\n", lead);
+  out (c, "%sA_n^0, r_k, A_k^+ as in Prikl. Mat. Mekh. 67(5), 2003 (2.24), "
+       "(2.29), (2.30).\n", lead);
+  if (c->nvar == 2)
+    {
+      out (c, "%sEach entry X_lo is the largest value <= the exact one in its "
+           "format and\n", lead);
+      out (c, "%sX_hi the smallest >= it (the two are equal only where the "
+           "exact value\n", lead);
+      out (c, "%sis representable), verified by rigorous error bounds; the "
+           "comment beside\n", lead);
+      out (c, "%sit gives its index and the exact value to 7 digits.\n%s\n",
+           lead, empty);
+    }
+  else if (o->rnd == MPFR_RNDN)
+    {
+      out (c, "%sEvery entry is the exact value correctly rounded to nearest "
+           "in its format,\n", lead);
+      out (c, "%sverified by rigorous error bounds; the comment beside it "
+           "gives its index\n", lead);
+      out (c, "%sand its value to 7 digits.\n%s\n", lead, empty);
+    }
+  else
+    {
+      out (c, "%sEvery entry is the exact value correctly rounded %s\n", lead,
+           rnd_words (o->rnd));
+      out (c, "%sin its format, verified by rigorous error bounds; the comment "
+           "beside it\n", lead);
+      out (c, "%sgives its index and the exact value to 7 digits.\n%s\n", lead,
+           empty);
+    }
+}
+
+static void
+write_banner (emit_ctx *c, const adh_material *m, long nmax)
+{
+  const adh_header_options *o = c->opt;
+
+  _adh_emit_banner_top (c, m, "/* ", "   ", "");
+  out (c, "   Indexing (N = %s_NMAX = %ld):\n", c->P, nmax);
   put (c, "     $p_gamma[n], $p_delta[n]: n = 0..N\n"
        "     $p_A0[n - 1]: A_n^0, n = 1..N\n"
        "     $p_r[j], $p_Aplus[j]: r_k, A_k^+ for odd k = 2 j + 3 = 3..N\n"
        "   with the type suffix of each table: none for double, _float,\n"
        "   _ldouble (x87 80-bit), _f128 (IEEE binary128), _dec (strings).\n");
+  if (c->nvar == 2)
+    put (c, "   Each table and scalar comes as a pair, _lo and _hi after the "
+         "type\n   suffix: $p_gamma_lo, $p_gamma_float_hi, ...\n");
   if (o->scaled)
     put (c, "   Tables marked \"scaled\" hold { m, e } pairs, value = m 2^e with\n"
          "   1/2 <= |m| < 1 (m = 0, e = 0 for a zero): their values do not "
@@ -429,17 +510,15 @@ write_banner (emit_ctx *c, const adh_material *m, long nmax,
 static void
 write_prologue (emit_ctx *c, long nmax)
 {
-  char P[256];
   int q;
 
-  upper (P, c->opt->prefix);
-  fprintf (c->fp, "#ifndef %s_H\n#define %s_H\n\n", P, P);
-  fprintf (c->fp, "#define %s_NMAX %ld\n", P, nmax);
+  out (c, "#ifndef %s_H\n#define %s_H\n\n", c->P, c->P);
+  out (c, "#define %s_NMAX %ld\n", c->P, nmax);
   for (q = 0; q < Q_COUNT; q++)
     {
       char Qn[16];
       upper (Qn, q_name[q]);
-      fprintf (c->fp, "#define %s_%s_LEN %ld\n", P, Qn, table_length (q, nmax));
+      out (c, "#define %s_%s_LEN %ld\n", c->P, Qn, table_length (q, nmax));
     }
   put (c, "\n#if defined(__cplusplus) && __cplusplus < 201703L\n"
        "# define $P_LIT(hex, dec) dec\n"
@@ -475,99 +554,132 @@ static void
 write_scalars (emit_ctx *c)
 {
   static const char *const sname[2] = { "tau", "delta0" };
-  char P[256];
-  int i, t;
+  const char *p = c->opt->prefix;
+  char lit[256], bits[64];
+  int i, t, v;
 
-  upper (P, c->opt->prefix);
   for (t = 0; t < T_COUNT; t++)
     {
       if (!(c->opt->types & (1u << t)))
         continue;
-      fputc ('\n', c->fp);
+      outs (c, "\n");
       if (t == T_LDOUBLE)
-        fputs ("#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 64\n",
-               c->fp);
+        outs (c, "#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 64\n");
       if (t == T_F128)
         put (c, "#ifdef $P_HAVE_FLOAT128\n");
       for (i = 0; i < 2; i++)
         {
-          if (t == T_F128)
-            put (c, "$P_F128_EXT ");
           if (t == T_DECIMAL)
-            fprintf (c->fp, "static const char *const %s_%s%s = \"%s\";\n",
-                     c->opt->prefix, sname[i], t_suffix[t], c->scalar[i][t]);
-          else
             {
+              out (c, "static const char *const %s_%s%s = \"%s\";\n", p,
+                   sname[i], t_suffix[t], c->scalar_dec[i]);
+              continue;
+            }
+          for (v = 0; v < c->nvar; v++)
+            {
+              if (t == T_F128)
+                put (c, "$P_F128_EXT ");
               put (c, "static const ");
               put (c, t_ctype[t]);
-              fprintf (c->fp, " %s_%s%s = ", c->opt->prefix, sname[i],
-                       t_suffix[t]);
-              put (c, c->scalar[i][t]);
-              fputs (";\n", c->fp);
+              out (c, " %s_%s%s%s = ", p, sname[i], t_suffix[t],
+                   c->var_suffix[v]);
+              binary_literal (lit, c->scalar_x[v][i][t], t);
+              put (c, lit);
+              outs (c, ";\n");
             }
         }
       if (t == T_LDOUBLE || t == T_F128)
-        fputs ("#endif\n", c->fp);
+        outs (c, "#endif\n");
       if (t == T_F128)
         for (i = 0; i < 2; i++)
-          fprintf (c->fp, "static const unsigned long long %s_%s_f128_bits[2]"
-                   " = %s;\n", c->opt->prefix, sname[i], c->scalar_bits[i]);
+          for (v = 0; v < c->nvar; v++)
+            {
+              f128_bits (bits, c->scalar_x[v][i][t]);
+              out (c, "static const unsigned long long %s_%s_f128%s_bits[2]"
+                   " = %s;\n", p, sname[i], c->var_suffix[v], bits);
+            }
     }
 }
 
-/* One table: its declaration, one engine pass, its end. */
+/* One C table: its declaration, one engine pass, its end. */
 static int
 write_table (emit_ctx *c, const adh_material *m, long nmax, mpfr_prec_t target,
-             int q, int t, int bits)
+             int q, int t, int v, int bits)
 {
   long len = table_length (q, nmax);
   int st;
-  char name[320], P[256];
+  char name[320];
 
-  upper (P, c->opt->prefix);
-  snprintf (name, sizeof name, "%s_%s%s%s", c->opt->prefix, q_name[q],
-            t_suffix[t], bits ? "_bits" : "");
+  snprintf (name, sizeof name, "%s_%s%s%s%s", c->opt->prefix, q_name[q],
+            t_suffix[t], t == T_DECIMAL ? "" : c->var_suffix[v],
+            bits ? "_bits" : "");
   if (len == 0)
     {
-      fprintf (c->fp, "\n/* %s: no entries for N = %ld */\n", name, nmax);
-      return ADH_OK;
+      out (c, "\n/* %s: no entries for N = %ld */\n", name, nmax);
+      return c->err ? ADH_EIO : ADH_OK;
     }
-  c->q = q;
-  c->t = t;
   c->bits = bits;
   c->scaled = t < T_DECIMAL && c->first_bad[q][t] >= 0;
-  c->count = 0;
-  fputc ('\n', c->fp);
+  outs (c, "\n");
   if (t == T_LDOUBLE)
-    fputs ("#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 64\n", c->fp);
+    outs (c, "#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 64\n");
   if (t == T_F128 && !bits)
     put (c, "#ifdef $P_HAVE_FLOAT128\n$P_F128_EXT ");
   if (bits && c->scaled)
-    fprintf (c->fp, "/* scaled: value = m 2^e */\nstatic const struct { "
-             "unsigned long long m[2]; long e; } %s[%ld] = {\n", name, len);
+    out (c, "/* scaled: value = m 2^e */\nstatic const struct { "
+         "unsigned long long m[2]; long e; } %s[%ld] = {\n", name, len);
   else if (bits)
-    fprintf (c->fp, "static const unsigned long long %s[%ld][2] = {\n", name,
-             len);
+    out (c, "static const unsigned long long %s[%ld][2] = {\n", name, len);
   else if (c->scaled)
     {
       put (c, "/* scaled: value = m 2^e */\nstatic const struct { ");
       put (c, t_ctype[t]);
-      fprintf (c->fp, " m; long e; } %s[%ld] = {\n", name, len);
+      out (c, " m; long e; } %s[%ld] = {\n", name, len);
     }
   else
     {
       put (c, "static const ");
       put (c, t_ctype[t]);
-      fprintf (c->fp, " %s[%ld] = {\n", name, len);
+      out (c, " %s[%ld] = {\n", name, len);
     }
-  st = adh_run (m, nmax, target, emit_row, c);
+  st = _adh_emit_table_pass (c, m, nmax, target, q, t, v);
   if (st != ADH_OK)
     return st;
-  fputs ("};\n", c->fp);
+  outs (c, "};\n");
   if (t == T_LDOUBLE || (t == T_F128 && !bits))
-    fputs ("#endif\n", c->fp);
-  return c->count == len ? ADH_OK : ADH_EIO;
+    outs (c, "#endif\n");
+  return c->err ? ADH_EIO : ADH_OK;
 }
+
+static int
+write_c (emit_ctx *c, const adh_material *m, long nmax, mpfr_prec_t target)
+{
+  int st = ADH_OK, q, t, v;
+
+  c->write_entry = write_c_entry;
+  write_banner (c, m, nmax);
+  write_prologue (c, nmax);
+  write_scalars (c);
+  if (c->err)
+    return ADH_EIO;
+  for (t = 0; t < T_COUNT && st == ADH_OK; t++)
+    {
+      if (!(c->opt->types & (1u << t)))
+        continue;
+      for (q = 0; q < Q_COUNT && st == ADH_OK; q++)
+        for (v = 0; v < (t == T_DECIMAL ? 1 : c->nvar) && st == ADH_OK; v++)
+          st = write_table (c, m, nmax, target, q, t, v, 0);
+      for (q = 0; t == T_F128 && q < Q_COUNT && st == ADH_OK; q++)
+        for (v = 0; v < c->nvar && st == ADH_OK; v++)
+          st = write_table (c, m, nmax, target, q, t, v, 1);
+    }
+  if (st == ADH_OK)
+    outs (c, "\n#endif\n");
+  return st == ADH_OK && c->err ? ADH_EIO : st;
+}
+
+/* ---------------------------------------------------------------- */
+/* The driver.                                                       */
 
 static void
 fill_failure (emit_ctx *c, long nmax)
@@ -589,30 +701,125 @@ fill_failure (emit_ctx *c, long nmax)
   f->nmax_fit = worst - 1;
 }
 
+/* 0 for a valid prefix; ADH_ERANGE for one that is not an identifier of
+   the language, ADH_ELIMIT for one too long. */
+static int
+check_prefix (const char *s, int lang)
+{
+  size_t i, len;
+  if (s == NULL)
+    return ADH_ERANGE;
+  len = strlen (s);
+  if (len == 0 || (s[0] >= '0' && s[0] <= '9')
+      || (lang == ADH_LANG_FORTRAN && s[0] == '_'))
+    return ADH_ERANGE;
+  for (i = 0; i < len; i++)
+    if (!((s[i] >= 'a' && s[i] <= 'z') || (s[i] >= 'A' && s[i] <= 'Z')
+          || s[i] == '_' || (s[i] >= '0' && s[i] <= '9')))
+      return ADH_ERANGE;
+  if (len > (lang == ADH_LANG_FORTRAN ? ADH_HEADER_FORTRAN_PREFIX_MAX
+             : ADH_HEADER_PREFIX_MAX))
+    return ADH_ELIMIT;
+  return ADH_OK;
+}
+
+/* The banner's command is written inside a comment: printable ASCII
+   without a comment delimiter, of bounded length. */
+static int
+check_command (const char *s)
+{
+  size_t i, len;
+  if (s == NULL)
+    return ADH_ERANGE;
+  len = strlen (s);
+  if (len > ADH_HEADER_COMMAND_MAX)
+    return ADH_ELIMIT;
+  for (i = 0; i < len; i++)
+    if (s[i] < 0x20 || s[i] > 0x7e
+        || (s[i] == '*' && s[i + 1] == '/') || (s[i] == '/' && s[i + 1] == '*'))
+      return ADH_ERANGE;
+  return ADH_OK;
+}
+
+static int
+check_options (const adh_header_options *o, long nmax)
+{
+  const unsigned all = ADH_TYPE_FLOAT | ADH_TYPE_DOUBLE | ADH_TYPE_LONG_DOUBLE
+    | ADH_TYPE_FLOAT128 | ADH_TYPE_DECIMAL;
+  const unsigned fortran = ADH_TYPE_FLOAT | ADH_TYPE_DOUBLE | ADH_TYPE_FLOAT128;
+  int st;
+
+  if (o->lang != ADH_LANG_C && o->lang != ADH_LANG_FORTRAN)
+    return ADH_ERANGE;
+  if ((st = check_prefix (o->prefix, o->lang)) != ADH_OK
+      || (st = check_command (o->command)) != ADH_OK)
+    return st;
+  if (o->types == 0 || (o->types & ~all) != 0)
+    return ADH_ERANGE;
+  if (o->lang == ADH_LANG_FORTRAN && ((o->types & ~fortran) || o->scaled))
+    return ADH_ERANGE;
+  if (o->rnd != MPFR_RNDN && o->rnd != MPFR_RNDZ && o->rnd != MPFR_RNDU
+      && o->rnd != MPFR_RNDD && o->rnd != MPFR_RNDA)
+    return ADH_ERANGE;
+  if (o->enclosure && o->rnd != MPFR_RNDN)
+    return ADH_ERANGE;
+  if (o->types & ADH_TYPE_DECIMAL)
+    {
+      if (o->digits < 1 || o->rnd != MPFR_RNDN || o->enclosure)
+        return ADH_ERANGE;
+      if (o->digits > ADH_DIGITS_LIMIT)
+        return ADH_ELIMIT;
+    }
+  if (nmax < 0)
+    return ADH_ERANGE;
+  if (nmax > ADH_NMAX_LIMIT)
+    return ADH_ELIMIT;
+  return ADH_OK;
+}
+
 int
 adh_header_write (FILE *fp, const adh_material *m, long nmax,
                   const adh_header_options *opt, adh_header_failure *fail)
 {
   emit_ctx c;
-  int st = ADH_OK, q, t, digits = opt->digits > 40 ? opt->digits : 40;
-  mpfr_prec_t target = adh_target_bits_for_digits (digits);
+  adh_header_failure own;
+  int st, q, t, v, i, digits;
+  mpfr_prec_t target;
 
-  memset (&c, 0, sizeof c);
+  if (fail == NULL)
+    fail = &own;
   /* defined on every return, even one before the ranges are known */
   fail->table = NULL;
   fail->type = 0;
   fail->n = -1;
   fail->nmax_fit = -1;
+  if ((st = check_options (opt, nmax)) != ADH_OK)
+    return st;
+  digits = (opt->types & ADH_TYPE_DECIMAL) && opt->digits > 40
+    ? opt->digits : 40;
+  target = adh_target_bits_for_digits (digits);
+
+  memset (&c, 0, sizeof c);
   c.opt = opt;
   c.fp = fp;
   c.fail = fail;
   c.q = -1;
+  upper (c.P, opt->prefix);
+  c.nvar = opt->enclosure ? 2 : 1;
+  c.var_rnd[0] = opt->enclosure ? MPFR_RNDD : opt->rnd;
+  c.var_rnd[1] = MPFR_RNDU;
+  c.var_suffix[0] = opt->enclosure ? "_lo" : "";
+  c.var_suffix[1] = "_hi";
   for (q = 0; q < Q_COUNT; q++)
     for (t = 0; t < 4; t++)
       c.first_bad[q][t] = -1;
   if (target < 113 + 64)
     target = 113 + 64;
   mpfr_init2 (c.x, 113);
+  for (v = 0; v < 2; v++)
+    for (i = 0; i < 2; i++)
+      for (t = 0; t < 4; t++)
+        mpfr_init2 (c.scalar_x[v][i][t], fmt[t].prec);
   c.s = (char *) malloc (ADH_STR_SIZE (digits));
   c.c = (char *) malloc (ADH_STR_SIZE (40));
   c.pow = adh_pow10_new ();
@@ -629,28 +836,19 @@ adh_header_write (FILE *fp, const adh_material *m, long nmax,
         st = ADH_ERANGE;
     }
   if (st == ADH_OK)
-    {
-      write_banner (&c, m, nmax, c.tau40);
-      write_prologue (&c, nmax);
-      write_scalars (&c);
-      for (t = 0; t < T_COUNT && st == ADH_OK; t++)
-        {
-          if (!(opt->types & (1u << t)))
-            continue;
-          for (q = 0; q < Q_COUNT && st == ADH_OK; q++)
-            st = write_table (&c, m, nmax, target, q, t, 0);
-          for (q = 0; t == T_F128 && q < Q_COUNT && st == ADH_OK; q++)
-            st = write_table (&c, m, nmax, target, q, t, 1);
-        }
-      if (st == ADH_OK)
-        fprintf (fp, "\n#endif\n");
-    }
+    st = opt->lang == ADH_LANG_FORTRAN ? _adh_emit_fortran (&c, m, nmax, target)
+      : write_c (&c, m, nmax, target);
+  if (st == ADH_OK && (c.err || fflush (fp) != 0 || ferror (fp)))
+    st = ADH_EIO;
   mpfr_clear (c.x);
+  for (v = 0; v < 2; v++)
+    for (i = 0; i < 2; i++)
+      for (t = 0; t < 4; t++)
+        mpfr_clear (c.scalar_x[v][i][t]);
   free (c.s);
   free (c.c);
   for (q = 0; q < 2; q++)
-    for (t = 0; t < T_COUNT; t++)
-      free (c.scalar[q][t]);
+    free (c.scalar_dec[q]);
   adh_pow10_free (c.pow);
   return st;
 }
