@@ -44,6 +44,7 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-decimal tests/core/t-engine-api tests/core/t-invariant \
   tests/core/t-residual tests/emit/t-symbolic tests/emit/t-stability \
+  tests/emit/t-header-api \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
 check_HEADERS = tests/tests.h tests/ref-digamma.h
@@ -65,6 +66,7 @@ tests_core_t_residual_LDADD = $(TESTLIBS)
 tests_core_t_decimal_LDADD = $(TESTLIBS)
 tests_emit_t_symbolic_LDADD = $(TESTLIBS)
 tests_emit_t_stability_LDADD = $(TESTLIBS)
+tests_emit_t_header_api_LDADD = $(TESTLIBS)
 tests_strip_t_constants_LDADD = $(TESTLIBS)
 tests_strip_t_radius_LDADD = $(TESTLIBS)
 tests_strip_t_load_LDADD = $(TESTLIBS)
@@ -129,3 +131,7 @@ data: src/adhcoef
 	$(SHELL) $(top_srcdir)/data/make-data.sh $(top_builddir)/src/adhcoef \
 	  $(top_srcdir)/data
 .PHONY: data
+
+# The Fortran modules, enclosures and compare (gfortran, the C compiler).
+CLI_TESTS += tests/cli/t-fortran.sh
+EXTRA_DIST += tests/cli/fortran-consumer.f90 tests/cli/fortran-ref.c

@@ -337,8 +337,9 @@ cli_header (int argc, char **argv)
       cli_out_abort (&out);
       if (st == ADH_ERANGE && fail.table != NULL)
         cli_error ("header: %s at n = %ld is outside the range of %s; the "
-                   "largest --nmax that fits is %ld (or use --scaled)",
-                   fail.table, fail.n, type_name (fail.type), fail.nmax_fit);
+                   "largest --nmax that fits is %ld%s",
+                   fail.table, fail.n, type_name (fail.type), fail.nmax_fit,
+                   fortran ? "" : " (or use --scaled)");
       else if (st == ADH_EIO)
         cli_error ("cannot write '%s': %s", dest, strerror (err));
       else
