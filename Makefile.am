@@ -133,5 +133,6 @@ data: src/adhcoef
 .PHONY: data
 
 # The Fortran modules, enclosures and compare (gfortran, the C compiler).
-CLI_TESTS += tests/cli/t-fortran.sh
-EXTRA_DIST += tests/cli/fortran-consumer.f90 tests/cli/fortran-ref.c
+CLI_TESTS += tests/cli/t-fortran.sh tests/cli/t-round.sh
+EXTRA_DIST += tests/cli/fortran-consumer.f90 tests/cli/fortran-ref.c \
+  tests/cli/round-consumer.c
