@@ -33,7 +33,7 @@ src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/output.c src/cli/values.c src/cli/header.c src/cli/symbolic.c \
   src/cli/check.c src/cli/stability.c src/cli/constants.c \
   src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c \
-  src/cli/radius.c
+  src/cli/radius.c src/cli/compare.c
 src_adhcoef_LDADD = src/libadhcoef.la -lmpfr -lgmp -lm
 
 # Tests.
@@ -133,6 +133,6 @@ data: src/adhcoef
 .PHONY: data
 
 # The Fortran modules, enclosures and compare (gfortran, the C compiler).
-CLI_TESTS += tests/cli/t-fortran.sh tests/cli/t-round.sh
+CLI_TESTS += tests/cli/t-fortran.sh tests/cli/t-round.sh tests/cli/t-compare.sh
 EXTRA_DIST += tests/cli/fortran-consumer.f90 tests/cli/fortran-ref.c \
-  tests/cli/round-consumer.c
+  tests/cli/round-consumer.c tests/cli/csv-double.c

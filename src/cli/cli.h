@@ -140,5 +140,6 @@ int cli_constants (int argc, char **argv);
 int cli_load (int argc, char **argv);
 int cli_stress (int argc, char **argv);
 int cli_radius (int argc, char **argv);
+int cli_compare (int argc, char **argv);
 
 #endif

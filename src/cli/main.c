@@ -20,6 +20,7 @@ usage (FILE *fp)
          "  load     the load P_2(a) of a punch on a thick strip, or a(P_2)\n"
          "  stress   the contact stresses q_1(x), q_2(x) under the punch\n"
          "  radius   the radius of convergence of the series (2.19) in |mu| a\n"
+         "  compare  check a table of yours against the correctly rounded values\n"
          "\n"
          "Run 'adhcoef COMMAND --help' for the options of a command.\n"
          "Options: --help, --version\n", fp);
@@ -64,6 +65,8 @@ main (int argc, char **argv)
     st = cli_stress (argc - 1, argv + 1);
   else if (strcmp (argv[1], "radius") == 0)
     st = cli_radius (argc - 1, argv + 1);
+  else if (strcmp (argv[1], "compare") == 0)
+    st = cli_compare (argc - 1, argv + 1);
   else
     {
       cli_error ("unknown command '%s' (try 'adhcoef --help')", argv[1]);

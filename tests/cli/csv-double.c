@@ -1,0 +1,79 @@
+/* csv-double.c -- the test's stand-in for a user's double implementation:
+   read `adhcoef values` CSV (40 digits) on stdin and write it with every
+   value converted to double by strtod (correctly rounded in glibc), as
+   hex floats ("%a"), or as decimals ("%.17g") with -d; with -f to float
+   by strtof instead (subnormals included), written as hex floats.  With -p N COL,
+   the value of column COL (1 = gamma, ... 5 = Aplus) in row n = N is
+   moved one ulp up with nextafter: an error of exactly one ulp, made
+   without the library.  Used by tests/cli/t-compare.sh. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int
+main (int argc, char **argv)
+{
+  char line[4096];
+  int decimal = 0, single = 0, i;
+  long pn = -1, pcol = -1;
+
+  for (i = 1; i < argc; i++)
+    if (strcmp (argv[i], "-d") == 0)
+      decimal = 1;
+    else if (strcmp (argv[i], "-f") == 0)
+      single = 1;
+    else if (strcmp (argv[i], "-p") == 0 && i + 2 < argc)
+      {
+        pn = atol (argv[i + 1]);
+        pcol = atol (argv[i + 2]);
+        i += 2;
+      }
+    else
+      {
+        fprintf (stderr, "usage: csv-double [-d | -f] [-p N COL] < values.csv\n");
+        return 2;
+      }
+  if (fgets (line, sizeof line, stdin) == NULL)
+    return 1;
+  fputs (line, stdout);          /* the header */
+  while (fgets (line, sizeof line, stdin) != NULL)
+    {
+      char *f = line, *next;
+      long col = 0, n = -1;
+      line[strcspn (line, "\n")] = '\0';
+      for (;;)
+        {
+          next = strchr (f, ',');
+          if (next != NULL)
+            *next = '\0';
+          if (col == 0)
+            {
+              n = atol (f);
+              fputs (f, stdout);
+            }
+          else if (*f != '\0')
+            {
+              double x = strtod (f, NULL);
+              if (single)
+                {
+                  float y = strtof (f, NULL);
+                  if (n == pn && col == pcol)
+                    y = nextafterf (y, INFINITY);
+                  x = y;
+                }
+              else if (n == pn && col == pcol)
+                x = nextafter (x, INFINITY);
+              printf (decimal ? ",%.17g" : ",%a", x);
+            }
+          else
+            fputs (",", stdout);
+          if (next == NULL)
+            break;
+          f = next + 1;
+          col++;
+        }
+      putchar ('\n');
+    }
+  return ferror (stdout) != 0;
+}
