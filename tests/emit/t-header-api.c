@@ -191,10 +191,13 @@ main (void)
         }
       remove (name);
     }
+  /* /dev/full, where it is the device that refuses every write (a
+     regular file put in its place would accept them) */
   fp = fopen ("/dev/full", "w");
-  if (fp != NULL)
+  if (fp != NULL && (fputc ('x', fp) == EOF || fflush (fp) != 0))
     {
       int st;
+      clearerr (fp);
       base (&o);
       st = adh_header_write (fp, &mat, 300, &o, NULL);
       if (st != ADH_EIO)
@@ -202,7 +205,11 @@ main (void)
       fclose (fp);
     }
   else
-    printf ("note: no /dev/full, that case skipped\n");
+    {
+      printf ("note: no /dev/full that refuses writes, that case skipped\n");
+      if (fp != NULL)
+        fclose (fp);
+    }
 
   adh_material_clear (&mat);
   return test_exit ();
