@@ -14,9 +14,10 @@ pkgconfig_DATA = adhcoef.pc
 CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
   src/core/material.c src/core/bounds.c src/core/gamma0.c \
   src/core/scalars.c src/core/chain.c src/core/coef.c src/core/engine.c \
-  src/core/round.c src/core/decimal.c src/core/run.c src/core/ball.c src/core/ziv.c \
-  src/core/value.c
-EMIT_SOURCES = src/emit/header.c src/emit/symbolic.c src/emit/stability.c
+  src/core/round.c src/core/decimal.c src/core/run.c src/core/ball.c \
+  src/core/ziv.c src/core/value.c
+EMIT_SOURCES = src/emit/impl.h src/emit/header.c src/emit/fortran.c \
+  src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
   src/strip/strip.c src/strip/stress.c src/strip/order2.c
@@ -42,7 +43,7 @@ src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/output.c src/cli/values.c src/cli/header.c src/cli/symbolic.c \
   src/cli/check.c src/cli/stability.c src/cli/constants.c \
   src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c \
-  src/cli/radius.c
+  src/cli/radius.c src/cli/compare.c
 src_adhcoef_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
 
 # Tests.
@@ -52,7 +53,8 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
   export top_srcdir top_builddir;
 check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-decimal tests/core/t-engine-api tests/core/t-invariant \
-  tests/core/t-residual tests/core/t-value tests/emit/t-symbolic tests/emit/t-stability \
+  tests/core/t-residual tests/core/t-value tests/emit/t-symbolic \
+  tests/emit/t-stability tests/emit/t-header-api \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
 check_HEADERS = tests/tests.h tests/ref-digamma.h
@@ -75,6 +77,7 @@ tests_core_t_decimal_LDADD = $(TESTLIBS)
 tests_core_t_value_LDADD = $(TESTLIBS)
 tests_emit_t_symbolic_LDADD = $(TESTLIBS)
 tests_emit_t_stability_LDADD = $(TESTLIBS)
+tests_emit_t_header_api_LDADD = $(TESTLIBS)
 tests_strip_t_constants_LDADD = $(TESTLIBS)
 tests_strip_t_radius_LDADD = $(TESTLIBS)
 tests_strip_t_load_LDADD = $(TESTLIBS)
@@ -158,3 +161,8 @@ python/adhcoef/_config.py: Makefile
 	  echo 'LIBDIR = "$(libdir)"' >>$@
 CLEANFILES += python/adhcoef/_config.py
 endif
+
+# The Fortran modules, enclosures and compare (gfortran, the C compiler).
+CLI_TESTS += tests/cli/t-fortran.sh tests/cli/t-round.sh tests/cli/t-compare.sh
+EXTRA_DIST += tests/cli/fortran-consumer.f90 tests/cli/fortran-ref.c \
+  tests/cli/round-consumer.c tests/cli/csv-double.c
