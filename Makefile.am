@@ -8,6 +8,7 @@ AM_CFLAGS = -std=c99 -Wall -Wextra
 lib_LTLIBRARIES = src/libadhcoef.la
 include_HEADERS = include/adhcoef.h include/adhcoef_emit.h \
   include/adhcoef_quad.h include/adhcoef_strip.h
+include_HEADERS += include/adhcoef_audit.h
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = adhcoef.pc
 # One folder per module (core, emit, quad, strip); impl.h is private.
@@ -21,6 +22,11 @@ STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
   src/strip/strip.c src/strip/stress.c src/strip/order2.c
 src_libadhcoef_la_SOURCES = $(CORE_SOURCES) $(EMIT_SOURCES) \
   $(QUAD_SOURCES) $(STRIP_SOURCES)
+# audit/: what `adhcoef check` verifies, callable from the library.
+AUDIT_SOURCES = src/audit/impl.h src/audit/check.c src/audit/invariant.c \
+  src/audit/aplus.c src/audit/quadrature.c src/audit/residual.c \
+  src/audit/run.c
+src_libadhcoef_la_SOURCES += $(AUDIT_SOURCES)
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined
 src_libadhcoef_la_LIBADD = -lmpfr -lgmp -lm
 

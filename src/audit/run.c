@@ -1,0 +1,182 @@
+/* run.c -- adh_audit_run: the engine's rows streamed through the
+   invariant and A+ checks, the few rows the other checks need kept. */
+#include <stdlib.h>
+#include "impl.h"
+
+#define NKEEP (ADH_AUDIT_KMAX + 2)   /* rows 0..KMAX+1 for the residuals */
+
+typedef struct
+{
+  int digits;
+  char *buf;
+  adh_audit_check *inv, *aplus;
+  int have_prev;
+  adh_ball pg, pd;                   /* the previous row */
+  adh_ball tau, delta0;
+  adh_ball G[NKEEP], D[NKEEP], A[NKEEP], R[NKEEP], Ap[NKEEP];
+  long ns[ADH_AUDIT_SAMPLE_MAX];
+  size_t m;
+  adh_ball sg[ADH_AUDIT_SAMPLE_MAX], sd[ADH_AUDIT_SAMPLE_MAX];
+  mpfr_prec_t last_prec;
+} run_ctx;
+
+/* A copy that keeps every bit, so that the audit sees the ball the
+   engine delivered (and prints it the same way). */
+static void
+keep (adh_ball *dst, const adh_ball *src)
+{
+  if (mpfr_get_prec (dst->mid) < mpfr_get_prec (src->mid))
+    mpfr_set_prec (dst->mid, mpfr_get_prec (src->mid));
+  adh_ball_set (dst, src);
+}
+
+static int
+sampled (const run_ctx *c, long n, size_t *slot)
+{
+  for (size_t i = 0; i < c->m; i++)
+    if (c->ns[i] == n)
+      {
+        *slot = i;
+        return 1;
+      }
+  return 0;
+}
+
+static int
+audit_row (void *ctx, const adh_row *row)
+{
+  run_ctx *c = (run_ctx *) ctx;
+  long n = row->n;
+  size_t i;
+  int st;
+
+  /* every row must be printable before anything of it is used: an
+     EROUND here makes the engine deliver it again, refined */
+  if ((st = adh_ball_get_str (c->buf, &row->gamma, c->digits)) != ADH_OK
+      || (st = adh_ball_get_str (c->buf, &row->delta, c->digits)) != ADH_OK)
+    return st;
+  if (n == 0)
+    {
+      keep (&c->tau, row->tau);
+      keep (&c->delta0, row->delta0);
+    }
+  if (c->have_prev && n >= 2
+      && (st = adh_audit_invariant_at (c->inv, n - 1, &c->pg, &c->pd,
+                                       &row->gamma, &row->delta,
+                                       row->delta0)) != ADH_OK)
+    return st;
+  if (row->has_rk
+      && (st = adh_audit_aplus_at (c->aplus, n, &row->A0, &row->r,
+                                   &row->Aplus, &row->gamma,
+                                   &row->delta)) != ADH_OK)
+    return st;
+  if (sampled (c, n, &i))
+    {
+      keep (&c->sg[i], &row->gamma);
+      keep (&c->sd[i], &row->delta);
+    }
+  if (n < NKEEP)
+    {
+      keep (&c->G[n], &row->gamma);
+      keep (&c->D[n], &row->delta);
+      if (row->has_A0)
+        keep (&c->A[n], &row->A0);
+      if (row->has_rk)
+        {
+          keep (&c->R[n], &row->r);
+          keep (&c->Ap[n], &row->Aplus);
+        }
+    }
+  keep (&c->pg, &row->gamma);
+  keep (&c->pd, &row->delta);
+  c->have_prev = 1;
+  c->last_prec = mpfr_get_prec (row->gamma.mid);
+  return ADH_OK;
+}
+
+static void
+balls (adh_ball *b, size_t m, mpfr_prec_t p, int init)
+{
+  for (size_t i = 0; i < m; i++)
+    if (init)
+      adh_ball_init (&b[i], p);
+    else
+      adh_ball_clear (&b[i]);
+}
+
+static void
+ctx_balls (run_ctx *c, mpfr_prec_t p, int init)
+{
+  balls (&c->pg, 1, p, init);
+  balls (&c->pd, 1, p, init);
+  balls (&c->tau, 1, p, init);
+  balls (&c->delta0, 1, p, init);
+  balls (c->G, NKEEP, p, init);
+  balls (c->D, NKEEP, p, init);
+  balls (c->A, NKEEP, p, init);
+  balls (c->R, NKEEP, p, init);
+  balls (c->Ap, NKEEP, p, init);
+  balls (c->sg, c->m, p, init);
+  balls (c->sd, c->m, p, init);
+}
+
+int
+adh_audit_run (adh_audit_report *rep, const adh_material *m, long nmax,
+               int digits)
+{
+  run_ctx *c;
+  mpfr_prec_t target;
+  adh_audit_table t;
+  int st;
+
+  if (rep == NULL || m == NULL || nmax < 1 || digits < 1)
+    return ADH_ERANGE;
+  if (nmax > ADH_AUDIT_NMAX_LIMIT || digits > ADH_AUDIT_DIGITS_LIMIT)
+    return ADH_ELIMIT;
+  c = (run_ctx *) calloc (1, sizeof *c);
+  if (c == NULL || (c->buf = (char *) malloc (ADH_STR_SIZE (digits))) == NULL)
+    {
+      free (c);
+      return ADH_ENOMEM;
+    }
+  rep->nmax = nmax;
+  rep->digits = digits;
+  rep->rows = nmax < NKEEP - 1 ? NKEEP - 1 : nmax;
+  rep->failed = 0;
+  for (int k = 0; k < ADH_AUDIT_NCHECKS; k++)
+    adh_audit_check_init (&rep->check[k], (adh_audit_kind) k);
+  c->digits = digits;
+  c->inv = &rep->check[ADH_AUDIT_INVARIANT];
+  c->aplus = &rep->check[ADH_AUDIT_APLUS];
+  c->m = adh_audit_sample (c->ns, nmax);
+  target = adh_target_bits_for_digits (digits);
+  /* keep() widens these to the engine's precision where it is larger */
+  ctx_balls (c, 2 * target + 64, 1);
+  st = adh_run (m, rep->rows, target, audit_row, c);
+  rep->prec = c->last_prec;
+  for (size_t i = 0; st == ADH_OK && i < c->m; i++)
+    st = adh_audit_quadrature_at (&rep->check[ADH_AUDIT_QUADRATURE],
+                                  c->ns[i], &c->sg[i], &c->sd[i], &c->tau,
+                                  digits);
+  if (st == ADH_OK)
+    {
+      t.nmax = NKEEP - 1;
+      t.gamma = c->G;
+      t.delta = c->D;
+      t.A0 = c->A;
+      t.r = c->R;
+      t.Aplus = c->Ap;
+      t.tau = &c->tau;
+      t.delta0 = &c->delta0;
+      st = adh_audit_residual (&rep->check[ADH_AUDIT_SERIES],
+                               &rep->check[ADH_AUDIT_TERMINATING], &t,
+                               nmax - 1 < ADH_AUDIT_KMAX ? nmax - 1
+                               : ADH_AUDIT_KMAX, adh_digits_to_bits (digits));
+    }
+  for (int k = 0; k < ADH_AUDIT_NCHECKS; k++)
+    rep->failed += rep->check[k].fails > 0;
+  ctx_balls (c, 0, 0);
+  free (c->buf);
+  free (c);
+  return st;
+}
