@@ -51,6 +51,8 @@ check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-residual tests/emit/t-symbolic tests/emit/t-stability \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
+check_PROGRAMS += tests/audit/t-invariant tests/audit/t-aplus \
+  tests/audit/t-quadrature tests/audit/t-residual tests/audit/t-run
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
@@ -74,6 +76,11 @@ tests_strip_t_constants_LDADD = $(TESTLIBS)
 tests_strip_t_radius_LDADD = $(TESTLIBS)
 tests_strip_t_load_LDADD = $(TESTLIBS)
 tests_strip_t_stress_LDADD = $(TESTLIBS)
+tests_audit_t_invariant_LDADD = $(TESTLIBS)
+tests_audit_t_aplus_LDADD = $(TESTLIBS)
+tests_audit_t_quadrature_LDADD = $(TESTLIBS)
+tests_audit_t_residual_LDADD = $(TESTLIBS)
+tests_audit_t_run_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \

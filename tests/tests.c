@@ -163,6 +163,19 @@ test_table_clear (test_table *t)
   mpfr_clears (t->tau.mid, t->delta0.mid, t->gamma0.mid, NULL);
 }
 
+void
+test_table_audit (adh_audit_table *a, const test_table *t)
+{
+  a->nmax = t->nmax;
+  a->gamma = t->gamma;
+  a->delta = t->delta;
+  a->A0 = t->A0;
+  a->r = t->r;
+  a->Aplus = t->Aplus;
+  a->tau = &t->tau;
+  a->delta0 = &t->delta0;
+}
+
 int
 test_close_rel (const mpfr_t a, const mpfr_t b, mpfr_prec_t bits)
 {

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include "adhcoef.h"
+#include "adhcoef_audit.h"
 
 #define TEST_SKIP 77
 
@@ -44,6 +45,9 @@ typedef struct
 int test_table_compute (test_table *t, const adh_material *m, long nmax,
                         mpfr_prec_t target_bits, mpfr_prec_t check_bits);
 void test_table_clear (test_table *t);
+
+/* The audit's view of t (pointers into it). */
+void test_table_audit (adh_audit_table *a, const test_table *t);
 
 /* |a - b| <= 2^-bits max(|b|, tiny)? */
 int test_close_rel (const mpfr_t a, const mpfr_t b, mpfr_prec_t bits);
