@@ -1,15 +1,15 @@
 /* t-invariant.c -- identities every table must satisfy (docs/math.md).
 
    - the Casoratian (k+1)(gamma_k gamma_{k+1} + delta_k delta_{k+1})
-     = delta_0 for every k >= 1, here k = 1..5000;
-   - the two forms of A_k^+: A_k^0 - (gamma_k/delta_k) r_k (the engine
-     computes the other, (k+1)(delta_k/delta_0)(delta_{k+1} + tau gamma_k)
-     A_k^0);
+     = delta_0 for every k >= 1, here k = 1..5000, and the two forms of
+     A_k^+: A_k^0 - (gamma_k/delta_k) r_k (the engine computes the other,
+     (k+1)(delta_k/delta_0)(delta_{k+1} + tau gamma_k) A_k^0), both by the
+     audit (adhcoef_audit.h, tested on corrupted tables in tests/audit/):
+     within the propagated radii;
    - r_k = (k+1) (delta_k/delta_0) delta_{k+1} A_{k+1}^0, which follows
-     from the recurrence of A (the engine uses gamma_{k+1} - tau delta_k);
-   - at tau = 0 (nu = 1/2): gamma_n = 0, A_2^0 = -1, other A, r, A+ = 0.
-   They are checked on the engine's balls: each identity must hold within
-   the sum of the propagated radii, a handful of ulps. */
+     from the recurrence of A (the engine uses gamma_{k+1} - tau delta_k),
+     to a handful of ulps;
+   - at tau = 0 (nu = 1/2): gamma_n = 0, A_2^0 = -1, other A, r, A+ = 0. */
 #include "tests.h"
 
 #define NMAX 5001
@@ -30,10 +30,11 @@ check_material (const char *nu)
 {
   adh_material m;
   test_table t;
-  mpfr_t a, b, c;
+  adh_audit_table at;
+  adh_audit_check inv, ap;
+  mpfr_t b;
   long k;
   int st;
-  mpfr_exp_t worst = -100000;
 
   adh_material_init (&m);
   test_material_nu (&m, nu);
@@ -43,22 +44,22 @@ check_material (const char *nu)
       test_fail ("nu = %s: engine status %d", nu, st);
       return;
     }
-  mpfr_inits2 (BITS + 64, a, b, c, NULL);
-  for (k = 1; k < NMAX; k++)
-    {
-      mpfr_mul (a, t.gamma[k].mid, t.gamma[k + 1].mid, MPFR_RNDN);
-      mpfr_fma (a, t.delta[k].mid, t.delta[k + 1].mid, a, MPFR_RNDN);
-      mpfr_mul_ui (a, a, (unsigned long) k + 1, MPFR_RNDN);
-      /* the values carry ~2 log2 k bits of error each, times k + 1 */
-      expect_close (a, t.delta0.mid, 48, "invariant", nu, k);
-      mpfr_sub (c, a, t.delta0.mid, MPFR_RNDN);
-      mpfr_div (c, c, t.delta0.mid, MPFR_RNDN);
-      if (!mpfr_zero_p (c) && mpfr_get_exp (c) > worst)
-        worst = mpfr_get_exp (c);
-    }
-  printf ("nu = %-6s invariant to 2^%ld relatively up to k = %d "
-          "(working precision %ld bits)\n", nu, (long) worst, NMAX - 1,
-          (long) t.prec);
+  mpfr_inits2 (BITS + 64, b, NULL);
+  test_table_audit (&at, &t);
+  adh_audit_check_init (&inv, ADH_AUDIT_INVARIANT);
+  adh_audit_check_init (&ap, ADH_AUDIT_APLUS);
+  if ((st = adh_audit_invariant (&inv, &at)) != ADH_OK
+      || (st = adh_audit_aplus_forms (&ap, &at)) != ADH_OK)
+    test_fail ("nu = %s: audit status %d", nu, st);
+  else if (inv.fails || ap.fails || inv.cases != NMAX - 1
+           || ap.cases != (NMAX - 1) / 2)
+    test_fail ("nu = %s: invariant %ld/%ld fails (worst %.3g of bound at "
+               "k = %ld), A+ forms %ld/%ld (worst %.3g at k = %ld)", nu,
+               inv.fails, inv.cases, inv.worst, inv.where, ap.fails,
+               ap.cases, ap.worst, ap.where);
+  printf ("nu = %-6s invariant within %.3g of its bound up to k = %d, A+ "
+          "forms within %.3g (working precision %ld bits)\n", nu, inv.worst,
+          NMAX - 1, ap.worst, (long) t.prec);
   if (adh_material_tau_is_zero (&m))
     {
       for (k = 0; k <= NMAX; k++)
@@ -77,11 +78,6 @@ check_material (const char *nu)
   else
     for (k = 3; k < NMAX; k += 2)
       {
-        /* A+ = A0 - (gamma/delta) r */
-        mpfr_div (a, t.gamma[k].mid, t.delta[k].mid, MPFR_RNDN);
-        mpfr_mul (a, a, t.r[k].mid, MPFR_RNDN);
-        mpfr_sub (a, t.A0[k].mid, a, MPFR_RNDN);
-        expect_close (a, t.Aplus[k].mid, 60, "A+ two forms", nu, k);
         /* r = (k+1) delta_k delta_{k+1} A_{k+1} / delta_0 */
         mpfr_mul (b, t.delta[k].mid, t.delta[k + 1].mid, MPFR_RNDN);
         mpfr_mul (b, b, t.A0[k + 1].mid, MPFR_RNDN);
@@ -89,7 +85,7 @@ check_material (const char *nu)
         mpfr_div (b, b, t.delta0.mid, MPFR_RNDN);
         expect_close (b, t.r[k].mid, 60, "r from A_{k+1}", nu, k);
       }
-  mpfr_clears (a, b, c, NULL);
+  mpfr_clear (b);
   test_table_clear (&t);
   adh_material_clear (&m);
 }
