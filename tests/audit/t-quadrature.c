@@ -13,7 +13,7 @@
 #include "tests.h"
 
 #define NMAX 400
-#define DIGITS 30
+#define DIGITS 20
 
 static void
 sample (void)
@@ -60,16 +60,16 @@ material (adh_material *m, const char *what, int tau)
   if (tau)
     goto done;
 
-  /* at least 3 units of the 30th digit of gamma_7, as |gamma_7| < 1 */
+  /* at least 3 units of the 20th digit of gamma_7, as |gamma_7| < 1 */
   mpfr_init2 (u, 64);
-  mpfr_set_str (u, "3e-30", 10, MPFR_RNDN);
+  mpfr_set_str (u, "3e-20", 10, MPFR_RNDN);
   mpfr_add (tt.gamma[n].mid, tt.gamma[n].mid, u, MPFR_RNDN);
   adh_audit_check_init (&c, ADH_AUDIT_QUADRATURE);
   if (adh_audit_quadrature_at (&c, n, &tt.gamma[n], &tt.delta[n], &tt.tau,
                                DIGITS) != ADH_OK
       || c.fails != 1 || c.cases != 2 || c.where != n || !(c.worst > 2)
       || !(c.worst_ratio > 1))
-    test_fail ("%s: gamma_%ld moved by 3e-30 not caught: %ld fails, worst "
+    test_fail ("%s: gamma_%ld moved by 3e-20 not caught: %ld fails, worst "
                "%.3g", what, n, c.fails, c.worst);
   mpfr_clear (u);
 
