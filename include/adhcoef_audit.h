@@ -111,7 +111,8 @@ int adh_audit_aplus_forms (adh_audit_check *res, const adh_audit_table *t);
    tau's midpoint taken as exact (two cases; a quadrature that does not
    converge is a failure, named in the note).  0 <= n <=
    ADH_AUDIT_NMAX_LIMIT, 1 <= digits <= ADH_AUDIT_DIGITS_LIMIT.  Costs one
-   quadrature, about 0.01 s at 40 digits and 1 s at 300. */
+   quadrature: measured over adh_audit_sample on one core, about 0.005 s
+   at 40 digits and 0.35 s at 300 (more for large tau). */
 int adh_audit_quadrature_at (adh_audit_check *res, long n,
                              const adh_ball *gamma_n, const adh_ball *delta_n,
                              const adh_ball *tau, int digits);
