@@ -8,6 +8,7 @@ AM_CFLAGS = -std=c99 -Wall -Wextra
 lib_LTLIBRARIES = src/libadhcoef.la
 include_HEADERS = include/adhcoef.h include/adhcoef_emit.h \
   include/adhcoef_quad.h include/adhcoef_strip.h
+include_HEADERS += include/adhcoef_audit.h
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = adhcoef.pc
 # One folder per module (core, emit, quad, strip); impl.h is private.
@@ -30,6 +31,11 @@ STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
 noinst_LTLIBRARIES = src/libadhcoef-objs.la tests/libtests.la
 src_libadhcoef_objs_la_SOURCES = $(CORE_SOURCES) $(EMIT_SOURCES) \
   $(QUAD_SOURCES) $(STRIP_SOURCES)
+# audit/: what `adhcoef check` verifies, callable from the library.
+AUDIT_SOURCES = src/audit/impl.h src/audit/check.c src/audit/invariant.c \
+  src/audit/aplus.c src/audit/quadrature.c src/audit/residual.c \
+  src/audit/run.c
+src_libadhcoef_objs_la_SOURCES += $(AUDIT_SOURCES)
 src_libadhcoef_la_SOURCES =
 src_libadhcoef_la_LIBADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
@@ -57,6 +63,8 @@ check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/emit/t-stability tests/emit/t-header-api \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
+check_PROGRAMS += tests/audit/t-invariant tests/audit/t-aplus \
+  tests/audit/t-quadrature tests/audit/t-residual tests/audit/t-run
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
@@ -82,6 +90,11 @@ tests_strip_t_constants_LDADD = $(TESTLIBS)
 tests_strip_t_radius_LDADD = $(TESTLIBS)
 tests_strip_t_load_LDADD = $(TESTLIBS)
 tests_strip_t_stress_LDADD = $(TESTLIBS)
+tests_audit_t_invariant_LDADD = $(TESTLIBS)
+tests_audit_t_aplus_LDADD = $(TESTLIBS)
+tests_audit_t_quadrature_LDADD = $(TESTLIBS)
+tests_audit_t_residual_LDADD = $(TESTLIBS)
+tests_audit_t_run_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
