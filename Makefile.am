@@ -34,6 +34,9 @@ src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c \
   src/cli/radius.c
 src_adhcoef_LDADD = src/libadhcoef.la -lmpfr -lgmp -lm
+# values --threads; the library does not need them.
+src_adhcoef_CFLAGS = $(AM_CFLAGS) $(PTHREAD_CFLAGS)
+src_adhcoef_LDFLAGS = $(PTHREAD_CFLAGS)
 
 # Tests.
 TEST_EXTENSIONS = .sh
@@ -50,6 +53,7 @@ CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
   tests/cli/t-constants-cli.sh tests/cli/t-load-cli.sh \
   tests/cli/t-header.sh tests/cli/t-gen.sh
+CLI_TESTS += tests/cli/t-threads.sh
 TESTS = $(check_PROGRAMS) $(CLI_TESTS)
 TESTLIBS = tests/libtests.la src/libadhcoef.la -lmpfr -lgmp -lm
 noinst_LTLIBRARIES = tests/libtests.la
