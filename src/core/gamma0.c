@@ -12,9 +12,10 @@
    int |dmu| <= int e^{-s} min(s, 1/tau) ds <= min(1, 1/tau).  Multiplied by
    2 tau, gamma_0 errs by at most 2 min(tau, 1)/d_n <= 2/d_n.
 
-   Rounding.  With working precision w, a_k = 1/(q + tau^2) is within
-   3.01 2^-w of the truth relatively, c_k a_k within 4.02 2^-w; each partial
-   sum adds half an ulp.  Both are accumulated in a rounded-up bound. */
+   Rounding.  With working precision w, q + tau^2 is within 2.01 2^-w of
+   the truth relatively and c_k / (q + tau^2) (with c_k rounded to w bits)
+   within 4.02 2^-w; each partial sum
+   adds half an ulp.  Both are accumulated in a rounded-up bound. */
 #include <stdlib.h>
 #include "impl.h"
 
@@ -33,7 +34,7 @@ adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
   unsigned long n = cvz_terms (p), k;
   mpfr_prec_t w;
   mpz_t d, b, c, t0, t1;
-  mpfr_t tau2, a, term, s, bound, tmp;
+  mpfr_t tau2, a, cf, term, s, bound, tmp;
   double e;
   int inex;
 
@@ -45,7 +46,7 @@ adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
       w++;
   }
   mpz_inits (d, b, c, t0, t1, NULL);
-  mpfr_inits2 (w, tau2, a, term, s, NULL);
+  mpfr_inits2 (w, tau2, a, cf, term, s, NULL);
   mpfr_inits2 (32, bound, tmp, NULL);
 
   /* d = T_n(3) by T_{k+1} = 6 T_k - T_{k-1}. */
@@ -70,8 +71,11 @@ adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
       unsigned long q = 2 * k + 1, r;
       mpz_sub (c, b, c);
       mpfr_add_ui (a, tau2, q * q, MPFR_RNDN);
-      mpfr_ui_div (a, 1, a, MPFR_RNDN);
-      mpfr_mul_z (term, a, c, MPFR_RNDN);
+      /* One division rather than a reciprocal and a product (a third
+         less time): c_k rounded to w bits (exact while it fits) adds at
+         most 2^-w relatively, so the quotient is within 4.02 2^-w. */
+      mpfr_set_z (cf, c, MPFR_RNDN);
+      mpfr_div (term, cf, a, MPFR_RNDN);
       mpfr_add (s, s, term, MPFR_RNDN);
       /* bound += 4.02 |term| 2^-w + ulp(s)/2, rounded up. */
       mpfr_abs (tmp, term, MPFR_RNDU);
@@ -109,6 +113,6 @@ adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
     + 0.5 * fmin (adh_abs_up (tau), 1.0);
 
   mpz_clears (d, b, c, t0, t1, NULL);
-  mpfr_clears (tau2, a, term, s, bound, tmp, NULL);
+  mpfr_clears (tau2, a, cf, term, s, bound, tmp, NULL);
   return ADH_UP (e);
 }
