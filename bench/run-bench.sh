@@ -2,13 +2,17 @@
 # run-bench.sh -- `make bench`: the verified `adhcoef values` against
 # bench/plain, the unverified single-pass MPFR baseline (see plain.c).
 #
-# For nu = 3/10 and (N, D) = (1000, 100), (10000, 1000), (100000, 100) it
-# times `adhcoef values --nu 3/10 --nmax N --digits D` and `plain 3/10 N D`,
-# each writing its CSV to a file in a temporary directory, best of 5 runs
-# (3 for (100000, 100)), the programs interleaved so that machine noise hits
-# both; plain's arithmetic-only time (`noprint`) is shown too.
+# For nu = 3/10 and (N, D) = (1000, 100), (10000, 1000), (1000, 10000),
+# (100000, 100), (1000000, 100) it times `adhcoef values --nu 3/10 --nmax
+# N --digits D` (with its default --threads, the cores online) and `plain
+# 3/10 N D`, each writing its CSV to a file in a temporary directory, best
+# of 5 runs (3 for (1000, 10000) and (100000, 100), 1 for (1000000, 100)),
+# the programs interleaved so that machine noise hits both; plain's
+# arithmetic-only time (`noprint`) is shown too.
 # Then adhcoef's peak RSS at D = 100, N = 1e4, 1e5, 1e6 (to /dev/null),
-# which should not grow with N, and the target: (10000, 1000) ratio <= 1.30.
+# which should not grow with N, and the targets of the ratio adhcoef/plain:
+# (1000, 100) <= 1.5, (10000, 1000) <= 0.6, (1000, 10000) <= 0.9,
+# (1000000, 100) <= 0.6.
 #
 # Environment: top_builddir (default .) holds src/adhcoef and bench/plain;
 # top_srcdir (default: this script's folder's parent) holds bench/runstat.c,
@@ -17,7 +21,8 @@
 #
 # Exit status 0 unless a program failed (a MISS or differing outputs are
 # information, not failures).  The output has no timestamps or host names,
-# so it can be pasted into a note as it is.  About 25 s on a 2-core machine.
+# so it can be pasted into a note as it is.  About a minute on a 2-core
+# machine.
 
 LC_ALL=C
 export LC_ALL
@@ -116,8 +121,9 @@ echo
 printf '%7s %5s %4s %9s %8s %6s %8s %8s %9s  %s\n' \
   N D runs adhcoef_s plain_s ratio arith_s adh_KiB plain_KiB outputs
 
-target_ratio=
-for case in "1000 100 5" "10000 1000 5" "100000 100 3"; do
+targets=
+for case in "1000 100 5" "10000 1000 5" "1000 10000 3" "100000 100 3" \
+            "1000000 100 1"; do
   # shellcheck disable=SC2086
   set -- $case
   n=$1 d=$2 reps=$3
@@ -150,7 +156,12 @@ for case in "1000 100 5" "10000 1000 5" "100000 100 3"; do
       awk -F '\t' '$1 != $2 { k++ } END { printf "%d of %d lines differ", k, NR }')
   fi
   ratio=$(awk -v a="$a_best" -v p="$p_best" 'BEGIN { printf "%.2f", a / p }')
-  [ "$n.$d" = 10000.1000 ] && target_ratio=$ratio
+  case $n.$d in
+    1000.100) targets="$targets 1000,100:1.5:$ratio" ;;
+    10000.1000) targets="$targets 10000,1000:0.6:$ratio" ;;
+    1000.10000) targets="$targets 1000,10000:0.9:$ratio" ;;
+    1000000.100) targets="$targets 1000000,100:0.6:$ratio" ;;
+  esac
   awk -v n="$n" -v d="$d" -v r="$reps" -v a="$a_best" -v p="$p_best" \
       -v q="$ratio" -v x="$x_best" -v am="$a_rss" -v pm="$p_rss" -v s="$same" \
       'BEGIN { printf "%7d %5d %4d %9.3f %8.3f %6s %8.3f %8d %9d  %s\n",
@@ -177,6 +188,9 @@ awk -v f="$m_first" -v l="$m_last" -v lo="$m_min" -v hi="$m_max" 'BEGIN {
     l / f, hi / lo, (hi / lo <= 1.25) ? "flat (<= 1.25)" : "NOT flat (> 1.25)" }'
 
 echo
-verdict=$(awk -v r="$target_ratio" 'BEGIN { print (r + 0 <= 1.30) ? "PASS" : "MISS" }')
-echo "target: (10000, 1000) ratio <= 1.30: $verdict ($target_ratio)"
+for t in $targets; do
+  echo "$t" | awk -F : '{ split($1, nd, ",")
+    printf "target: (%s, %s) ratio <= %s: %s (%s)\n", nd[1], nd[2], $2,
+      ($3 + 0 <= $2 + 0) ? "PASS" : "MISS", $3 }'
+done
 exit 0
