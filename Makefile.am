@@ -51,6 +51,9 @@ src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c \
   src/cli/radius.c src/cli/compare.c
 src_adhcoef_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
+# values --threads; the library does not need them.
+src_adhcoef_CFLAGS = $(AM_CFLAGS) $(PTHREAD_CFLAGS)
+src_adhcoef_LDFLAGS = $(PTHREAD_CFLAGS)
 
 # Tests.
 TEST_EXTENSIONS = .sh
@@ -71,6 +74,7 @@ CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-constants-cli.sh tests/cli/t-load-cli.sh \
   tests/cli/t-header.sh tests/cli/t-gen.sh tests/cli/t-symbols.sh \
   tests/cli/t-pkgconfig.sh
+CLI_TESTS += tests/cli/t-threads.sh
 TESTS = $(check_PROGRAMS) $(CLI_TESTS)
 TESTLIBS = tests/libtests.la src/libadhcoef-objs.la -lmpfr -lgmp -lm
 tests_libtests_la_SOURCES = tests/tests.c tests/ref-digamma.c
@@ -95,6 +99,8 @@ tests_audit_t_aplus_LDADD = $(TESTLIBS)
 tests_audit_t_quadrature_LDADD = $(TESTLIBS)
 tests_audit_t_residual_LDADD = $(TESTLIBS)
 tests_audit_t_run_LDADD = $(TESTLIBS)
+check_PROGRAMS += tests/core/t-gamma0
+tests_core_t_gamma0_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
