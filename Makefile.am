@@ -18,7 +18,9 @@ CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
 EMIT_SOURCES = src/emit/header.c src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
-  src/strip/strip.c src/strip/stress.c src/strip/order2.c
+  src/strip/strip.c src/strip/stress.c src/strip/order2.c \
+  src/strip/solver.c src/strip/solver-punch.c src/strip/solver-kernel.c \
+  src/strip/solver-api.c src/strip/solver-impl.h
 src_libadhcoef_la_SOURCES = $(CORE_SOURCES) $(EMIT_SOURCES) \
   $(QUAD_SOURCES) $(STRIP_SOURCES)
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined
@@ -44,7 +46,8 @@ check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-decimal tests/core/t-engine-api tests/core/t-invariant \
   tests/core/t-residual tests/emit/t-symbolic tests/emit/t-stability \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
-  tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
+  tests/strip/t-radius tests/strip/t-load tests/strip/t-stress \
+  tests/strip/t-solver
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
@@ -68,6 +71,7 @@ tests_strip_t_constants_LDADD = $(TESTLIBS)
 tests_strip_t_radius_LDADD = $(TESTLIBS)
 tests_strip_t_load_LDADD = $(TESTLIBS)
 tests_strip_t_stress_LDADD = $(TESTLIBS)
+tests_strip_t_solver_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \

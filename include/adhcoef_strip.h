@@ -325,6 +325,63 @@ void adh_stress_F (double F[2], const adh_stress *s, double u);
 int adh_stress_Q (double Q[2], double Qcoarse[2], const adh_stress *s,
                   double u);
 
+/* ---------------------------------------------------------------- */
+/* The load by incremental superposition (solver.c, solver-punch.c,
+   solver-kernel.c): the adhesive parabolic punch, symmetric case
+   (P_1 = 0), solved with no series, for the half-plane, the paper's
+   model (1.4), the O((a/h)^2) model and the strip of (1.1) itself.
+
+   Each increment of the contact [-c, c] is the stick flat punch with the
+   model's kernel; the entering point's condition v'(a) = a/R is a Volterra
+   equation of the first kind for w(c) = dP_2/dc, P_2(a) = int_0^a w dc,
+   solved by Chebyshev collocation (docs/math.md, "Solving (1.4) without
+   the series").  The kernels of the derivative form of (1.1) are the
+   half-plane's plus a smooth remainder:
+     ADH_MODEL_HALFPLANE  none:            P_2 = m a^2/(2 R delta_1)
+     ADH_MODEL_PAPER      chi c_12:        (1.4)
+     ADH_MODEL_ORDER2     chi c_12, 2 b_j z: the O((a/h)^2) model
+     ADH_MODEL_STRIP      chi int (L_12 - 1) cos(zs) ds and
+                          -int (L_j - 1) sin(zs) ds: the strip itself.
+   m = pi E/(2 (1 - nu^2)) (plane strain; pi E/2 in plane stress), as in
+   strip.c.  Arithmetic: C99 long double (x86: 64-bit mantissa); the
+   digits are those on which two discretisations differing in every
+   parameter agree, an estimate confirmed by the agreement, not a bound. */
+
+typedef enum
+{
+  ADH_MODEL_HALFPLANE = 0, ADH_MODEL_PAPER, ADH_MODEL_ORDER2, ADH_MODEL_STRIP
+} adh_model;
+
+/* Largest number of digits the solver can confirm (long double). */
+#define ADH_SOLVER_DIGITS_LIMIT 17
+/* Smallest h/a accepted (the remainders' Chebyshev range grows with a/h,
+   and so do the degrees). */
+#define ADH_SOLVER_ETA_LIMIT 2
+
+/* "halfplane", "paper", "order2", "strip"; NULL for another value. */
+const char *adh_model_name (adh_model model);
+/* ADH_OK and *model from a name, else ADH_EPARSE. */
+int adh_model_parse (adh_model *model, const char *name);
+
+/* G = P_2/(m a^2/(2R)) at eta = a/h > 0 (any a/h <= ADH_SOLVER_ETA_LIMIT;
+   eta = 0 is the half-plane for every model).  G (initialised, any
+   precision) gets the value of the finer discretisation, rounded;
+   *digits_confirmed (may be NULL) the significant digits the two agree
+   on: their relative difference is below 10^-(digits_confirmed + 1).
+   ADH_ELIMIT for digits outside 1..ADH_SOLVER_DIGITS_LIMIT or eta beyond
+   its limit, ADH_EPREC when fewer than `digits` digits are confirmed
+   after three refinements (G and *digits_confirmed are then set all the
+   same, for diagnosis), ADH_ENOMEM. */
+int adh_solver_G (mpfr_t G, int *digits_confirmed, const adh_material *m,
+                  adh_model model, const mpq_t eta, int digits);
+
+/* P_2 = (m a^2/(2R)) G for the strip (E, h, R > 0) and contact half-width
+   a > 0; statuses and digits_confirmed as adh_solver_G (m/(2R) is pi times
+   an exact rational, rounded at P2's precision + 32 bits). */
+int adh_solver_load (mpfr_t P2, int *digits_confirmed,
+                     const adh_material *m, adh_model model, const mpq_t E,
+                     const mpq_t h, const mpq_t R, const mpq_t a, int digits);
+
 #ifdef __cplusplus
 }
 #endif

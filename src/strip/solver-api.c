@@ -1,0 +1,178 @@
+/* solver-api.c -- the public side of the superposition solver
+   (adhcoef_strip.h): the choice of the two discretisations, their
+   comparison, and the physical scale m a^2/(2R).
+
+   Degrees: the remainders, and with them phi (in sigma), the punch's
+   dependence on eps = c/h and w(c)/c, are analytic at distance about
+   2/eta from their intervals, scaled to [-1, 1] (|Im z| < 2, z = (x -
+   xi)/h); Chebyshev series then fall like rho^-n, rho = b + sqrt(b^2 + 1),
+   b = 2/eta, and n0 = 44/ln rho + 6 terms would reach about 1e-19.  At
+   a/h = 2 about 1.5 times that was measured to be needed (the punch's
+   dependence on eps has nearer singularities), so b = 1.2/eta is used.  Level L
+   multiplies the degrees by 1.25^L and divides the quadrature steps by
+   it, and alternates the kernels' Gauss-Legendre panels (20 nodes on 1/2
+   or 24 on 2/5), so that two consecutive levels share no node. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "solver-impl.h"
+
+static const char *const names[] = { "halfplane", "paper", "order2", "strip" };
+
+const char *
+adh_model_name (adh_model model)
+{
+  if ((int) model < 0 || (int) model > ADH_MODEL_STRIP)
+    return NULL;
+  return names[model];
+}
+
+int
+adh_model_parse (adh_model *model, const char *name)
+{
+  for (int i = 0; i <= ADH_MODEL_STRIP; i++)
+    if (strcmp (name, names[i]) == 0)
+      {
+        *model = (adh_model) i;
+        return ADH_OK;
+      }
+  return ADH_EPARSE;
+}
+
+static void
+disc_level (sv_disc *d, int model, sv_real eta, int L)
+{
+  sv_real f = powl (1.25L, L), n0;
+  if (model == ADH_MODEL_HALFPLANE || eta == 0)
+    n0 = 6;
+  else
+    {
+      sv_real b = 1.2L / eta, rho = b + sqrtl (b * b + 1);
+      n0 = 44 / logl (rho) + 6;
+    }
+  d->N = 2 * (int) ceill (n0 * f / 2);
+  d->M = (int) ceill (n0 * f) + 2;
+  d->J = (int) ceill (n0 * f) + 1;
+  d->hs = 1 / (8 * f);
+  d->hc = 1 / (8 * f);
+  d->pw = (L % 2) ? 0.4L : 0.5L;
+  d->pq = (L % 2) ? 24 : 20;
+}
+
+/* significant digits on which a and b agree, as a tenth of a unit of the
+   last: |a - b| < 10^-(d + 1) |b| */
+static int
+agree (sv_real a, sv_real b)
+{
+  sv_real r = fabsl (a - b) / fabsl (b);
+  if (r == 0)
+    return 19;
+  int d = (int) floorl (-log10l (r)) - 1;
+  return d < 0 ? 0 : (d > 19 ? 19 : d);
+}
+
+int
+adh_solver_G (mpfr_t G, int *digits_confirmed, const adh_material *m,
+              adh_model model, const mpq_t eta, int digits)
+{
+  sv_mat sm;
+  sv_real e, g0, g1;
+  int st, conf = 0;
+  sv_disc d;
+
+  if (digits < 1 || digits > ADH_SOLVER_DIGITS_LIMIT
+      || (int) model < 0 || (int) model > ADH_MODEL_STRIP
+      || mpq_sgn (eta) < 0 || mpq_cmp_ui (eta, ADH_SOLVER_ETA_LIMIT, 1) > 0)
+    return ADH_ELIMIT;
+  if ((st = sv_mat_set (&sm, m)) != ADH_OK)
+    return st;
+  {
+    /* eta to long double precision, not through a double */
+    mpfr_t t;
+    mpfr_init2 (t, 80);
+    mpfr_set_q (t, eta, MPFR_RNDN);
+    e = mpfr_get_ld (t, MPFR_RNDN);
+    mpfr_clear (t);
+  }
+  if (e == 0)
+    model = ADH_MODEL_HALFPLANE;
+  disc_level (&d, model, e, 0);
+  if ((st = sv_load_G (&g0, &sm, model, e, &d)) != ADH_OK)
+    return st;
+  for (int L = 1; L <= 3; L++)
+    {
+      disc_level (&d, model, e, L);
+      if ((st = sv_load_G (&g1, &sm, model, e, &d)) != ADH_OK)
+        return st;
+      conf = agree (g0, g1);
+      if (conf >= digits)
+        break;
+      g0 = g1;
+    }
+  mpfr_set_ld (G, g1, MPFR_RNDN);
+  if (digits_confirmed != NULL)
+    *digits_confirmed = conf;
+  return conf >= digits ? ADH_OK : ADH_EPREC;
+}
+
+/* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress), as strip.c */
+static void
+nu_factor (mpq_t f, const adh_material *m)
+{
+  mpq_t nu, t;
+  mpq_inits (nu, t, (mpq_ptr) 0);
+  if (m->input == ADH_INPUT_NU)
+    mpq_set (nu, m->given);
+  else
+    {
+      /* nu = (3 - kappa)/4 */
+      mpq_set_ui (nu, 3, 1);
+      mpq_sub (nu, nu, m->kappa);
+      mpq_set_ui (t, 4, 1);
+      mpq_div (nu, nu, t);
+    }
+  if (m->input == ADH_INPUT_NU && m->plane == ADH_PLANE_STRESS)
+    mpq_set_ui (f, 1, 1);
+  else
+    {
+      mpq_mul (nu, nu, nu);
+      mpq_set_ui (f, 1, 1);
+      mpq_sub (f, f, nu);
+      mpq_inv (f, f);
+    }
+  mpq_clears (nu, t, (mpq_ptr) 0);
+}
+
+int
+adh_solver_load (mpfr_t P2, int *digits_confirmed, const adh_material *m,
+                 adh_model model, const mpq_t E, const mpq_t h,
+                 const mpq_t R, const mpq_t a, int digits)
+{
+  mpq_t eta, f;
+  mpfr_t G, pi;
+  mpfr_prec_t p = mpfr_get_prec (P2) + 32;
+  int st;
+
+  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
+      || mpq_sgn (a) <= 0)
+    return ADH_ERANGE;
+  if (m->input == ADH_INPUT_TAU && !m->kappa_exact)
+    return ADH_ERANGE;   /* m needs nu (or kappa) */
+  mpq_inits (eta, f, (mpq_ptr) 0);
+  mpfr_inits2 (p, G, pi, (mpfr_ptr) 0);
+  mpq_div (eta, a, h);
+  st = adh_solver_G (G, digits_confirmed, m, model, eta, digits);
+  /* P_2 = (pi E f a^2/(4 R)) G */
+  nu_factor (f, m);
+  mpq_mul (f, f, E);
+  mpq_mul (f, f, a);
+  mpq_mul (f, f, a);
+  mpq_div (f, f, R);
+  mpq_div_2exp (f, f, 2);
+  mpfr_const_pi (pi, MPFR_RNDN);
+  mpfr_mul_q (pi, pi, f, MPFR_RNDN);
+  mpfr_mul (P2, pi, G, MPFR_RNDN);
+  mpq_clears (eta, f, (mpq_ptr) 0);
+  mpfr_clears (G, pi, (mpfr_ptr) 0);
+  return st;
+}

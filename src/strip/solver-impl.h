@@ -1,0 +1,105 @@
+/* solver-impl.h -- private to the incremental-superposition solver
+   (solver.c, solver-kernel.c, solver-punch.c).  See adhcoef_strip.h,
+   "The load by incremental superposition".
+
+   Lengths are scaled by the final contact half-width a (a = 1 here), so
+   the strip is described by eta = a/h alone.  The arithmetic is C99
+   long double: on x86 the 64-bit-mantissa extended format (about 19
+   digits), which is what makes 15 and more confirmed digits possible
+   without MPFR's cost; a double-only long double cannot confirm 15
+   digits, and the comparison of two discretisations says so. */
+#ifndef ADH_SOLVER_IMPL_H
+#define ADH_SOLVER_IMPL_H
+
+#include <complex.h>
+#include "adhcoef_strip.h"
+
+typedef long double sv_real;
+typedef long double complex sv_cplx;
+
+/* The material as the solver needs it. */
+typedef struct
+{
+  sv_real tau, chi, kappa, km1sq;   /* km1sq = kappa^2 - 1 */
+  sv_real delta0;                   /* (pi/2)/ch(pi tau/2) */
+} sv_mat;
+
+/* The smooth remainders of the derivative kernels (solver-kernel.c):
+   r_j(z) = k_j'(z) + 1/z = int_0^oo (1 - L_j) sin(zs) ds and
+   rho(z) = chi (k_12'(z) - pi delta(z)) = int_0^oo chi (L_12 - 1) cos(zs) ds,
+   in the model's form. */
+typedef struct
+{
+  int model;
+  sv_real zmax;                 /* Chebyshev interval [-zmax, zmax] */
+  int nr;                       /* Chebyshev terms */
+  sv_real *c1, *c2, *c12;       /* their coefficients (model strip) */
+  sv_real chi_c12, b1, b2;      /* by the same s-quadrature */
+} sv_kernel;
+
+/* One discretisation. */
+typedef struct
+{
+  int N;          /* degree of phi (even) in the punch traction W phi */
+  int M;          /* Chebyshev nodes in eps = c/h */
+  int J;          /* terms of w(c)/c in the Volterra collocation */
+  sv_real hs;     /* tanh-sinh step in sigma (punch) */
+  sv_real hc;     /* tanh-sinh step in c (Volterra rows) */
+  sv_real pw;     /* panel width of the s-quadrature of the kernels */
+  int pq;         /* Gauss-Legendre nodes per panel */
+} sv_disc;
+
+int sv_mat_set (sv_mat *sm, const adh_material *m);
+
+/* ADH_OK or ADH_ENOMEM. */
+int sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
+                    const sv_disc *d);
+void sv_kernel_clear (sv_kernel *k);
+/* r_1, r_2, rho at z (|z| <= zmax for the strip model). */
+void sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho,
+                     const sv_kernel *k, sv_real z);
+
+/* Gauss-Legendre nodes and weights on [-1, 1], n <= 64. */
+void sv_gauss_legendre (sv_real *x, sv_real *w, int n);
+
+/* The family of stick flat punches on [-c, c], 0 < c <= a, with unit
+   normal load (solver-punch.c): traction (1/c) W(x/c) phi(x/c), phi of
+   degree N solved at M Chebyshev nodes of eps = c/h in [0, eta] and
+   interpolated between them. */
+/* A tanh-sinh rule in sigma with the Chebyshev polynomials at its nodes. */
+typedef struct
+{
+  int n;
+  sv_real *sig, *om;     /* nodes, 1 - sigma */
+  sv_real *Tn, *Tm1;     /* T_k(sigma_l) and T_k(sigma_l) - 1 at [l (N+1) + k] */
+  sv_cplx *E;            /* weight of W dsigma at node l */
+  sv_cplx *phi;          /* scratch */
+} sv_nodes;
+
+typedef struct
+{
+  const sv_mat *sm;
+  const sv_kernel *k;
+  sv_real eta;
+  int N, M;
+  sv_nodes A;            /* step hs: the punch and the remainders */
+  sv_nodes B;            /* step hs/2: the half-plane part outside */
+  sv_real *eps, *bw;     /* eps nodes, barycentric weights */
+  sv_real *beta;         /* beta[m (N+1) + n]: the solution at eps_m */
+  sv_cplx a0;            /* i/(2 delta_0): the half-plane traction's factor */
+  sv_cplx *b;            /* scratch of sv_punch_kernel: N + 1 */
+} sv_punch;
+
+int sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
+                   sv_real eta, const sv_disc *d);
+void sv_punch_clear (sv_punch *p);
+/* m dv'/dP_2 at x from the increment of half-width c < x (a = 1), with
+   xmc = x - c given accurately: the kernel of the Volterra equation.
+   Uses p's scratch (one thread per sv_punch). */
+sv_real sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc);
+
+/* G = P_2/(m a^2/(2R)) for one discretisation. */
+int sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
+               const sv_disc *d);
+
+#endif

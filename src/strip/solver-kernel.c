@@ -1,0 +1,268 @@
+/* solver-kernel.c -- the material and the smooth kernel remainders of the
+   superposition solver (solver-impl.h).
+
+   With g_1 = 1 - L_1, g_2 = 1 - L_2, g_12 = chi (L_12 - 1) written without
+   cancellation (as in constants.c, sh 2s - ch 2s = -e^-2s and
+   chi/(kappa - 1) = 1/(kappa + 1)):
+       g_1 = (2 kappa e^-2s + (2s - 1)^2 + kappa^2)/D,
+       g_2 = (2 kappa e^-2s + (2s + 1)^2 + kappa^2)/D,
+       g_12 = -(kappa^2 - 1 + 4 s^2)/D,   D = 2 kappa ch 2s + 4 s^2 + 1 + kappa^2,
+   the remainders of the derivative form of (1.1) are
+       r_j(z) = int_0^oo g_j(s) sin(zs) ds,  rho(z) = int_0^oo g_12(s) cos(zs) ds.
+   They are analytic for |Im z| < 2 (g ~ s^2 e^-2s), so a Chebyshev series
+   on [-zmax, zmax] converges like ((2 + sqrt(4 + zmax^2))/zmax)^-n.  The
+   s-integrals use composite Gauss-Legendre panels on [0, 28] (g < 1e-22
+   beyond): the poles of 1/D lie at least about 0.7 from the real axis,
+   and a panel of width 1/2 with 20 nodes then converges like 6^-40.  The
+   same nodes give chi c_12 = rho(0) and b_j = (1/2) int g_j s ds for the
+   truncated models: an evaluation independent of constants.c. */
+#include <math.h>
+#include <stdlib.h>
+#include "solver-impl.h"
+
+#define SV_SMAX 28.0L
+
+int
+sv_mat_set (sv_mat *sm, const adh_material *m)
+{
+  mpfr_t t, u, pi;
+  mpq_t q;
+
+  mpfr_inits2 (160, t, u, pi, (mpfr_ptr) 0);
+  mpq_init (q);
+  mpfr_const_pi (pi, MPFR_RNDN);
+  if (m->kappa_exact)
+    {
+      /* kappa, chi, kappa^2 - 1 exact; tau = ln(kappa)/pi */
+      mpfr_set_q (t, m->kappa, MPFR_RNDN);
+      sm->kappa = mpfr_get_ld (t, MPFR_RNDN);
+      mpfr_log (u, t, MPFR_RNDN);
+      mpfr_div (u, u, pi, MPFR_RNDN);
+      mpq_mul (q, m->kappa, m->kappa);
+      {
+        mpq_t one;
+        mpq_init (one);
+        mpq_set_ui (one, 1, 1);
+        mpq_sub (q, q, one);
+        mpq_clear (one);
+      }
+      mpfr_set_q (t, q, MPFR_RNDN);
+      sm->km1sq = mpfr_get_ld (t, MPFR_RNDN);
+      mpfr_set_q (t, m->chi, MPFR_RNDN);
+      sm->chi = mpfr_get_ld (t, MPFR_RNDN);
+    }
+  else
+    {
+      /* tau given: kappa = e^(pi tau), kappa^2 - 1 = expm1(2 pi tau),
+         chi = th(pi tau/2) */
+      mpfr_set_q (u, m->tau, MPFR_RNDN);
+      mpfr_mul (t, u, pi, MPFR_RNDN);
+      mpfr_exp (t, t, MPFR_RNDN);
+      sm->kappa = mpfr_get_ld (t, MPFR_RNDN);
+      mpfr_mul (t, u, pi, MPFR_RNDN);
+      mpfr_mul_2ui (t, t, 1, MPFR_RNDN);
+      mpfr_expm1 (t, t, MPFR_RNDN);
+      sm->km1sq = mpfr_get_ld (t, MPFR_RNDN);
+      mpfr_mul (t, u, pi, MPFR_RNDN);
+      mpfr_div_2ui (t, t, 1, MPFR_RNDN);
+      mpfr_tanh (t, t, MPFR_RNDN);
+      sm->chi = mpfr_get_ld (t, MPFR_RNDN);
+    }
+  sm->tau = mpfr_get_ld (u, MPFR_RNDN);
+  /* delta_0 = (pi/2)/ch(pi tau/2) */
+  mpfr_mul (t, u, pi, MPFR_RNDN);
+  mpfr_div_2ui (t, t, 1, MPFR_RNDN);
+  mpfr_cosh (t, t, MPFR_RNDN);
+  mpfr_div (t, pi, t, MPFR_RNDN);
+  mpfr_div_2ui (t, t, 1, MPFR_RNDN);
+  sm->delta0 = mpfr_get_ld (t, MPFR_RNDN);
+  mpq_clear (q);
+  mpfr_clears (t, u, pi, (mpfr_ptr) 0);
+  return ADH_OK;
+}
+
+void
+sv_gauss_legendre (sv_real *x, sv_real *w, int n)
+{
+  const sv_real pi = 3.14159265358979323846264338327950288L;
+  for (int i = 0; i < n; i++)
+    {
+      sv_real z = cosl (pi * (i + 0.75L) / (n + 0.5L)), p0, p1, dp;
+      for (int it = 0; it < 100; it++)
+        {
+          sv_real dz;
+          p0 = 1;
+          p1 = z;
+          for (int k = 2; k <= n; k++)
+            {
+              sv_real p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+              p0 = p1;
+              p1 = p2;
+            }
+          if (n == 1)
+            p0 = 1;
+          dp = n * (z * p1 - p0) / (z * z - 1);
+          dz = p1 / dp;
+          z -= dz;
+          if (fabsl (dz) < 1e-21L)
+            {
+              if (it > 0)
+                break;
+            }
+        }
+      p0 = 1;
+      p1 = z;
+      for (int k = 2; k <= n; k++)
+        {
+          sv_real p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+      dp = n * (z * p1 - p0) / (z * z - 1);
+      x[i] = z;
+      w[i] = 2 / ((1 - z * z) * dp * dp);
+    }
+}
+
+/* g_1, g_2, g_12 at s >= 0. */
+static void
+gfun (sv_real g[3], const sv_mat *sm, sv_real s)
+{
+  sv_real e = expl (-2 * s), k = sm->kappa;
+  sv_real D = k * (1 / e + e) + 4 * s * s + 1 + k * k;
+  g[0] = (2 * k * e + (2 * s - 1) * (2 * s - 1) + k * k) / D;
+  g[1] = (2 * k * e + (2 * s + 1) * (2 * s + 1) + k * k) / D;
+  g[2] = -(sm->km1sq + 4 * s * s) / D;
+}
+
+int
+sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
+                const sv_disc *d)
+{
+  const sv_real pi = 3.14159265358979323846264338327950288L;
+  int np = (int) ceill (SV_SMAX / d->pw), ns = np * d->pq;
+  sv_real gx[64], gw[64];
+  sv_real *s = malloc (sizeof (sv_real) * 4 * (size_t) ns);
+  sv_real *g, *f;
+
+  k->model = model;
+  k->c1 = k->c2 = k->c12 = NULL;
+  k->nr = 0;
+  if (s == NULL)
+    return ADH_ENOMEM;
+  g = s + ns;
+  sv_gauss_legendre (gx, gw, d->pq);
+  k->chi_c12 = k->b1 = k->b2 = 0;
+  for (int p = 0; p < np; p++)
+    for (int i = 0; i < d->pq; i++)
+      {
+        int l = p * d->pq + i;
+        sv_real gg[3], wt = gw[i] * d->pw / 2;
+        s[l] = (p + (gx[i] + 1) / 2) * d->pw;
+        gfun (gg, sm, s[l]);
+        for (int j = 0; j < 3; j++)
+          g[3 * l + j] = gg[j] * wt;   /* weights folded in */
+        k->chi_c12 += g[3 * l + 2];
+        k->b1 += g[3 * l] * s[l] / 2;
+        k->b2 += g[3 * l + 1] * s[l] / 2;
+      }
+  if (model == ADH_MODEL_STRIP)
+    {
+      /* Chebyshev terms for about 1e-24 */
+      sv_real zm = 2 * eta * 1.0001L + 1e-30L;
+      sv_real rho = (2 + sqrtl (4 + zm * zm)) / zm;
+      int n = (int) ceill (55.3L / logl (rho)) + 8;
+      if (n < 8)
+        n = 8;
+      k->zmax = zm;
+      k->nr = n;
+      f = malloc (sizeof (sv_real) * 6 * (size_t) n);
+      if (f == NULL)
+        {
+          free (s);
+          return ADH_ENOMEM;
+        }
+      k->c1 = f + 3 * n;
+      k->c2 = f + 4 * n;
+      k->c12 = f + 5 * n;
+      for (int i = 0; i < n; i++)
+        {
+          sv_real z = zm * cosl (pi * (i + 0.5L) / n);
+          sv_real a1 = 0, a2 = 0, a12 = 0;
+          for (int l = 0; l < ns; l++)
+            {
+              sv_real sn = sinl (z * s[l]), cs = cosl (z * s[l]);
+              a1 += g[3 * l] * sn;
+              a2 += g[3 * l + 1] * sn;
+              a12 += g[3 * l + 2] * cs;
+            }
+          f[3 * i] = a1;
+          f[3 * i + 1] = a2;
+          f[3 * i + 2] = a12;
+        }
+      for (int j = 0; j < n; j++)
+        {
+          sv_real a1 = 0, a2 = 0, a12 = 0;
+          for (int i = 0; i < n; i++)
+            {
+              sv_real c = cosl (pi * j * (i + 0.5L) / n);
+              a1 += f[3 * i] * c;
+              a2 += f[3 * i + 1] * c;
+              a12 += f[3 * i + 2] * c;
+            }
+          k->c1[j] = 2 * a1 / n;
+          k->c2[j] = 2 * a2 / n;
+          k->c12[j] = 2 * a12 / n;
+        }
+      k->c1[0] /= 2;
+      k->c2[0] /= 2;
+      k->c12[0] /= 2;
+      /* keep only the coefficient block (f's head is scratch) */
+    }
+  free (s);
+  return ADH_OK;
+}
+
+void
+sv_kernel_clear (sv_kernel *k)
+{
+  if (k->c1 != NULL)
+    free (k->c1 - 3 * k->nr);
+  k->c1 = k->c2 = k->c12 = NULL;
+}
+
+void
+sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho, const sv_kernel *k,
+                sv_real z)
+{
+  switch (k->model)
+    {
+    case ADH_MODEL_HALFPLANE:
+      *r1 = *r2 = *rho = 0;
+      return;
+    case ADH_MODEL_PAPER:
+      *r1 = *r2 = 0;
+      *rho = k->chi_c12;
+      return;
+    case ADH_MODEL_ORDER2:
+      *r1 = 2 * k->b1 * z;
+      *r2 = 2 * k->b2 * z;
+      *rho = k->chi_c12;
+      return;
+    default:
+      {
+        /* Clenshaw, three series at once */
+        sv_real x = z / k->zmax, x2 = 2 * x;
+        sv_real a1 = 0, b1 = 0, a2 = 0, b2 = 0, a3 = 0, b3 = 0, t;
+        for (int j = k->nr - 1; j >= 1; j--)
+          {
+            t = x2 * a1 - b1 + k->c1[j]; b1 = a1; a1 = t;
+            t = x2 * a2 - b2 + k->c2[j]; b2 = a2; a2 = t;
+            t = x2 * a3 - b3 + k->c12[j]; b3 = a3; a3 = t;
+          }
+        *r1 = x * a1 - b1 + k->c1[0];
+        *r2 = x * a2 - b2 + k->c2[0];
+        *rho = x * a3 - b3 + k->c12[0];
+      }
+    }
+}

@@ -1,0 +1,344 @@
+/* solver-punch.c -- the increments of the superposition: the stick flat
+   punch on [-c, c] with unit normal load, and the field it produces
+   outside (solver-impl.h).
+
+   In sigma = x/c, with Q(sigma) = c q(c sigma) (int Q = i, q = q_1 + i q_2)
+   and eps = c/h, the derivative form of (1.1) times c is
+     c m (v' + i u') = T[Q](y) + eps int [-Q_1 rho + Q_2 r_2 - i Q_2 rho
+                                           - i Q_1 r_1](eps (sigma - y)) dsigma,
+     T[Q](y) = -pi chi Q(y) + i int Q(sigma)/(sigma - y) dsigma,
+   and the stick condition is that this vanishes on (-1, 1).  With the
+   weight W = (1 - sigma)^alpha (1 + sigma)^beta, alpha = -1/2 + i tau/2,
+   beta = conj(alpha), T[W] = 0 on (-1, 1) (Plemelj: the jump ratio of
+   (z - 1)^alpha (z + 1)^beta is -e^(-pi tau) = -(1 - chi)/(1 + chi)), and
+   int W/(sigma - y) = -2 delta_0 X(y) for y > 1, X(y) = (y - 1)^alpha
+   (y + 1)^beta = e^(-i theta)/sqrt(y^2 - 1), int W = 2 delta_0.  Hence for
+   Q = W phi, phi a polynomial,
+     T[W phi](y) = i int W (phi(sigma) - phi(y))/(sigma - y) dsigma
+                   (- 2 i delta_0 X(y) phi(y) for y > 1):
+   the half-plane part is an ordinary integral of a polynomial against W.
+   phi = sum b_n T_n (Chebyshev); the symmetry q_1 odd, q_2 even makes b_n
+   imaginary for even n and real for odd n (b_n = i beta_n or beta_n), and
+   the stick condition is collocated at the N/2 positive Chebyshev points
+   (real and imaginary parts: N equations; E(-y) = -conj E(y) covers the
+   other half), with Im int W phi = 1: N + 1 real equations for beta_0..N.
+   In sigma = tanh u, u = (pi/2) sh t, W dsigma = sech(u) e^(-i tau u) du
+   exactly, and the trapezoidal rule in t (tanh-sinh) handles the
+   oscillating end singularities.
+
+   Outside (y = x/c > 1) the kernel of the Volterra equation is
+   Re[T[W phi](y) + remainder]/c; the half-plane part of phi - a_0 is
+   written with the singularity subtracted at sigma = 1 (below), never
+   through phi(y): the Chebyshev series of phi grows like T_n(y) outside
+   [-1, 1] and would amplify the rounding of its coefficients. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "solver-impl.h"
+
+#define SV_PI 3.14159265358979323846264338327950288L
+
+static int
+solve_dense (sv_real *A, sv_real *b, int n)
+{
+  for (int c = 0; c < n; c++)
+    {
+      int p = c;
+      for (int r = c + 1; r < n; r++)
+        if (fabsl (A[r * n + c]) > fabsl (A[p * n + c]))
+          p = r;
+      if (A[p * n + c] == 0)
+        return ADH_EPREC;
+      if (p != c)
+        {
+          for (int j = 0; j < n; j++)
+            {
+              sv_real t = A[c * n + j];
+              A[c * n + j] = A[p * n + j];
+              A[p * n + j] = t;
+            }
+          sv_real t = b[c];
+          b[c] = b[p];
+          b[p] = t;
+        }
+      for (int r = c + 1; r < n; r++)
+        {
+          sv_real f = A[r * n + c] / A[c * n + c];
+          if (f == 0)
+            continue;
+          for (int j = c; j < n; j++)
+            A[r * n + j] -= f * A[c * n + j];
+          b[r] -= f * b[c];
+        }
+    }
+  for (int r = n - 1; r >= 0; r--)
+    {
+      sv_real s = b[r];
+      for (int j = r + 1; j < n; j++)
+        s -= A[r * n + j] * b[j];
+      b[r] = s / A[r * n + r];
+    }
+  return ADH_OK;
+}
+
+/* the factor of beta_n in b_n */
+static sv_cplx
+coef (int n)
+{
+  return (n % 2 == 0) ? (sv_cplx) I : (sv_cplx) 1;
+}
+
+/* The sigma nodes of step hs, |t| <= 4.3 (u <= 58: sech u < 1e-25). */
+static int
+nodes (sv_nodes *q, const sv_mat *sm, int N, sv_real hs)
+{
+  int nt = (int) ceill (4.3L / hs), n = 2 * nt + 1, N1 = N + 1;
+  q->n = n;
+  q->sig = malloc (sizeof (sv_real) * (size_t) n * (size_t) (2 * N1 + 2));
+  q->E = malloc (sizeof (sv_cplx) * (size_t) n * 2);
+  if (q->sig == NULL || q->E == NULL)
+    return ADH_ENOMEM;
+  q->om = q->sig + n;
+  q->Tn = q->om + n;
+  q->Tm1 = q->Tn + (size_t) n * N1;
+  q->phi = q->E + n;
+  for (int l = 0; l < n; l++)
+    {
+      sv_real t = (l - nt) * hs, u = SV_PI / 2 * sinhl (t);
+      sv_real w = hs * SV_PI / 2 * coshl (t) / coshl (u);
+      sv_real *T = q->Tn + (size_t) l * N1, *Tm = q->Tm1 + (size_t) l * N1;
+      sv_real hth;
+      q->sig[l] = tanhl (u);
+      /* 1 - sigma without cancellation, and sigma = cos(2 hth) */
+      q->om[l] = (u > 0) ? 2 / (1 + expl (2 * u)) : 1 - q->sig[l];
+      hth = asinl (sqrtl (q->om[l] / 2));
+      q->E[l] = w * (cosl (sm->tau * u) - I * sinl (sm->tau * u));
+      T[0] = 1;
+      if (N1 > 1)
+        T[1] = q->sig[l];
+      for (int k = 2; k < N1; k++)
+        T[k] = 2 * q->sig[l] * T[k - 1] - T[k - 2];
+      for (int k = 0; k < N1; k++)
+        {
+          sv_real sn = sinl (k * hth);
+          Tm[k] = -2 * sn * sn;
+        }
+    }
+  return ADH_OK;
+}
+
+static void
+nodes_clear (sv_nodes *q)
+{
+  free (q->sig);
+  free (q->E);
+  q->sig = NULL;
+  q->E = NULL;
+}
+
+/* The punch at eps: beta[0..N]. */
+static int
+solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
+           const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r)
+{
+  int N = p->N, N1 = N + 1, ns = p->A.n;
+  for (int n = 0; n < N1; n++)
+    A[n] = cimagl (coef (n) * In[n]);
+  beta[0] = 1;
+  for (int k = 1; k <= N / 2; k++)
+    {
+      sv_real y = cosl ((2 * k - 1) * SV_PI / (2 * N));
+      sv_real *re = A + (size_t) (2 * k - 1) * N1, *im = re + N1;
+      /* the remainders at the nodes */
+      for (int l = 0; l < ns; l++)
+        sv_kernel_eval (&r[3 * l], &r[3 * l + 1], &r[3 * l + 2], p->k,
+                        eps * (p->A.sig[l] - y));
+      for (int n = 0; n < N1; n++)
+        {
+          sv_cplx e = coef (n) * I * H[(size_t) (k - 1) * N1 + n], s = 0;
+          for (int l = 0; l < ns; l++)
+            {
+              sv_cplx Q = coef (n) * p->A.E[l] * p->A.Tn[(size_t) l * N1 + n];
+              sv_real q1 = creall (Q), q2 = cimagl (Q);
+              const sv_real *rr = r + 3 * l;
+              s += (-q1 * rr[2] + q2 * rr[1]) - I * (q2 * rr[2] + q1 * rr[0]);
+            }
+          e += eps * s;
+          re[n] = creall (e);
+          im[n] = cimagl (e);
+        }
+      beta[2 * k - 1] = 0;
+      beta[2 * k] = 0;
+    }
+  return solve_dense (A, beta, N1);
+}
+
+int
+sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
+               sv_real eta, const sv_disc *d)
+{
+  int N = d->N, N1 = N + 1, M = d->M, st;
+  sv_cplx *H = NULL, *In = NULL;
+  sv_real *A = NULL, *r = NULL, *D = NULL;
+
+  memset (p, 0, sizeof *p);
+  p->sm = sm;
+  p->k = k;
+  p->eta = eta;
+  p->N = N;
+  p->M = (k->model == ADH_MODEL_HALFPLANE) ? 0 : M;
+  p->a0 = I / (2 * sm->delta0);
+  if ((st = nodes (&p->A, sm, N, d->hs)) != ADH_OK
+      || (st = nodes (&p->B, sm, N, d->hs / 2)) != ADH_OK)
+    goto done;
+  p->b = malloc (sizeof (sv_cplx) * (size_t) N1);
+  p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
+  p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1);
+  H = malloc (sizeof (sv_cplx) * (size_t) (N / 2 + 1) * (size_t) N1);
+  In = malloc (sizeof (sv_cplx) * (size_t) N1);
+  A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1);
+  r = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
+  D = malloc (sizeof (sv_real) * 2 * (size_t) N1);
+  st = ADH_ENOMEM;
+  if (p->b == NULL || p->eps == NULL || p->beta == NULL
+      || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL)
+    goto done;
+  p->bw = p->eps + M;
+  /* I_n = int W T_n, H_{k,n} = int W D_n(., y_k) */
+  for (int n = 0; n < N1; n++)
+    {
+      In[n] = 0;
+      for (int l = 0; l < p->A.n; l++)
+        In[n] += p->A.E[l] * p->A.Tn[(size_t) l * N1 + n];
+    }
+  for (int k = 1; k <= N / 2; k++)
+    {
+      sv_real y = cosl ((2 * k - 1) * SV_PI / (2 * N));
+      sv_real *Ty = D + N1;
+      sv_cplx *h = H + (size_t) (k - 1) * N1;
+      Ty[0] = 1;
+      Ty[1] = y;
+      for (int n = 2; n < N1; n++)
+        Ty[n] = 2 * y * Ty[n - 1] - Ty[n - 2];
+      for (int n = 0; n < N1; n++)
+        h[n] = 0;
+      for (int l = 0; l < p->A.n; l++)
+        {
+          sv_real s = p->A.sig[l];
+          D[0] = 0;
+          D[1] = 1;
+          for (int n = 1; n + 1 < N1; n++)
+            D[n + 1] = 2 * s * D[n] + 2 * Ty[n] - D[n - 1];
+          for (int n = 1; n < N1; n++)
+            h[n] += p->A.E[l] * D[n];
+        }
+    }
+  for (int m = 0; m < p->M; m++)
+    {
+      sv_real th = SV_PI * (m + 0.5L) / p->M;
+      p->eps[m] = eta * (1 + cosl (th)) / 2;
+      p->bw[m] = ((m % 2) ? -1 : 1) * sinl (th);
+      if ((st = solve_eps (p->beta + (size_t) m * N1, p, H, In, p->eps[m], A,
+                           r)) != ADH_OK)
+        goto done;
+    }
+  st = ADH_OK;
+done:
+  free (H);
+  free (In);
+  free (A);
+  free (r);
+  free (D);
+  if (st != ADH_OK)
+    sv_punch_clear (p);
+  return st;
+}
+
+void
+sv_punch_clear (sv_punch *p)
+{
+  nodes_clear (&p->A);
+  nodes_clear (&p->B);
+  free (p->b);
+  free (p->eps);
+  free (p->beta);
+  p->b = NULL;
+  p->eps = NULL;
+  p->beta = NULL;
+}
+
+sv_real
+sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
+{
+  const sv_mat *sm = p->sm;
+  int N1 = p->N + 1;
+  sv_real xpc = x + c, th = sm->tau / 2 * logl (xpc / xmc);
+  sv_real Khp = cosl (th) / sqrtl (xmc * xpc), Ksc, Krem = 0;
+  sv_real eps = c * p->eta;
+  sv_cplx S = 0;
+
+  if (p->M == 0)
+    return Khp;
+  /* phi at eps, barycentric */
+  {
+    sv_real den = 0;
+    int hit = -1;
+    for (int n = 0; n < N1; n++)
+      p->b[n] = 0;
+    for (int m = 0; m < p->M && hit < 0; m++)
+      {
+        sv_real d = eps - p->eps[m];
+        if (d == 0)
+          {
+            hit = m;
+            break;
+          }
+        sv_real f = p->bw[m] / d;
+        den += f;
+        for (int n = 0; n < N1; n++)
+          p->b[n] += f * p->beta[(size_t) m * N1 + n];
+      }
+    for (int n = 0; n < N1; n++)
+      p->b[n] = coef (n) * (hit >= 0 ? p->beta[(size_t) hit * N1 + n]
+                                     : p->b[n] / den);
+  }
+  for (int l = 0; l < p->A.n; l++)
+    {
+      const sv_real *T = p->A.Tn + (size_t) l * N1;
+      sv_cplx f = 0;
+      for (int n = 0; n < N1; n++)
+        f += p->b[n] * T[n];
+      p->A.phi[l] = f;
+    }
+  {
+    /* i int W psi/(sigma - y) = i [psi(1) int W/(sigma - y)
+       + int W (psi(sigma) - psi(1))/(sigma - y)], psi = phi - a_0: in
+       u = atanh(sigma) the second integrand is analytic in |Im u| < pi/2
+       for every y > 1 (it is psi' times a logistic in u near sigma = 1),
+       and T_n(sigma) - 1 = -2 sin^2(n theta/2) and sigma - y = (sigma - 1)
+       - (y - 1) keep it free of cancellation. */
+    sv_real ym1 = xmc / c;
+    sv_cplx ps1 = -p->a0, X;
+    for (int n = 0; n < N1; n++)
+      ps1 += p->b[n];
+    for (int l = 0; l < p->B.n; l++)
+      {
+        const sv_real *T = p->B.Tm1 + (size_t) l * N1;
+        sv_cplx f = 0;
+        for (int n = 1; n < N1; n++)
+          f += p->b[n] * T[n];
+        S += p->B.E[l] * f / (-p->B.om[l] - ym1);
+      }
+    X = (cosl (th) - I * sinl (th)) / sqrtl (ym1 * (x / c + 1));
+    S = I * S - 2 * I * sm->delta0 * X * ps1;
+  }
+  Ksc = creall (S) / c;
+  for (int l = 0; l < p->A.n; l++)
+    {
+      sv_real r1, r2, rho;
+      sv_cplx Q = p->A.E[l] * p->A.phi[l];
+      sv_kernel_eval (&r1, &r2, &rho, p->k, (c * p->A.sig[l] - x) * p->eta);
+      Krem += -creall (Q) * rho + cimagl (Q) * r2;
+    }
+  return Khp + Ksc + Krem * p->eta;
+}
