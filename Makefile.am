@@ -21,7 +21,9 @@ EMIT_SOURCES = src/emit/impl.h src/emit/header.c src/emit/fortran.c \
   src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
-  src/strip/strip.c src/strip/stress.c src/strip/order2.c
+  src/strip/strip.c src/strip/stress.c src/strip/order2.c \
+  src/strip/solver.c src/strip/solver-punch.c src/strip/solver-kernel.c \
+  src/strip/solver-api.c src/strip/solver-impl.h
 # Every object goes into one convenience library; the installed library
 # is made of it and exports the public API alone (adh_*; internals are
 # _adh_*, and tests/cli/t-symbols.sh compares the exports with the
@@ -65,7 +67,8 @@ check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-residual tests/core/t-value tests/emit/t-symbolic \
   tests/emit/t-stability tests/emit/t-header-api \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
-  tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
+  tests/strip/t-radius tests/strip/t-load tests/strip/t-stress \
+  tests/strip/t-solver
 check_PROGRAMS += tests/audit/t-invariant tests/audit/t-aplus \
   tests/audit/t-quadrature tests/audit/t-residual tests/audit/t-run
 check_HEADERS = tests/tests.h tests/ref-digamma.h
@@ -101,6 +104,7 @@ tests_audit_t_residual_LDADD = $(TESTLIBS)
 tests_audit_t_run_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/core/t-gamma0
 tests_core_t_gamma0_LDADD = $(TESTLIBS)
+tests_strip_t_solver_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
