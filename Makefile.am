@@ -189,3 +189,8 @@ endif
 CLI_TESTS += tests/cli/t-fortran.sh tests/cli/t-round.sh tests/cli/t-compare.sh
 EXTRA_DIST += tests/cli/fortran-consumer.f90 tests/cli/fortran-ref.c \
   tests/cli/round-consumer.c tests/cli/csv-double.c
+
+# The man page, and its test (renders cleanly, names every --help option).
+man_MANS = doc/adhcoef.1
+EXTRA_DIST += doc/adhcoef.1
+CLI_TESTS += tests/cli/t-man.sh
