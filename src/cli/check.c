@@ -538,6 +538,7 @@ cli_check (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   cli_material flags = {NULL, NULL, NULL, 0};
   const char *nmax_s = NULL, *digits_s = NULL;
   adh_material m;
@@ -546,8 +547,9 @@ cli_check (int argc, char **argv)
   long nmax, digits;
   int ch, st, failed;
 
+  cli_once_init (&once, "check", opts, NULL);
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":h")) != -1)
     switch (ch)
       {
       case 'N': nmax_s = optarg; break;

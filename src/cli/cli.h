@@ -2,6 +2,7 @@
 #ifndef ADH_CLI_H
 #define ADH_CLI_H
 
+#include <getopt.h>
 #include <stdio.h>
 #include "adhcoef.h"
 
@@ -53,6 +54,37 @@ int cli_material_option (cli_material *flags, int ch, const char *arg);
    (unknown option) of subcommand cmd. */
 int cli_option_error (const char *cmd, int ch, char **argv);
 
+/* Options given twice are refused: the second would silently win.
+   repeatable lists the codes that may repeat (header's --type). */
+typedef struct
+{
+  const char *cmd;
+  const struct option *opts;
+  const char *repeatable;
+  unsigned char seen[512];
+} cli_once;
+
+void cli_once_init (cli_once *o, const char *cmd, const struct option *opts,
+                    const char *repeatable);
+/* CLI_OK, or CLI_USAGE with one line if option code ch came before. */
+int cli_once_check (cli_once *o, int ch);
+/* getopt_long over o->opts, returning CLI_OPT_REPEATED (its message
+   printed) for an option given twice; cli_option_error takes that code
+   and adds nothing. */
+#define CLI_OPT_REPEATED 0x7ffe
+int cli_getopt (cli_once *o, int argc, char **argv, const char *shortopts);
+
+/* A user's string for a message: at most 40 characters, then "...".
+   Two buffers, so two echoes may share a message. */
+const char *cli_echo (const char *s);
+
+/* The message for a number adh_parse_rational refused: too long, an
+   exponent too large, or not a number.  Returns CLI_USAGE. */
+int cli_number_error (const char *flag, const char *s);
+
+/* A comma-separated list has no empty element (",a", "a,", "a,,b"). */
+int cli_list_wellformed (const char *s);
+
 /* CLI_USAGE with a message if operands follow the options. */
 int cli_no_operands (const char *cmd, int argc, char **argv);
 
@@ -60,17 +92,32 @@ int cli_no_operands (const char *cmd, int argc, char **argv);
 void cli_material_describe (FILE *fp, const adh_material *m);
 
 /* Output to stdout or atomically to a file: written to a temporary file
-   beside it and renamed into place only when complete. */
+   beside it and renamed into place only when complete (output.c says
+   what happens to devices, FIFOs, symlinks and on signals). */
 typedef struct
 {
   FILE *fp;
-  char *tmp;
-  const char *path;
+  char *tmp;           /* the temporary file, or NULL */
+  char *dest;          /* what tmp is renamed to (symlinks followed) */
+  const char *path;    /* as given; NULL or "-" for stdout */
+  int direct;          /* written through: a device or a FIFO */
+  int slot;            /* of cli_tmp_register */
 } cli_out;
 
 int cli_out_open (cli_out *o, const char *path);
 int cli_out_commit (cli_out *o);
+/* Commit both or neither (o2 may be NULL); one message on failure. */
+int cli_out_commit2 (cli_out *o, cli_out *o2);
 void cli_out_abort (cli_out *o);
+/* "standard output" or the path, for messages. */
+const char *cli_out_name (const cli_out *o);
+/* Have a temporary file removed if SIGINT, SIGTERM or SIGHUP arrives;
+   the slot for cli_tmp_forget, or -1 if there is no room. */
+int cli_tmp_register (const char *path);
+void cli_tmp_forget (int slot);
+/* Flush and close stdout at exit: st, or CLI_RUNTIME with one line if
+   stdout failed and st was CLI_OK. */
+int cli_stdout_close (int st);
 
 /* The strip and punch options of load and stress (strip-args.c). */
 typedef struct

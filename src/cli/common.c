@@ -18,6 +18,108 @@ cli_error (const char *fmt, ...)
   fputc ('\n', stderr);
 }
 
+void
+cli_once_init (cli_once *o, const char *cmd, const struct option *opts,
+               const char *repeatable)
+{
+  memset (o, 0, sizeof *o);
+  o->cmd = cmd;
+  o->opts = opts;
+  o->repeatable = repeatable ? repeatable : "";
+}
+
+int
+cli_once_check (cli_once *o, int ch)
+{
+  const char *name = NULL;
+
+  if (ch < 0 || ch >= (int) sizeof o->seen || ch == ':' || ch == '?'
+      || (ch < 256 && ch != 0 && strchr (o->repeatable, ch) != NULL))
+    return CLI_OK;
+  if (!o->seen[ch])
+    {
+      o->seen[ch] = 1;
+      return CLI_OK;
+    }
+  for (const struct option *p = o->opts; p->name; p++)
+    if (p->val == ch)
+      name = p->name;
+  if (ch == 'o' || name == NULL)
+    cli_error ("%s: option '-%c' given twice", o->cmd, ch);
+  else
+    cli_error ("%s: option '--%s' given twice", o->cmd, name);
+  return CLI_USAGE;
+}
+
+int
+cli_getopt (cli_once *o, int argc, char **argv, const char *shortopts)
+{
+  int ch = getopt_long (argc, argv, shortopts, o->opts, NULL);
+  if (ch != -1 && cli_once_check (o, ch) != CLI_OK)
+    return CLI_OPT_REPEATED;
+  return ch;
+}
+
+const char *
+cli_echo (const char *s)
+{
+  static char buf[2][48];
+  static int k;
+  size_t n = strlen (s);
+
+  if (n <= 40)
+    return s;
+  k ^= 1;
+  memcpy (buf[k], s, 40);
+  strcpy (buf[k] + 40, "...");
+  return buf[k];
+}
+
+/* The parser's bounds (adhcoef.h: ADH_NUMBER_LENGTH_LIMIT; the decimal
+   exponent, rational.c) restated to name the cause of a refusal. */
+#define CLI_EXP10_LIMIT 1000
+
+int
+cli_number_error (const char *flag, const char *s)
+{
+  const char *e;
+
+  if (strlen (s) > ADH_NUMBER_LENGTH_LIMIT)
+    {
+      cli_error ("%s: '%s' is too long (%zu characters; at most %d)", flag,
+                 cli_echo (s), strlen (s), (int) ADH_NUMBER_LENGTH_LIMIT);
+      return CLI_USAGE;
+    }
+  e = strpbrk (s, "eE");
+  if (e != NULL && strchr (s, '/') == NULL)
+    {
+      const char *d = e + 1 + (e[1] == '+' || e[1] == '-');
+      long v = 0;
+      int ok = *d != '\0';
+      for (; *d; d++)
+        if (*d < '0' || *d > '9')
+          ok = 0;
+        else if (v <= CLI_EXP10_LIMIT)
+          v = 10 * v + (*d - '0');
+      if (ok && v > CLI_EXP10_LIMIT)
+        {
+          cli_error ("%s: '%s': exponent too large (at most %d in magnitude)",
+                     flag, cli_echo (s), CLI_EXP10_LIMIT);
+          return CLI_USAGE;
+        }
+    }
+  cli_error ("%s: '%s' is not a number (a decimal like 0.3 or a fraction "
+             "like 3/10)", flag, cli_echo (s));
+  return CLI_USAGE;
+}
+
+int
+cli_list_wellformed (const char *s)
+{
+  size_t n = strlen (s);
+  return n > 0 && s[0] != ',' && s[n - 1] != ',' && strstr (s, ",,") == NULL;
+}
+
 int
 cli_parse_long (long *rop, const char *flag, const char *s, long min,
                 long max)
@@ -42,10 +144,11 @@ cli_parse_long (long *rop, const char *flag, const char *s, long min,
   *rop = v;
   return CLI_OK;
 bad:
-  cli_error ("%s: '%s' is not a whole number", flag, s);
+  cli_error ("%s: '%s' is not a whole number", flag, cli_echo (s));
   return CLI_USAGE;
 range:
-  cli_error ("%s: '%s' is out of range (%ld to %ld)", flag, s, min, max);
+  cli_error ("%s: '%s' is out of range (%ld to %ld)", flag, cli_echo (s),
+             min, max);
   return CLI_USAGE;
 }
 
@@ -60,7 +163,7 @@ cli_parse_format (int *fmt, const char *s)
     *fmt = CLI_FMT_TEXT;
   else
     {
-      cli_error ("--format: '%s' is not one of csv, json, text", s);
+      cli_error ("--format: '%s' is not one of csv, json, text", cli_echo (s));
       return CLI_USAGE;
     }
   return CLI_OK;
@@ -83,12 +186,12 @@ static int
 material_error (int st, const char *flag, const char *s, const char *range)
 {
   if (st == ADH_EPARSE)
-    cli_error ("%s: '%s' is not a number (a decimal like 0.3 or a fraction "
-               "like 3/10)", flag, s);
+    return cli_number_error (flag, s);
   else if (st == ADH_ERANGE)
-    cli_error ("%s: '%s' is out of range (%s)", flag, s, range);
+    cli_error ("%s: '%s' is out of range (%s)", flag, cli_echo (s), range);
   else
-    cli_error ("%s: '%s' is beyond the supported limit (%s)", flag, s, range);
+    cli_error ("%s: '%s' is beyond the supported limit (%s)", flag,
+               cli_echo (s), range);
   return CLI_USAGE;
 }
 
@@ -158,11 +261,13 @@ cli_material_option (cli_material *f, int ch, const char *arg)
 int
 cli_option_error (const char *cmd, int ch, char **argv)
 {
+  if (ch == CLI_OPT_REPEATED)
+    return CLI_USAGE;
   if (ch == ':')
-    cli_error ("%s: option '%s' needs a value", cmd, argv[optind - 1]);
+    cli_error ("%s: option '%s' needs a value", cmd, cli_echo (argv[optind - 1]));
   else
     cli_error ("%s: unknown option '%s' (try 'adhcoef %s --help')", cmd,
-               argv[optind - 1], cmd);
+               cli_echo (argv[optind - 1]), cmd);
   return CLI_USAGE;
 }
 
@@ -171,7 +276,7 @@ cli_no_operands (const char *cmd, int argc, char **argv)
 {
   if (optind >= argc)
     return CLI_OK;
-  cli_error ("%s: unexpected argument '%s'", cmd, argv[optind]);
+  cli_error ("%s: unexpected argument '%s'", cmd, cli_echo (argv[optind]));
   return CLI_USAGE;
 }
 

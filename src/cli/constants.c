@@ -128,6 +128,7 @@ cli_constants (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   cli_material flags = {NULL, NULL, NULL, 0};
   const char *digits_s = NULL, *out_path = NULL;
   int format = CLI_FMT_CSV, ch, st, i, rc = CLI_RUNTIME;
@@ -138,8 +139,9 @@ cli_constants (int argc, char **argv)
   cli_out out;
   long digits;
 
+  cli_once_init (&once, "constants", opts, NULL);
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":o:h")) != -1)
     switch (ch)
       {
       case 'D': digits_s = optarg; break;
@@ -233,7 +235,7 @@ cli_constants (int argc, char **argv)
   if (ferror (out.fp))
     {
       cli_error ("cannot write '%s': %s",
-                 out.tmp == NULL ? "standard output" : out_path,
+                 cli_out_name (&out),
                  strerror (errno));
       goto fail;
     }

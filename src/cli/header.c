@@ -49,6 +49,8 @@ parse_types (unsigned *types, const char *s)
   char buf[64];
   const char *p = s;
 
+  if (!cli_list_wellformed (s))
+    goto bad;
   while (*p)
     {
       size_t n = strcspn (p, ",");
@@ -70,7 +72,7 @@ parse_types (unsigned *types, const char *s)
   return CLI_OK;
 bad:
   cli_error ("--type: '%s' is not one of float, double, long-double, "
-             "float128, decimal", s);
+             "float128, decimal", cli_echo (s));
   return CLI_USAGE;
 }
 
@@ -145,6 +147,7 @@ cli_header (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   cli_material flags = {NULL, NULL, NULL, 0};
   const char *nmax_s = NULL, *digits_s = NULL, *out_path = NULL,
     *prefix = "adh";
@@ -157,8 +160,9 @@ cli_header (int argc, char **argv)
   int ch, st, scaled = 0;
   char *cmd;
 
+  cli_once_init (&once, "header", opts, "T");
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":o:h")) != -1)
     switch (ch)
       {
       case 'N': nmax_s = optarg; break;
@@ -199,7 +203,7 @@ cli_header (int argc, char **argv)
   if (!valid_identifier (prefix) || strlen (prefix) > 64)
     {
       cli_error ("--prefix: '%s' is not a C identifier of at most 64 "
-                 "characters", prefix);
+                 "characters", cli_echo (prefix));
       return CLI_USAGE;
     }
   adh_material_init (&m);
@@ -229,7 +233,7 @@ cli_header (int argc, char **argv)
   if (st != ADH_OK)
     {
       int err = errno;
-      const char *dest = out.tmp == NULL ? "standard output" : out_path;
+      const char *dest = cli_out_name (&out);
       cli_out_abort (&out);
       if (st == ADH_ERANGE && fail.table != NULL)
         cli_error ("header: %s at n = %ld is outside the range of %s; the "

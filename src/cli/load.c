@@ -106,7 +106,7 @@ parse_a (load_args *g)
   c2 = strchr (c1 + 1, ':');
   if (c2 == NULL || strchr (c2 + 1, ':'))
     {
-      cli_error ("--a: '%s' is neither A nor A0:A1:COUNT", g->a);
+      cli_error ("--a: '%s' is neither A nor A0:A1:COUNT", cli_echo (g->a));
       return CLI_USAGE;
     }
   buf = strdup (g->a);
@@ -122,7 +122,7 @@ parse_a (load_args *g)
   if (st == CLI_OK && mpq_cmp (g->a1, g->a0) <= 0)
     {
       cli_error ("--a: the range '%s' runs backwards or is empty (A1 must "
-                 "exceed A0)", g->a);
+                 "exceed A0)", cli_echo (g->a));
       st = CLI_USAGE;
     }
   free (buf);
@@ -499,6 +499,7 @@ cli_load (int argc, char **argv)
     {"help", no_argument, NULL, '?' + 256},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   load_args g;
   long digits = 16;
   int ch, st = CLI_OK;
@@ -509,9 +510,10 @@ cli_load (int argc, char **argv)
   cli_strip_init (&g.s);
   mpq_inits (g.qP, g.a0, g.a1, (mpq_ptr) 0);
   optind = 1;
+  cli_once_init (&once, "load", opts, NULL);
   opterr = 0;
   while (st == CLI_OK
-         && (ch = getopt_long (argc, argv, ":o:", opts, NULL)) != -1)
+         && (ch = cli_getopt (&once, argc, argv, ":o:")) != -1)
     {
       if (cli_strip_option (&g.s, ch, optarg, &st))
         continue;

@@ -38,13 +38,13 @@ main (int argc, char **argv)
   if (strcmp (argv[1], "--help") == 0 || strcmp (argv[1], "-h") == 0)
     {
       usage (stdout);
-      return CLI_OK;
+      return cli_stdout_close (CLI_OK);
     }
   if (strcmp (argv[1], "--version") == 0)
     {
       printf ("adhcoef %s (MPFR %s, GMP %s)\n", adh_version (),
               mpfr_get_version (), gmp_version);
-      return CLI_OK;
+      return cli_stdout_close (CLI_OK);
     }
   if (strcmp (argv[1], "values") == 0)
     st = cli_values (argc - 1, argv + 1);
@@ -66,9 +66,11 @@ main (int argc, char **argv)
     st = cli_radius (argc - 1, argv + 1);
   else
     {
-      cli_error ("unknown command '%s' (try 'adhcoef --help')", argv[1]);
+      cli_error ("unknown command '%s' (try 'adhcoef --help')", cli_echo (argv[1]));
       st = CLI_USAGE;
     }
   mpfr_free_cache ();
-  return st;
+  /* every path, --help and the summaries on stdout included, ends here:
+     output lost on a full or closed stdout is a failure */
+  return cli_stdout_close (st);
 }

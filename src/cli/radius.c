@@ -110,6 +110,7 @@ cli_radius (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   cli_material flags = {NULL, NULL, NULL, 0};
   long nmax = 0, every = 0;
   const char *out_path = NULL;
@@ -117,8 +118,9 @@ cli_radius (int argc, char **argv)
   cli_out out;
   int ch, st = CLI_OK;
 
+  cli_once_init (&once, "radius", opts, NULL);
   opterr = 0;
-  while (st == CLI_OK && (ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+  while (st == CLI_OK && (ch = cli_getopt (&once, argc, argv, ":o:h")) != -1)
     switch (ch)
       {
       case 'N':

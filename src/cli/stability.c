@@ -58,6 +58,8 @@ static int
 parse_types (stab_ctx *c, const char *s, const int *forms, int nforms)
 {
   const char *p = s;
+  if (!cli_list_wellformed (s))
+    goto bad;
   while (*p)
     {
       size_t n = strcspn (p, ",");
@@ -120,7 +122,7 @@ parse_types (stab_ctx *c, const char *s, const int *forms, int nforms)
     return CLI_OK;
 bad:
   cli_error ("--types: '%s' is not a list of float, double, long-double, "
-             "float128, mpfr:BITS", s);
+             "float128, mpfr:BITS", cli_echo (s));
   return CLI_USAGE;
 }
 
@@ -436,6 +438,7 @@ cli_stability (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   cli_material flags = {NULL, NULL, NULL, 0};
   const char *nmax_s = NULL, *types_s = "float,double,long-double,float128",
     *form_s = "both", *every_s = "1", *plot_path = NULL, *out_path = NULL;
@@ -447,8 +450,9 @@ cli_stability (int argc, char **argv)
   mpfr_prec_t ref_bits = 0;
   int ch, st, rc = CLI_OK;
 
+  cli_once_init (&once, "stability", opts, NULL);
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":o:h")) != -1)
     switch (ch)
       {
       case 'N': nmax_s = optarg; break;
@@ -476,7 +480,7 @@ cli_stability (int argc, char **argv)
   else if (strcmp (form_s, "both") != 0)
     {
       cli_error ("--form: '%s' is not one of three-term, difference, both",
-                 form_s);
+                 cli_echo (form_s));
       return CLI_USAGE;
     }
   c = (stab_ctx *) calloc (1, sizeof *c);

@@ -205,6 +205,7 @@ cli_stress (int argc, char **argv)
     {"help", no_argument, NULL, '?' + 256},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   stress_args g;
   int ch, st = CLI_OK;
 
@@ -213,9 +214,10 @@ cli_stress (int argc, char **argv)
   g.format = CLI_FMT_CSV;
   cli_strip_init (&g.s);
   mpq_init (g.qa);
+  cli_once_init (&once, "stress", opts, NULL);
   opterr = 0;
   while (st == CLI_OK
-         && (ch = getopt_long (argc, argv, ":o:", opts, NULL)) != -1)
+         && (ch = cli_getopt (&once, argc, argv, ":o:")) != -1)
     {
       if (cli_strip_option (&g.s, ch, optarg, &st))
         continue;

@@ -7,14 +7,10 @@ int
 cli_parse_positive (mpq_t q, const char *flag, const char *s)
 {
   if (adh_parse_rational (q, s) != ADH_OK)
-    {
-      cli_error ("%s: '%s' is not a number (a decimal like 0.3 or a fraction "
-                 "like 3/10)", flag, s);
-      return CLI_USAGE;
-    }
+    return cli_number_error (flag, s);
   if (mpq_sgn (q) <= 0)
     {
-      cli_error ("%s: '%s' must be positive", flag, s);
+      cli_error ("%s: '%s' must be positive", flag, cli_echo (s));
       return CLI_USAGE;
     }
   return CLI_OK;
@@ -74,7 +70,7 @@ cli_strip_resolve (cli_strip *g, const char *cmd)
   if (g->mf.kappa && mpq_cmp_ui (g->m.kappa, 7, 1) >= 0)
     {
       cli_error ("--kappa: '%s' gives nu = (3 - kappa)/4 <= -1 (plane strain): "
-                 "no isotropic material; %s takes 1 <= kappa < 7", g->mf.kappa,
+                 "no isotropic material; %s takes 1 <= kappa < 7", cli_echo (g->mf.kappa),
                  cmd);
       return CLI_USAGE;
     }

@@ -261,6 +261,7 @@ cli_symbolic (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   const char *nmax_s = NULL, *out_path = NULL;
   sym_out o;
   adh_symbolic *s;
@@ -269,8 +270,9 @@ cli_symbolic (int argc, char **argv)
   int ch, st = ADH_OK;
 
   o.syn = SYN_TEXT;
+  cli_once_init (&once, "symbolic", opts, NULL);
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":o:h")) != -1)
     switch (ch)
       {
       case 'N': nmax_s = optarg; break;
@@ -284,7 +286,7 @@ cli_symbolic (int argc, char **argv)
           if (i == 5)
             {
               cli_error ("--syntax: '%s' is not one of text, maxima, "
-                         "mathematica, sympy, c", optarg);
+                         "mathematica, sympy, c", cli_echo (optarg));
               return CLI_USAGE;
             }
           o.syn = i;

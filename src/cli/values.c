@@ -168,6 +168,7 @@ cli_values (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   cli_material flags = {NULL, NULL, NULL, 0};
   const char *nmax_s = NULL, *digits_s = NULL, *out_path = NULL;
   values_ctx c;
@@ -178,8 +179,9 @@ cli_values (int argc, char **argv)
 
   memset (&c, 0, sizeof c);
   c.format = CLI_FMT_CSV;
+  cli_once_init (&once, "values", opts, NULL);
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":o:h")) != -1)
     switch (ch)
       {
       case 'N': nmax_s = optarg; break;
@@ -249,7 +251,7 @@ cli_values (int argc, char **argv)
   adh_material_clear (&m);
   if (st != ADH_OK)
     {
-      const char *dest = out.tmp == NULL ? "standard output" : out_path;
+      const char *dest = cli_out_name (&out);
       cli_out_abort (&out);
       if (st == ADH_EIO)
         {

@@ -146,7 +146,7 @@ expect_one_error ()
 # no_tmp DIR: no temporary output file is left in DIR.
 no_tmp ()
 {
-  for f_ in "$1"/*.tmp.* "$1"/.*.tmp.*; do
+  for f_ in "$1"/*.tmp.* "$1"/.*.tmp.* "$1"/.adh??????; do
     [ -e "$f_" ] && bad "temporary file left behind: $(basename "$f_")"
   done
   :

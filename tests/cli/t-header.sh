@@ -24,8 +24,9 @@
 # Then: (a) the refusal without --scaled (one error line naming the
 # table, the first n and the largest --nmax that fits, which must succeed
 # when N + 1 fails; the n agrees with the consumer's own range check);
-# (b) -o into a missing directory or a name too long for its temporary
-# file, and refusals with -o: no file left, an existing file untouched;
+# (b) -o into a missing directory (no file left) and onto a name of
+# NAME_MAX - 2 characters (written); refusals with -o: no file left, an
+# existing file untouched;
 # (c) byte reproducibility (two runs, --nu 0.3 against 3/10, the order of
 # --type, the banner's own command); (d) the banner; (e) usage errors.
 #
@@ -380,16 +381,17 @@ verdict "-o: a refusal leaves an existing file untouched and no temporary"
 
 name_max=$(getconf NAME_MAX "$T/o" 2>/dev/null || echo 255)
 if [ "$name_max" -ge 60 ] && [ "$name_max" -le 4096 ]; then
-  # a name that fits, whose "NAME.tmp.XXXXXX" does not
+  # a name that fits, whose "NAME.tmp.XXXXXX" would not: the temporary
+  # file has a short name of its own
   long=$(awk -v n="$((name_max - 2))" 'BEGIN { s = ""; while (length(s) < n) s = s "x"; print s }').h
   printf 'sentinel\n' >"$T/o/$long"
   run header --nu 3/10 --nmax 5 --type double -o "$T/o/$long"
-  expect_rc 1
+  expect_rc 0
   expect_no_stdout
-  expect_one_error "cannot write"
-  [ "$(cat "$T/o/$long")" = sentinel ] || bad "the existing file was changed"
+  expect_no_stderr
+  grep -q '^#define' "$T/o/$long" || bad "the file does not hold the header"
   no_tmp "$T/o"
-  verdict "-o: a name too long for its temporary file leaves the existing file untouched"
+  verdict "-o: a name of NAME_MAX - 2 characters is written"
 else
   skip "-o with a long name: NAME_MAX is '$name_max'"
 fi
