@@ -174,6 +174,12 @@ typedef struct
 /* Write the plot to path atomically; CLI_OK or CLI_RUNTIME (with a
    message). */
 int cli_plot_write (const cli_plot *p, const char *path);
+/* The same onto an open stream (errors left to its cli_out). */
+void cli_plot_emit (const cli_plot *p, FILE *fp);
+
+/* -o and --plot name the same file (the same string, or one existing
+   file): one would destroy the other. */
+int cli_same_output (const char *a, const char *b);
 
 /* Report a library failure at row n (n < 0: before any row). */
 int cli_report_status (int status, long n, const char *what);

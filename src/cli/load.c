@@ -11,6 +11,11 @@
 
 #define LOAD_DIGITS_LIMIT 1000
 #define LOAD_COUNT_LIMIT 100000L
+/* COUNT x D: memory (11 strings of D digits a row, held until the whole
+   table is verified) and time (about 20 s for 100 rows of 1000 digits,
+   the cost growing like D^2): 2e6 bounds both to minutes and tens of MB
+   and keeps the default 16 digits up to COUNT = 100000. */
+#define LOAD_COST_LIMIT 2000000.0
 #define NCOL 11
 
 static const char *col_name[NCOL] = {
@@ -75,7 +80,7 @@ load_usage (FILE *fp)
     "\n"
     CLI_STRIP_USAGE
     "  --a A             one half-width, or COUNT >= 2 equally spaced values\n"
-    "                    from A0 to A1 > A0 (COUNT <= %ld)\n"
+    "                    from A0 to A1 > A0 (COUNT <= %ld, COUNT D <= 2e6)\n"
     "  --load P          solve P_2(a) = P > 0 for a (verified likewise)\n"
     "  --order N         1 (default): the paper's model (1.4); 2: add the\n"
     "                    O((a/h)^2) model's columns (not with --load or\n"
@@ -356,26 +361,22 @@ write_json (FILE *fp, const load_row *rows, long n, const load_args *g)
   fputs ("  ]\n}\n", fp);
 }
 
+/* The plot's curve (x, y malloc'd, freed by the caller). */
 static int
-plot (const load_row *rows, long n, const char *path)
+plot_data (cli_plot *p, const load_row *rows, long n)
 {
   double *x = malloc ((size_t) n * sizeof *x), *y = malloc ((size_t) n * sizeof *y);
-  cli_plot p = { "P2 / P2_halfplane against a/h", "a/h", "P2 / P2_halfplane",
+  cli_plot q = { "P2 / P2_halfplane against a/h", "a/h", "P2 / P2_halfplane",
                  1, { "load ratio" }, n, x, { y } };
-  int st;
+  *p = q;
   if (x == NULL || y == NULL)
     {
-      free (x);
-      free (y);
       cli_error ("out of memory");
       return CLI_RUNTIME;
     }
   for (long i = 0; i < n; i++)
     x[i] = rows[i].eta, y[i] = rows[i].ratio;
-  st = cli_plot_write (&p, path);
-  free (x);
-  free (y);
-  return st;
+  return CLI_OK;
 }
 
 /* The checks of the inputs that need no computation. */
@@ -395,6 +396,12 @@ validate (load_args *g)
     return st;
   if (g->a && (st = parse_a (g)) != CLI_OK)
     return st;
+  if (g->a && (double) g->count * g->digits > LOAD_COST_LIMIT)
+    {
+      cli_error ("load: --a with %ld points and --digits %d is beyond the "
+                 "cost limit (COUNT D <= 2e6)", g->count, g->digits);
+      return CLI_USAGE;
+    }
   if (g->order == 2 && (g->s.K > 0 || g->load))
     {
       cli_error ("--order 2: not with %s (the O((a/h)^2) model is solved for "
@@ -408,6 +415,11 @@ validate (load_args *g)
     g->col[g->ncol++] = 8;
   if (g->order == 2)
     g->col[g->ncol++] = 9, g->col[g->ncol++] = 10;
+  if (cli_same_output (g->out, g->plot))
+    {
+      cli_error ("load: -o and --plot name the same file");
+      return CLI_USAGE;
+    }
   if (g->a)
     return cli_strip_check_eta (&g->s, g->a1, g->count > 1 ? "--a (A1)" : "--a");
   return CLI_OK;
@@ -420,7 +432,8 @@ run (load_args *g)
   long n = g->load ? 1 : g->count, nrows = 0;
   mpfr_prec_t bits = adh_target_bits_for_digits (g->digits) + 8;
   int st = ADH_EROUND;
-  cli_out o;
+  cli_out o, op;
+  cli_plot pl;
 
   rows = calloc ((size_t) n, sizeof *rows);
   if (rows == NULL)
@@ -461,7 +474,25 @@ run (load_args *g)
           return CLI_RUNTIME;
         }
     }
-  for (long i = 0; i < nrows; i++)
+  /* the table and the plot are committed together, or neither */
+  st = plot_data (&pl, rows, nrows);
+  if (st == CLI_OK && (st = cli_out_open (&o, g->out)) == CLI_OK
+      && g->plot && (st = cli_out_open (&op, g->plot)) != CLI_OK)
+    cli_out_abort (&o);
+  if (st == CLI_OK)
+    {
+      if (g->format == CLI_FMT_JSON)
+        write_json (o.fp, rows, nrows, g);
+      else
+        write_csv (o.fp, rows, nrows, g);
+      if (g->plot)
+        cli_plot_emit (&pl, op.fp);
+      st = cli_out_commit2 (&o, g->plot ? &op : NULL);
+    }
+  free ((void *) pl.x);
+  free ((void *) pl.y[0]);
+  /* after the output: a failure says one thing, not a warning too */
+  for (long i = 0; st == CLI_OK && i < nrows; i++)
     if (rows[i].model_rel > 0.01)
       {
         cli_error ("warning: at a/h = %.4g the O((a/h)^2) term that (1.2) "
@@ -469,18 +500,6 @@ run (load_args *g)
                    rows[i].eta, 100 * rows[i].model_rel);
         break;
       }
-  if ((st = cli_out_open (&o, g->out)) != CLI_OK)
-    {
-      rows_free (rows, n);
-      return st;
-    }
-  if (g->format == CLI_FMT_JSON)
-    write_json (o.fp, rows, nrows, g);
-  else
-    write_csv (o.fp, rows, nrows, g);
-  st = cli_out_commit (&o);
-  if (st == CLI_OK && g->plot)
-    st = plot (rows, nrows, g->plot);
   rows_free (rows, n);
   return st;
 }

@@ -233,6 +233,22 @@ cli_out_open (cli_out *o, const char *path)
   return CLI_OK;
 }
 
+int
+cli_same_output (const char *a, const char *b)
+{
+  struct stat sa, sb;
+
+  if (a == NULL || b == NULL)
+    return 0;
+  /* a device or FIFO is written through: /dev/null twice is harmless */
+  if (stat (a, &sa) == 0 && !S_ISREG (sa.st_mode))
+    return 0;
+  if (strcmp (a, b) == 0)
+    return 1;
+  return stat (a, &sa) == 0 && stat (b, &sb) == 0 && sa.st_dev == sb.st_dev
+    && sa.st_ino == sb.st_ino;
+}
+
 const char *
 cli_out_name (const cli_out *o)
 {
@@ -287,7 +303,12 @@ cli_out_commit (cli_out *o)
 int
 cli_out_commit2 (cli_out *o, cli_out *o2)
 {
-  int err = finish (o), err2 = o2 ? finish (o2) : 0, done = 0, done2 = 0;
+  int err = 0, err2 = o2 ? finish (o2) : 0, done = 0, done2 = 0;
+
+  /* the second first: if it fails, stdout as the first is not flushed
+     here (what it already wrote cannot be taken back) */
+  if (err2 == 0)
+    err = finish (o);
 
   /* both renames come after both closes: a write failure of either
      leaves neither file */
@@ -305,6 +326,8 @@ cli_out_commit2 (cli_out *o, cli_out *o2)
                strerror (err ? err : err2));
   if (done)
     release (o);
+  else if (o->fp)
+    cli_out_abort (o);
   else
     discard (o);
   if (o2 && done2)

@@ -18,6 +18,12 @@
 #define STAB_NMAX_LIMIT 10000000L
 #define STAB_MAX_RUNS 24
 #define STAB_BITS_LIMIT 100000L
+/* The cost of a study: N rows of the reference at B bits (the largest
+   BITS + 64), each step about B max(1, B/1024) word operations (MPFR's
+   multiplication turns superlinear past a few hundred words): 2e9 is a
+   minute or so (mpfr:100000 with N = 200; the default types with
+   N = 1e7). */
+#define STAB_COST_LIMIT 2e9
 
 typedef struct
 {
@@ -416,6 +422,8 @@ stability_usage (FILE *fp)
          "row with the verified values.\n"
          "  --types LIST  comma-separated: float, double, long-double, float128,\n"
          "                mpfr:BITS (default float,double,long-double,float128)\n"
+         "  --nmax N      0 <= N <= 1e7, and N B max(1, B/1024) <= 2e9, B the\n"
+         "                largest BITS + 64 (about a minute of work)\n"
          "  --form F      three-term (as printed), difference, or both (default)\n"
          "  --every K     write every K-th row to the CSV (default 1); the plot\n"
          "                shows the worst row of each K, so no dip is lost\n"
@@ -491,6 +499,21 @@ cli_stability (int argc, char **argv)
       free (c);
       return CLI_USAGE;
     }
+  {
+    double b = 0, cost;
+    for (int i = 0; i < c->nruns; i++)
+      b = fmax (b, (double) c->run[i].bits);
+    b += 64;
+    cost = (double) c->nmax * b * fmax (1, b / 1024);
+    if (cost > STAB_COST_LIMIT)
+      {
+        cli_error ("stability: --nmax %ld with %.0f bits is beyond the cost "
+                   "limit (N B max(1, B/1024) <= 2e9, B = the largest "
+                   "BITS + 64)", c->nmax, b - 64);
+        free (c);
+        return CLI_USAGE;
+      }
+  }
   if (plot_path && !have_gnuplot ())
     {
       cli_error ("--plot needs gnuplot, which is not installed (Debian: "

@@ -58,11 +58,20 @@ int
 cli_plot_write (const cli_plot *p, const char *path)
 {
   cli_out o;
-  double x0, x1, y0, y1, st;
   int s;
 
   if ((s = cli_out_open (&o, path)) != CLI_OK)
     return s;
+  cli_plot_emit (p, o.fp);
+  return cli_out_commit (&o);
+}
+
+void
+cli_plot_emit (const cli_plot *p, FILE *fp)
+{
+  struct { FILE *fp; } o = { fp };
+  double x0, x1, y0, y1, st;
+
   range (p, 0, &x0, &x1);
   range (p, 1, &y0, &y1);
 #define PX(v) (L + ((v) - x0) / (x1 - x0) * (W - L - R))
@@ -106,5 +115,4 @@ cli_plot_write (const cli_plot *p, const char *path)
   fputs ("</svg>\n", o.fp);
 #undef PX
 #undef PY
-  return cli_out_commit (&o);
 }

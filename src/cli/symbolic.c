@@ -14,7 +14,9 @@ enum { SYN_TEXT, SYN_MAXIMA, SYN_MATHEMATICA, SYN_SYMPY, SYN_C };
 static const char *const syn_names[] = { "text", "maxima", "mathematica",
                                          "sympy", "c" };
 
-#define SYMBOLIC_NMAX_LIMIT 100000L
+/* The output grows like N^3.2 (1.1 MB at N = 100, 90 MB at 400, 1.7 GB
+   at 1000): 800 keeps it below about 0.9 GB in every syntax. */
+#define SYMBOLIC_NMAX_LIMIT 800L
 
 typedef struct
 {
@@ -35,7 +37,10 @@ symbolic_usage (FILE *fp)
          "with rational coefficients), and the exact coefficients of the\n"
          "recurrence X_{n+2} = alpha_n X_n + beta_n X_{n-2} (n >= 2).\n"
          "The c syntax gives double-precision functions (coefficients\n"
-         "correctly rounded to double); the others are exact.\n", fp);
+         "correctly rounded to double); the others are exact.\n"
+         "\n"
+         "  --nmax N      0 <= N <= 800 (the output grows like N^3.2: about\n"
+         "                0.9 GB at N = 800)\n", fp);
 }
 
 static const char *
