@@ -72,14 +72,25 @@ load_point (adh_strip *st, adh_strip_point *pt, stress_args *g)
   return CLI_OK;
 }
 
-/* q at the M points, scaled by m a/R. */
+/* The stresses are homogeneous: q(a u) = (m a/R) Q(u) with Q a function
+   of the material and a/h alone.  Q comes from the double quadrature;
+   the scale m a/R and x = a u are formed in MPFR from the exact inputs,
+   so an E of 1e1000 or an a of 1e-1000 print as they are instead of
+   overflowing or underflowing a double. */
+typedef struct
+{
+  double *u, *Q1, *Q2;   /* Q at the points u in [-1, 1] */
+  mpfr_t scale;          /* m a/R */
+} stress_table;
+
+/* Q at the M points. */
 static int
-compute (double *x, double *q1, double *q2, stress_args *g)
+compute (stress_table *t, stress_args *g)
 {
   adh_strip st;
   adh_strip_point pt;
   adh_stress str;
-  double scale, a, qmax = 0, dmax = 0;
+  double qmax = 0, dmax = 0;
   int s;
 
   if ((s = load_point (&st, &pt, g)) != CLI_OK)
@@ -90,18 +101,18 @@ compute (double *x, double *q1, double *q2, stress_args *g)
       s = CLI_RUNTIME;
       goto out;
     }
-  a = mpq_get_d (g->qa);
   /* m a/R = 2 (m/(2R)) a */
-  scale = 2 * mpfr_get_d (st.mfac.mid, MPFR_RNDN) * a;
+  mpfr_mul_q (t->scale, st.mfac.mid, g->qa, MPFR_RNDN);
+  mpfr_mul_2ui (t->scale, t->scale, 1, MPFR_RNDN);
   for (long i = 0; i < g->points; i++)
     {
       /* u = -1 + 2i/(M-1), with the ends exact */
       double u = i == g->points - 1 ? 1 : -1 + 2.0 * i / (double) (g->points - 1);
       double complex Q, Qc;
       adh_stress_Q ((double *) &Q, (double *) &Qc, &str, u);
-      x[i] = a * u;
-      q1[i] = scale * creal (Q);
-      q2[i] = scale * cimag (Q);
+      t->u[i] = u;
+      t->Q1[i] = creal (Q);
+      t->Q2[i] = cimag (Q);
       qmax = fmax (qmax, cabs (Q));
       dmax = fmax (dmax, cabs (Q - Qc));
     }
@@ -110,13 +121,14 @@ compute (double *x, double *q1, double *q2, stress_args *g)
      (q_1 at x = 0 is 0 by symmetry, not 1e-19) */
   for (long i = 0; i < g->points; i++)
     {
-      if (fabs (q1[i]) < 1e-12 * scale * qmax)
-        q1[i] = 0;
-      if (fabs (q2[i]) < 1e-12 * scale * qmax)
-        q2[i] = 0;
+      if (fabs (t->Q1[i]) < 1e-12 * qmax)
+        t->Q1[i] = 0;
+      if (fabs (t->Q2[i]) < 1e-12 * qmax)
+        t->Q2[i] = 0;
     }
   s = CLI_OK;
-  if (!(dmax <= ADH_STRESS_TOL * qmax))
+  if (!(dmax <= ADH_STRESS_TOL * qmax) || !isfinite (qmax)
+      || !mpfr_regular_p (t->scale))
     {
       cli_error ("stress: the quadrature did not settle (two levels differ by "
                  "%.1e of max |q|)", dmax / qmax);
@@ -128,10 +140,27 @@ out:
   return s;
 }
 
+/* x, q1, q2 of point i: a u, scale Q1, scale Q2, each to 64 bits (an
+   exact zero stays +0). */
 static void
-write_table (FILE *fp, const double *x, const double *q1, const double *q2,
-             const stress_args *g)
+point_values (mpfr_t v[3], const stress_table *t, const stress_args *g,
+              long i)
 {
+  mpfr_set_d (v[0], t->u[i], MPFR_RNDN);
+  mpfr_mul_q (v[0], v[0], g->qa, MPFR_RNDN);
+  mpfr_mul_d (v[1], t->scale, t->Q1[i], MPFR_RNDN);
+  mpfr_mul_d (v[2], t->scale, t->Q2[i], MPFR_RNDN);
+  for (int k = 0; k < 3; k++)
+    if (mpfr_zero_p (v[k]))
+      mpfr_set_zero (v[k], 1);
+}
+
+static void
+write_table (FILE *fp, const stress_table *t, const stress_args *g)
+{
+  mpfr_t v[3];
+
+  mpfr_inits2 (64, v[0], v[1], v[2], (mpfr_ptr) 0);
   if (g->format == CLI_FMT_JSON)
     {
       fputs ("{\n  \"material\": \"", fp);
@@ -143,50 +172,98 @@ write_table (FILE *fp, const double *x, const double *q1, const double *q2,
     fputs ("x,q1,q2\n", fp);
   for (long i = 0; i < g->points; i++)
     {
-      /* -0 prints as 0: the ends and the centre are exact zeros */
-      double v[3] = { x[i] + 0.0, q1[i] + 0.0, q2[i] + 0.0 };
+      point_values (v, t, g, i);
       if (g->format == CLI_FMT_JSON)
-        fprintf (fp, "    {\"x\": %.*e, \"q1\": %.*e, \"q2\": %.*e}%s\n",
-                 STRESS_DIGITS - 1, v[0], STRESS_DIGITS - 1, v[1],
-                 STRESS_DIGITS - 1, v[2], i + 1 < g->points ? "," : "");
+        mpfr_fprintf (fp, "    {\"x\": %.*Re, \"q1\": %.*Re, \"q2\": %.*Re}%s\n",
+                      STRESS_DIGITS - 1, v[0], STRESS_DIGITS - 1, v[1],
+                      STRESS_DIGITS - 1, v[2], i + 1 < g->points ? "," : "");
       else
-        fprintf (fp, "%.*e,%.*e,%.*e\n", STRESS_DIGITS - 1, v[0],
-                 STRESS_DIGITS - 1, v[1], STRESS_DIGITS - 1, v[2]);
+        mpfr_fprintf (fp, "%.*Re,%.*Re,%.*Re\n", STRESS_DIGITS - 1, v[0],
+                      STRESS_DIGITS - 1, v[1], STRESS_DIGITS - 1, v[2]);
     }
   if (g->format == CLI_FMT_JSON)
     fputs ("  ]\n}\n", fp);
+  mpfr_clears (v[0], v[1], v[2], (mpfr_ptr) 0);
+}
+
+/* The plot's curves in double; CLI_RUNTIME (one line) if a value is
+   beyond double's normal range, where a plot in double would be wrong. */
+static int
+plot_data (double *x, double *q1, double *q2, const stress_table *t,
+           const stress_args *g)
+{
+  mpfr_t v[3];
+  int ok = 1;
+
+  mpfr_inits2 (64, v[0], v[1], v[2], (mpfr_ptr) 0);
+  for (long i = 0; i < g->points && ok; i++)
+    {
+      double *d[3] = { &x[i], &q1[i], &q2[i] };
+      point_values (v, t, g, i);
+      for (int k = 0; k < 3; k++)
+        {
+          *d[k] = mpfr_get_d (v[k], MPFR_RNDN);
+          if (!mpfr_zero_p (v[k]) && !isnormal (*d[k]))
+            ok = 0;
+        }
+    }
+  mpfr_clears (v[0], v[1], v[2], (mpfr_ptr) 0);
+  if (!ok)
+    {
+      cli_error ("--plot: x or the stresses are beyond the range of a double "
+                 "(the table prints them; scale E, h, R, a for a plot)");
+      return CLI_RUNTIME;
+    }
+  return CLI_OK;
 }
 
 static int
 run (stress_args *g)
 {
   size_t n = (size_t) g->points;
+  stress_table t;
   double *x = malloc (n * sizeof *x), *q1 = malloc (n * sizeof *q1),
     *q2 = malloc (n * sizeof *q2);
-  cli_out o;
+  cli_out o, op;
   int st;
 
-  if (x == NULL || q1 == NULL || q2 == NULL)
+  t.u = malloc (n * sizeof *t.u);
+  t.Q1 = malloc (n * sizeof *t.Q1);
+  t.Q2 = malloc (n * sizeof *t.Q2);
+  mpfr_init2 (t.scale, 64);
+  if (x == NULL || q1 == NULL || q2 == NULL || t.u == NULL || t.Q1 == NULL
+      || t.Q2 == NULL)
     {
       cli_error ("out of memory");
       st = CLI_RUNTIME;
       goto out;
     }
-  if ((st = compute (x, q1, q2, g)) != CLI_OK)
+  if ((st = compute (&t, g)) != CLI_OK)
     goto out;
+  if (g->plot && (st = plot_data (x, q1, q2, &t, g)) != CLI_OK)
+    goto out;
+  /* the table and the plot together, or neither */
   if ((st = cli_out_open (&o, g->out)) != CLI_OK)
     goto out;
-  write_table (o.fp, x, q1, q2, g);
-  if ((st = cli_out_commit (&o)) != CLI_OK)
-    goto out;
+  if (g->plot && (st = cli_out_open (&op, g->plot)) != CLI_OK)
+    {
+      cli_out_abort (&o);
+      goto out;
+    }
+  write_table (o.fp, &t, g);
   if (g->plot)
     {
       cli_plot p = { "contact stresses", "x", "stress (units of E)", 2,
                      { "q1 (shear)", "q2 (pressure)" }, g->points, x,
                      { q1, q2 } };
-      st = cli_plot_write (&p, g->plot);
+      cli_plot_emit (&p, op.fp);
     }
+  st = cli_out_commit2 (&o, g->plot ? &op : NULL);
 out:
+  mpfr_clear (t.scale);
+  free (t.u);
+  free (t.Q1);
+  free (t.Q2);
   free (x);
   free (q1);
   free (q2);
@@ -253,6 +330,11 @@ cli_stress (int argc, char **argv)
     st = cli_parse_positive (g.qa, "--a", g.a);
   if (st == CLI_OK)
     st = cli_strip_check_eta (&g.s, g.qa, "--a");
+  if (st == CLI_OK && cli_same_output (g.out, g.plot))
+    {
+      cli_error ("stress: -o and --plot name the same file");
+      st = CLI_USAGE;
+    }
   if (st == CLI_OK)
     st = run (&g);
 out:
