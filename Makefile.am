@@ -49,7 +49,8 @@ check_HEADERS = tests/tests.h tests/ref-digamma.h
 CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
   tests/cli/t-constants-cli.sh tests/cli/t-load-cli.sh \
-  tests/cli/t-header.sh tests/cli/t-gen.sh
+  tests/cli/t-header.sh tests/cli/t-gen.sh \
+  tests/cli/t-reliability.sh
 TESTS = $(check_PROGRAMS) $(CLI_TESTS)
 TESTLIBS = tests/libtests.la src/libadhcoef.la -lmpfr -lgmp -lm
 noinst_LTLIBRARIES = tests/libtests.la
