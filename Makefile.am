@@ -44,7 +44,8 @@ check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-decimal tests/core/t-engine-api tests/core/t-invariant \
   tests/core/t-residual tests/emit/t-symbolic tests/emit/t-stability \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
-  tests/strip/t-radius tests/strip/t-load tests/strip/t-stress
+  tests/strip/t-radius tests/strip/t-load tests/strip/t-stress \
+  tests/core/t-threads
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
@@ -71,6 +72,8 @@ tests_strip_t_load_LDADD = $(TESTLIBS)
 tests_strip_t_stress_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
+tests_core_t_threads_CFLAGS = $(AM_CFLAGS) -pthread
+tests_core_t_threads_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
   tests/cli/clilib.sh $(CLI_TESTS) docs/stability.md docs/stability-nu-0.svg \
   docs/stability-nu-0.txt docs/stability-nu-3_10.svg \
