@@ -45,7 +45,7 @@ check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-residual tests/emit/t-symbolic tests/emit/t-stability \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress \
-  tests/core/t-threads
+  tests/core/t-threads tests/fuzz/t-fuzz-replay
 check_HEADERS = tests/tests.h tests/ref-digamma.h
 CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
@@ -74,6 +74,9 @@ tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 tests_core_t_threads_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_threads_LDADD = $(TESTLIBS) -lpthread
+# the libFuzzer target, replayed over its corpus (.ci/run fuzzes it)
+tests_fuzz_t_fuzz_replay_SOURCES = tests/fuzz/fuzz-parse.c tests/fuzz/replay.c
+tests_fuzz_t_fuzz_replay_LDADD = $(TESTLIBS)
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
   tests/cli/clilib.sh $(CLI_TESTS) docs/stability.md docs/stability-nu-0.svg \
   docs/stability-nu-0.txt docs/stability-nu-3_10.svg \
@@ -132,3 +135,6 @@ data: src/adhcoef
 	$(SHELL) $(top_srcdir)/data/make-data.sh $(top_builddir)/src/adhcoef \
 	  $(top_srcdir)/data
 .PHONY: data
+
+# the fuzz corpus, replayed by t-fuzz-replay
+EXTRA_DIST += tests/fuzz/corpus

@@ -264,7 +264,7 @@ verdict "load: a failure after a warning prints one line"
 
 refuse 2 "--nu twice" "'--nu' given twice" -- values --nu 0.3 --nu 0.4 --nmax 3 --digits 5
 refuse 2 "--nmax twice" "'--nmax' given twice" -- values --nu 0.3 --nmax 3 --nmax 5 --digits 5
-refuse 2 "-o twice" "'-o' given twice" -- values --nu 0.3 --nmax 3 --digits 5 -o a -o b
+refuse 2 "-o twice" "'-o' given twice" -- values --nu 0.3 --nmax 3 --digits 5 -o "$T/a" -o "$T/b"
 refuse 2 "--plane-stress twice" "given twice" -- values --nu 0.3 --plane-stress --plane-stress --nmax 3 --digits 5
 refuse 2 "header --nmax twice" "given twice" -- header --nu 0.3 --nmax 3 --nmax 4 --type double
 refuse 2 "symbolic --syntax twice" "given twice" -- symbolic --nmax 3 --syntax c --syntax c
