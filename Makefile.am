@@ -68,7 +68,7 @@ check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/emit/t-stability tests/emit/t-header-api \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress \
-  tests/strip/t-solver
+  tests/strip/t-solver tests/core/t-threads tests/fuzz/t-fuzz-replay
 check_PROGRAMS += tests/audit/t-invariant tests/audit/t-aplus \
   tests/audit/t-quadrature tests/audit/t-residual tests/audit/t-run
 check_HEADERS = tests/tests.h tests/ref-digamma.h
@@ -76,7 +76,7 @@ CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
   tests/cli/t-constants-cli.sh tests/cli/t-load-cli.sh \
   tests/cli/t-header.sh tests/cli/t-gen.sh tests/cli/t-symbols.sh \
-  tests/cli/t-pkgconfig.sh
+  tests/cli/t-pkgconfig.sh tests/cli/t-reliability.sh
 CLI_TESTS += tests/cli/t-threads.sh
 TESTS = $(check_PROGRAMS) $(CLI_TESTS)
 TESTLIBS = tests/libtests.la src/libadhcoef-objs.la -lmpfr -lgmp -lm
@@ -107,6 +107,11 @@ tests_core_t_gamma0_LDADD = $(TESTLIBS)
 tests_strip_t_solver_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
+tests_core_t_threads_CFLAGS = $(AM_CFLAGS) -pthread
+tests_core_t_threads_LDADD = $(TESTLIBS) -lpthread
+# the libFuzzer target, replayed over its corpus (.ci/run fuzzes it)
+tests_fuzz_t_fuzz_replay_SOURCES = tests/fuzz/fuzz-parse.c tests/fuzz/replay.c
+tests_fuzz_t_fuzz_replay_LDADD = $(TESTLIBS)
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
   tests/cli/clilib.sh $(CLI_TESTS) docs/stability.md docs/conventions.md docs/stability-nu-0.svg \
   docs/stability-nu-0.txt docs/stability-nu-3_10.svg \
@@ -194,3 +199,6 @@ EXTRA_DIST += tests/cli/fortran-consumer.f90 tests/cli/fortran-ref.c \
 man_MANS = doc/adhcoef.1
 EXTRA_DIST += doc/adhcoef.1
 CLI_TESTS += tests/cli/t-man.sh
+
+# the fuzz corpus, replayed by t-fuzz-replay
+EXTRA_DIST += tests/fuzz/corpus

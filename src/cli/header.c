@@ -67,6 +67,8 @@ parse_types (unsigned *types, const char *s)
   char buf[64];
   const char *p = s;
 
+  if (!cli_list_wellformed (s))
+    goto bad;
   while (*p)
     {
       size_t n = strcspn (p, ",");
@@ -88,7 +90,7 @@ parse_types (unsigned *types, const char *s)
   return CLI_OK;
 bad:
   cli_error ("--type: '%s' is not one of float, double, long-double, "
-             "float128, decimal", s);
+             "float128, decimal", cli_echo (s));
   return CLI_USAGE;
 }
 
@@ -187,6 +189,7 @@ cli_header (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   cli_material flags = {NULL, NULL, NULL, 0};
   const char *nmax_s = NULL, *digits_s = NULL, *out_path = NULL,
     *prefix = "adh", *lang_s = NULL, *round_s = NULL;
@@ -200,8 +203,9 @@ cli_header (int argc, char **argv)
   mpfr_rnd_t rnd = MPFR_RNDN;
   char *cmd;
 
+  cli_once_init (&once, "header", opts, "T");
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":o:h")) != -1)
     switch (ch)
       {
       case 'N': nmax_s = optarg; break;
@@ -248,7 +252,7 @@ cli_header (int argc, char **argv)
         fortran = 1;
       else if (strcmp (lang_s, "c") != 0)
         {
-          cli_error ("--lang: '%s' is not c or fortran", lang_s);
+          cli_error ("--lang: '%s' is not c or fortran", cli_echo (lang_s));
           return CLI_USAGE;
         }
     }
@@ -261,7 +265,7 @@ cli_header (int argc, char **argv)
       if (i == NROUNDS)
         {
           cli_error ("--round: '%s' is not nearest, down, up, zero or away",
-                     round_s);
+                     cli_echo (round_s));
           return CLI_USAGE;
         }
       rnd = round_names[i].rnd;
@@ -294,11 +298,11 @@ cli_header (int argc, char **argv)
     {
       if (fortran)
         cli_error ("--prefix: '%s' is not a Fortran name (a letter, then "
-                   "letters, digits, _) of at most %d characters", prefix,
+                   "letters, digits, _) of at most %d characters", cli_echo (prefix),
                    ADH_HEADER_FORTRAN_PREFIX_MAX);
       else
         cli_error ("--prefix: '%s' is not a C identifier of at most %d "
-                   "characters", prefix, ADH_HEADER_PREFIX_MAX);
+                   "characters", cli_echo (prefix), ADH_HEADER_PREFIX_MAX);
       return CLI_USAGE;
     }
   adh_material_init (&m);
@@ -333,7 +337,7 @@ cli_header (int argc, char **argv)
   if (st != ADH_OK)
     {
       int err = errno;
-      const char *dest = out.tmp == NULL ? "standard output" : out_path;
+      const char *dest = cli_out_name (&out);
       cli_out_abort (&out);
       if (st == ADH_ERANGE && fail.table != NULL)
         cli_error ("header: %s at n = %ld is outside the range of %s; the "

@@ -14,7 +14,9 @@ enum { SYN_TEXT, SYN_MAXIMA, SYN_MATHEMATICA, SYN_SYMPY, SYN_C };
 static const char *const syn_names[] = { "text", "maxima", "mathematica",
                                          "sympy", "c" };
 
-#define SYMBOLIC_NMAX_LIMIT 100000L
+/* The output grows like N^3.2 (1.1 MB at N = 100, 90 MB at 400, 1.7 GB
+   at 1000): 800 keeps it below about 0.9 GB in every syntax. */
+#define SYMBOLIC_NMAX_LIMIT 800L
 
 typedef struct
 {
@@ -35,7 +37,10 @@ symbolic_usage (FILE *fp)
          "with rational coefficients), and the exact coefficients of the\n"
          "recurrence X_{n+2} = alpha_n X_n + beta_n X_{n-2} (n >= 2).\n"
          "The c syntax gives double-precision functions (coefficients\n"
-         "correctly rounded to double); the others are exact.\n", fp);
+         "correctly rounded to double); the others are exact.\n"
+         "\n"
+         "  --nmax N      0 <= N <= 800 (the output grows like N^3.2: about\n"
+         "                0.9 GB at N = 800)\n", fp);
 }
 
 static const char *
@@ -261,6 +266,7 @@ cli_symbolic (int argc, char **argv)
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
+  cli_once once;
   const char *nmax_s = NULL, *out_path = NULL;
   sym_out o;
   adh_symbolic *s;
@@ -269,8 +275,9 @@ cli_symbolic (int argc, char **argv)
   int ch, st = ADH_OK;
 
   o.syn = SYN_TEXT;
+  cli_once_init (&once, "symbolic", opts, NULL);
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":o:h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":o:h")) != -1)
     switch (ch)
       {
       case 'N': nmax_s = optarg; break;
@@ -284,7 +291,7 @@ cli_symbolic (int argc, char **argv)
           if (i == 5)
             {
               cli_error ("--syntax: '%s' is not one of text, maxima, "
-                         "mathematica, sympy, c", optarg);
+                         "mathematica, sympy, c", cli_echo (optarg));
               return CLI_USAGE;
             }
           o.syn = i;
