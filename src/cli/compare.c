@@ -567,9 +567,11 @@ cli_compare (int argc, char **argv)
   FILE *fp;
   int ch, st, q;
   long i;
+  cli_once once;
 
+  cli_once_init (&once, "compare", opts, NULL);
   opterr = 0;
-  while ((ch = getopt_long (argc, argv, ":h", opts, NULL)) != -1)
+  while ((ch = cli_getopt (&once, argc, argv, ":h")) != -1)
     switch (ch)
       {
       case 'T':

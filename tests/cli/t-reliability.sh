@@ -270,6 +270,7 @@ refuse 2 "header --nmax twice" "given twice" -- header --nu 0.3 --nmax 3 --nmax 
 refuse 2 "symbolic --syntax twice" "given twice" -- symbolic --nmax 3 --syntax c --syntax c
 refuse 2 "check --digits twice" "given twice" -- check --nu 0.3 --nmax 3 --digits 5 --digits 6
 refuse 2 "stability --every twice" "given twice" -- stability --nu 0.3 --nmax 3 --every 1 --every 2
+refuse 2 "compare --type twice" "given twice" -- compare --nu 0.3 --type double --type float -
 refuse 2 "constants --format twice" "given twice" -- constants --nu 0.3 --digits 5 --format csv --format json
 refuse 2 "load --E twice" "'--E' given twice" -- load --nu 0.3 --E 1 --E 2 --h 100 --R 1 --a 1/2
 refuse 2 "stress --a twice" "'--a' given twice" -- stress --nu 0.3 --E 1 --h 100 --R 1 --a 1/2 --a 1/3
