@@ -51,7 +51,7 @@ src_adhcoef_SOURCES = src/cli/cli.h src/cli/main.c src/cli/common.c \
   src/cli/output.c src/cli/values.c src/cli/header.c src/cli/symbolic.c \
   src/cli/check.c src/cli/stability.c src/cli/constants.c \
   src/cli/load.c src/cli/stress.c src/cli/svg.c src/cli/strip-args.c \
-  src/cli/radius.c src/cli/compare.c
+  src/cli/radius.c src/cli/compare.c src/cli/progress.c
 src_adhcoef_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
 # values --threads; the library does not need them.
 src_adhcoef_CFLAGS = $(AM_CFLAGS) $(PTHREAD_CFLAGS)
@@ -198,7 +198,7 @@ EXTRA_DIST += tests/cli/fortran-consumer.f90 tests/cli/fortran-ref.c \
 # The man page, and its test (renders cleanly, names every --help option).
 man_MANS = doc/adhcoef.1
 EXTRA_DIST += doc/adhcoef.1
-CLI_TESTS += tests/cli/t-man.sh
+CLI_TESTS += tests/cli/t-man.sh tests/cli/t-progress.sh
 
 # the fuzz corpus, replayed by t-fuzz-replay
 EXTRA_DIST += tests/fuzz/corpus

@@ -195,4 +195,29 @@ int cli_stress (int argc, char **argv);
 int cli_radius (int argc, char **argv);
 int cli_compare (int argc, char **argv);
 
+/* Progress of long runs on stderr (progress.c): auto (a terminal
+   watches and the run is long), or forced on or off by --progress and
+   --quiet, whose getopt codes are 'P' and 'Q'. */
+enum { CLI_PROGRESS_AUTO, CLI_PROGRESS_ON, CLI_PROGRESS_OFF };
+#define CLI_PROGRESS_OPTIONS                          \
+  {"progress", no_argument, NULL, 'P'},               \
+  {"quiet", no_argument, NULL, 'Q'}
+#define CLI_PROGRESS_HELP                                                 \
+  "  --progress      show done/total, rate and time left on stderr (shown\n" \
+  "                  by default only when stderr is a terminal and the\n"   \
+  "                  run is long); --quiet never shows it\n"
+typedef struct
+{
+  const char *what, *unit;
+  double total, start, last;
+  int on, shown;
+} cli_progress;
+/* Record --progress ('P') or --quiet ('Q') in *mode: 1, or 0 if ch is
+   neither, or -1 (the message printed) when both are given. */
+int cli_progress_option (int *mode, int ch);
+void cli_progress_init (cli_progress *p, const char *what, const char *unit,
+                        double total, int mode, int long_run);
+void cli_progress_update (cli_progress *p, double done);
+void cli_progress_end (cli_progress *p);
+
 #endif

@@ -107,6 +107,7 @@ typedef struct values_ctx
   sbuf line;
   pipeline *pl;  /* NULL without threads */
   long refuse;   /* tests only: workers refuse rows n = 0 mod refuse */
+  cli_progress prog;
 } values_ctx;
 
 static void
@@ -114,7 +115,7 @@ values_usage (FILE *fp)
 {
   fputs ("Usage: adhcoef values (--nu X [--plane-stress] | --kappa K | --tau T)\n"
          "                      --nmax N --digits D [--format csv|json|text] [-o FILE]\n"
-         "                      [--threads T]\n"
+         "                      [--threads T] [--progress | --quiet]\n"
          "\n"
          "Print gamma_n, delta_n (n = 0..N), A_n^0 (n >= 1), r_k and A_k^+ (odd\n"
          "k >= 3), each correctly rounded to nearest with D significant digits\n"
@@ -129,8 +130,8 @@ values_usage (FILE *fp)
          "  --format F      csv (default), json or text\n"
          "  -o FILE         write FILE atomically instead of standard output\n"
          "  --threads T     decimal conversion on T threads (default: the cores\n"
-         "                  available; 1 disables; the output is the same)\n",
-         fp);
+         "                  available; 1 disables; the output is the same)\n"
+         CLI_PROGRESS_HELP, fp);
 }
 
 /* ---------------------------------------------------------------- */
@@ -338,6 +339,7 @@ values_row (void *ctx, const adh_row *row)
   int st;
 
   c->last_n = row->n;
+  cli_progress_update (&c->prog, (double) row->n);
   st = conv_row (&c->cv, row, c->digits);
   if (st != ADH_OK)
     return st;
@@ -520,6 +522,7 @@ values_row_mt (void *ctx, const adh_row *row)
   if (row->n == 0)
     return values_row (ctx, row);
   c->last_n = row->n;
+  cli_progress_update (&c->prog, (double) row->n);
   s = &pl->slots[pl->published % pl->nslots];
   if (pl->filling == 0 && pl->published - pl->nslots >= pl->flushed)
     {
@@ -669,6 +672,7 @@ cli_values (int argc, char **argv)
     {"format", required_argument, NULL, 'f'},
     {"output", required_argument, NULL, 'o'},
     {"threads", required_argument, NULL, 'T'},
+    CLI_PROGRESS_OPTIONS,
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
@@ -680,7 +684,7 @@ cli_values (int argc, char **argv)
   adh_material m;
   cli_out out;
   long nmax, digits, nthreads;
-  int ch, st, ok;
+  int ch, st, ok, pmode = CLI_PROGRESS_AUTO;
 
   memset (&c, 0, sizeof c);
   c.format = CLI_FMT_CSV;
@@ -699,6 +703,12 @@ cli_values (int argc, char **argv)
         break;
       case 'h': values_usage (stdout); return CLI_OK;
       default:
+        if ((ok = cli_progress_option (&pmode, ch)) != 0)
+          {
+            if (ok < 0)
+              return CLI_USAGE;
+            break;
+          }
         if (!cli_material_option (&flags, ch, optarg))
           return cli_option_error ("values", ch, argv);
       }
@@ -761,6 +771,8 @@ cli_values (int argc, char **argv)
       cli_error ("out of memory");
       return CLI_RUNTIME;
     }
+  cli_progress_init (&c.prog, "values", "rows", (double) nmax, pmode,
+                     nmax >= 100000);
   if (c.pl == NULL)
     st = adh_run (&m, nmax, c.target, values_row, &c);
   else
@@ -782,6 +794,7 @@ cli_values (int argc, char **argv)
       pipeline_stop (c.pl);
       pipeline_free (c.pl);
     }
+  cli_progress_end (&c.prog);
   conv_clear (&c.cv);
   free (c.line.s);
   adh_material_clear (&m);

@@ -1,0 +1,74 @@
+#!/bin/sh
+# t-progress.sh -- progress of long runs is shown on a terminal and never in
+# a file or a pipe: `values` with N >= 1e5, its stderr on a pseudo terminal
+# (made by Python's pty module) and its table in a file, shows a line with
+# done/total, rate and time left, and erases it; the same run with stderr
+# in a file or a pipe shows nothing; --quiet silences the terminal;
+# --progress forces it into a file; both together are refused.  The table
+# is the same bytes in every case.  Skips (77) without Python 3.
+: "${top_srcdir:=.}"
+: "${top_builddir:=.}"
+ADH=${ADHCOEF:-$top_builddir/src/adhcoef}
+py=${PYTHON:-python3}
+if [ "$py" = : ] || ! command -v "$py" >/dev/null 2>&1; then
+  echo "skip t-progress.sh: no Python 3"; exit 77
+fi
+T=$(mktemp -d "${TMPDIR:-/tmp}/t-progress.XXXXXX") || exit 1
+trap 'rm -rf "$T"' 0
+fail=0
+args="values --nu 3/10 --nmax 150000 --digits 20"
+# run_pty OUT ERRCAPTURE ARGS...: stderr on a pty, stdout to OUT
+run_pty () {
+  out=$1; cap=$2; shift 2
+  "$py" - "$out" "$cap" "$ADH" "$@" <<'PY'
+import os, pty, subprocess, sys
+out, cap, argv = sys.argv[1], sys.argv[2], sys.argv[3:]
+master, slave = pty.openpty()
+with open(out, "wb") as fo:
+    p = subprocess.Popen(argv, stdout=fo, stderr=slave, stdin=subprocess.DEVNULL)
+os.close(slave)
+data = b""
+while True:
+    try:
+        chunk = os.read(master, 65536)
+    except OSError:
+        break
+    if not chunk:
+        break
+    data += chunk
+rc = p.wait()
+open(cap, "wb").write(data)
+sys.exit(rc)
+PY
+}
+# shellcheck disable=SC2086
+"$ADH" $args --threads 1 >"$T/ref.csv" 2>"$T/ref.err" || { echo "FAIL reference run"; exit 1; }
+[ -s "$T/ref.err" ] && { echo "FAIL stderr in a file got: $(head -c 200 "$T/ref.err")"; fail=1; }
+# shellcheck disable=SC2086
+"$ADH" $args --threads 1 2>&1 >"$T/pipe.csv" | cat >"$T/pipe.err"
+[ -s "$T/pipe.err" ] && { echo "FAIL stderr in a pipe got progress"; fail=1; }
+# shellcheck disable=SC2086
+if run_pty "$T/tty.csv" "$T/tty.err" $args; then
+  if ! grep -q 'adhcoef values: [0-9]*/150000 rows ([0-9]*%), .* rows/s' "$T/tty.err"; then
+    echo "FAIL no progress line on the terminal: $(head -c 300 "$T/tty.err" | od -c | head -5)"; fail=1
+  fi
+  if ! tail -c 8 "$T/tty.err" | od -c | grep -q '\\r'; then
+    echo "FAIL the progress line is not erased at the end"; fail=1
+  fi
+else
+  echo "FAIL the run on a terminal failed"; fail=1
+fi
+cmp -s "$T/ref.csv" "$T/tty.csv" || { echo "FAIL the table differs with progress shown"; fail=1; }
+# shellcheck disable=SC2086
+run_pty "$T/q.csv" "$T/q.err" $args --quiet
+[ -s "$T/q.err" ] && { echo "FAIL --quiet still shows progress"; fail=1; }
+# shellcheck disable=SC2086
+"$ADH" $args --progress >"$T/f.csv" 2>"$T/f.err"
+grep -q 'rows/s' "$T/f.err" || { echo "FAIL --progress shows nothing in a file"; fail=1; }
+cmp -s "$T/ref.csv" "$T/f.csv" || { echo "FAIL the table differs with --progress"; fail=1; }
+# shellcheck disable=SC2086
+"$ADH" $args --progress --quiet >"$T/x" 2>"$T/x.err"; rc=$?
+{ [ "$rc" = 2 ] && [ "$(wc -l <"$T/x.err")" = 1 ]; } \
+  || { echo "FAIL --progress --quiet: exit $rc, stderr $(cat "$T/x.err")"; fail=1; }
+[ "$fail" = 0 ] && echo "ok progress on a terminal only, erased, forced and silenced"
+exit $fail
