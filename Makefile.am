@@ -18,7 +18,8 @@ CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
 EMIT_SOURCES = src/emit/header.c src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
-  src/strip/strip.c src/strip/stress.c src/strip/order2.c
+  src/strip/strip.c src/strip/stress.c src/strip/order2.c \
+  src/strip/row.c
 src_libadhcoef_la_SOURCES = $(CORE_SOURCES) $(EMIT_SOURCES) \
   $(QUAD_SOURCES) $(STRIP_SOURCES)
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined

@@ -148,9 +148,10 @@ double adh_radius_F (double tau, double s);
    series terminates.  Double precision, about 9 digits. */
 double adh_radius (double tau, double *log_limsup);
 
-/* The series is only summed where |x| ADH_RADIUS_MARGIN / rho < 1, and
-   its tail is bounded by assuming |t_n| <= C (ADH_RADIUS_MARGIN/rho)^n
-   beyond the terms computed, C the largest ratio seen (load.c). */
+/* The largest |mu| a where the series converges with a margin of 25 %
+   (adhcoef radius prints it).  The load no longer stops there: the terms
+   fall over a long plateau before the radius matters (load.c,
+   docs/convergence.md). */
 #define ADH_RADIUS_MARGIN 1.25
 
 /* tau as a double (ln(kappa)/pi when it is not exact). */
@@ -158,57 +159,77 @@ double adh_material_tau_d (const adh_material *m);
 
 
 /* ---------------------------------------------------------------- */
-/* The load series (load.c).                                         */
+/* The load series and the closed form (load.c).                     */
 
 /* The two forms of G (load.c): (2.17), and the equilibrium form P. */
 enum { ADH_LOAD_FORM_217 = 0, ADH_LOAD_FORM_P = 1 };
 
-#define ADH_LOAD_TERMS_LIMIT 200000L   /* terms of the series */
+#define ADH_LOAD_TERMS_LIMIT 200000L   /* rows of the engine for a series */
 #define ADH_LOAD_K_LIMIT 100001L       /* largest K of the closed form */
 
 typedef struct adh_load_series adh_load_series;
 
-/* The terms of G for |x| <= xmax, accurate to about 2^-bits (K = 0), or
-   the closed form (2.22) of the modified punch (2.27), odd K >= 3.
-   ADH_ERANGE: xmax is beyond the radius with its margin (or K is not odd
-   and >= 3); ADH_ELIMIT: more than ADH_LOAD_TERMS_LIMIT terms would be
-   needed; or the engine's status.  rho: the material's adh_radius if
-   the caller has it, else 0. */
+/* How a sum was cut (adh_series_cut in load.c): N terms summed (the
+   closed form: N = K), log_err the natural log of the estimated
+   truncation error (absolute, in the sum; -inf: none), limited = 1 when
+   the target was out of reach and N is the optimal truncation point. */
+typedef struct
+{
+  long N;
+  double log_err;
+  int limited;
+} adh_trunc;
+
+/* Rows 0..nrows (>= 4) of the engine at about 2^-bits: the terms of G
+   for n <= nrows - 2 and the closed form's pieces for every odd
+   3 <= K <= nrows - 1.  ADH_ELIMIT beyond ADH_LOAD_TERMS_LIMIT; or the
+   engine's status. */
 int adh_load_series_new (adh_load_series **s, const adh_material *m,
-                         mpfr_prec_t bits, double xmax, long K, double rho);
+                         mpfr_prec_t bits, long nrows);
 void adh_load_series_free (adh_load_series *s);
 long adh_load_series_count (const adh_load_series *s);  /* terms stored */
-double adh_load_series_rho (const adh_load_series *s);
+long adh_load_series_kmax (const adh_load_series *s);   /* largest K */
 void adh_load_series_delta1 (adh_ball *rop, const adh_load_series *s);
-void adh_load_series_rK (adh_ball *rop, const adh_load_series *s);
+/* r_K; ADH_ERANGE if K is not an odd 3 <= K <= kmax. */
+int adh_load_series_rK (adh_ball *rop, const adh_load_series *s, long K);
 
 /* The coefficients of Psi(u) = a^-1 R psi(a u) = sum_k w[k] |u|^(k+1)
-   at x = mu a, in double: w[k] = x^k A_{k+1}^0 for k < N (the series) or
-   k <= K-2 and then w[K-1] = x^(K-1) A_K^+ (closed form, where *cK =
-   x^(K-1) r_K, the modified punch's term, else 0).  w holds N + 1 (or
-   K) values; returns the count. */
-long adh_load_series_psi (double *w, double *cK, long N,
+   at x = mu a, in double: w[k] = x^k A_{k+1}^0 for k < N (K = 0, the
+   series) or k <= K-2 and then w[K-1] = x^(K-1) A_K^+ (closed form K,
+   where *cK = x^(K-1) r_K, the modified punch's term, else 0).  w holds
+   N (or K) values; returns the count, -1 for a K not stored. */
+long adh_load_series_psi (double *w, double *cK, long N, long K,
                           const adh_load_series *s, const mpfr_t x);
 
-/* G(x) = P_2/(m a^2/(2R)) as a ball (G initialised), x = mu a a ball;
-   *terms (may be NULL) the terms summed.  ADH_ERANGE beyond the radius,
-   ADH_ELIMIT if |x| needs more terms than stored (|x| > xmax). */
-int adh_load_G (adh_ball *G, long *terms, const adh_load_series *s,
-                const adh_ball *x, int form);
+/* The series route: G(x) = P_2/(m a^2/(2R)) as a ball (G initialised), x
+   = mu a a ball, summed to the cut of adh_series_cut for the absolute
+   target e^log_tol (or to the smallest term: tr->limited), its estimate
+   in the radius.  tr may be NULL.  ADH_ELIMIT: more terms are needed
+   than stored. */
+int adh_load_G_series (adh_ball *G, adh_trunc *tr, const adh_load_series *s,
+                       const adh_ball *x, double log_tol, int form);
+
+/* The closed-form route: G_K of (2.22) for the first odd K whose error
+   estimate 4 |r_K| |x|^(K-1) (load.c) meets e^log_tol (or the K of the
+   smallest: tr->limited), the estimate in the radius; with K > 0 given,
+   that K and no estimate (the modified punch's own load).  tr->N = K.
+   ADH_ELIMIT: more rows are needed; ADH_ERANGE: K given not stored. */
+int adh_load_G_closed (adh_ball *G, adh_trunc *tr, const adh_load_series *s,
+                       const adh_ball *x, double log_tol, long K, int form);
 
 /* The series truncated after N terms, without its tail (for the tests
-   of convergence); ADH_ERANGE for the closed form or N beyond the terms
-   stored. */
+   of convergence); ADH_ERANGE for N beyond the terms stored. */
 int adh_load_G_truncated (adh_ball *G, const adh_load_series *s,
                           const adh_ball *x, long N, int form);
 
-/* G and G' from the midpoints, form (2.17): for Newton's method. */
+/* G and G' from the midpoints of N terms, form (2.17): for Newton. */
 void adh_load_G_approx (mpfr_t G, mpfr_t dG, const adh_load_series *s,
-                        const mpfr_t x);
+                        const mpfr_t x, long N);
 
-/* A lower bound of delta_0 (2 G + x G')/2 over |x| <= X: positive when
-   P_2 increases with a there. */
-double adh_load_slope_lower (const adh_load_series *s, double X);
+/* A lower bound of delta_0 (2 G + x G')/2 over |x| <= X (K > 0: of the
+   closed form K): positive when P_2 increases with a there; NAN when the
+   terms cannot be cut. */
+double adh_load_slope_lower (const adh_load_series *s, double X, long K);
 
 /* ---------------------------------------------------------------- */
 /* The O((a/h)^2) model (order2.c).                                  */
@@ -216,25 +237,31 @@ double adh_load_slope_lower (const adh_load_series *s, double X);
 typedef struct adh_order2 adh_order2;
 
 /* The physical inputs: m, 1/R, mu = chi c_12/h, beta_j = 2 b_j/h^2, and
-   the material's adh_radius rho. */
+   the material's adh_radius rho (for information only). */
 typedef struct
 {
   adh_ball m, inv_R, mu, beta1, beta2;
   double rho;
 } adh_order2_input;
 
-/* The power series in a of P_2, M_1, psi, c, rho for 0 < a <= amax at
-   about 2^-bits.  ADH_ERANGE: amax beyond the assumed radius (order2.c);
-   ADH_ELIMIT: too many terms. */
+/* The power series in a of P_2, M_1, psi, c, rho, with as many terms as
+   the cut at amax asks for (and half as many again).  ADH_ELIMIT: more
+   than ADH_LOAD_TERMS_LIMIT would be needed. */
 int adh_order2_new (adh_order2 **o, const adh_material *m,
                     const adh_order2_input *in, mpfr_prec_t bits,
                     double amax);
 void adh_order2_free (adh_order2 *o);
 long adh_order2_count (const adh_order2 *o);
-/* P_2(a) as a ball, *terms the terms summed; ADH_ERANGE, ADH_ELIMIT as
-   adh_load_G. */
-int adh_order2_load (adh_ball *P2, long *terms, const adh_order2 *o,
-                     const mpq_t a);
+/* P_2(a) as a ball, cut as adh_load_G_series; second = 1: summed to half
+   as many terms again (the second evaluation of the row).  tr may be
+   NULL.  ADH_ELIMIT: more terms needed. */
+int adh_order2_load (adh_ball *P2, adh_trunc *tr, const adh_order2 *o,
+                     const mpq_t a, int second);
+/* P_2 and dP_2/da from the midpoints, for Newton's method. */
+void adh_order2_approx (mpfr_t P, mpfr_t dP, const adh_order2 *o,
+                        const mpfr_t a);
+/* A lower bound of (dP_2/da)/a over 0 < a <= A; NAN if not cut. */
+double adh_order2_slope_lower (const adh_order2 *o, double A);
 /* In double, for the stresses: psi[k] = p_k (psi(x) = sum p_k x^k,
    k < N), and M_1(a), c(a), rho(a) from N terms. */
 void adh_order2_state (double *psi, double *M1, double *c, double *rho,
@@ -248,7 +275,7 @@ typedef struct
   adh_material mat;
   mpq_t E, h, R;          /* exact */
   mpfr_prec_t bits, prec; /* target and working precision */
-  long K;                 /* 0, or the closed form's K */
+  long K;                 /* 0, or the closed form's K chosen by the user */
   adh_ball chi_c12;      /* quadrature, radius as strip.c says */
   adh_ball mu;           /* chi c_12/h */
   adh_ball mfac;         /* m/(2R) */
@@ -258,16 +285,19 @@ typedef struct
   int order;              /* 1: the paper's model (1.4); 2: with b_1, b_2 */
   adh_order2 *o2;         /* order 2: built on demand for a <= o2_amax */
   double o2_amax;
-  double rho;             /* the radius in mu a */
+  double rho;             /* the radius in mu a (information) */
   adh_load_series *ser;   /* built on demand for |mu a| <= xmax */
   double xmax;
+  double log_tol;         /* the cut's target in G: 2^-(bits + 8) */
 } adh_strip;
 
-/* One row of the load table. */
+/* One row of the load table, by the series route (or the user's closed
+   form K). */
 typedef struct
 {
   adh_ball a, eta, x, P2, P2_hp, ratio;   /* x = mu a */
   long terms;
+  adh_trunc trunc;     /* how G was cut */
   adh_ball P2_o2;      /* order 2: P_2 of the O(eta^2) model */
   long terms_o2;
 } adh_strip_point;
@@ -278,19 +308,98 @@ typedef struct
 int adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
                     const mpq_t h, const mpq_t R, mpfr_prec_t bits, long K);
 void adh_strip_clear (adh_strip *st);
-/* Make the series cover 0 < a <= amax. */
+/* Make the series (and the closed form, and order 2's series) cover
+   0 < a <= amax: rows are added until both routes can be cut there. */
 int adh_strip_prepare (adh_strip *st, const mpq_t amax);
 
 void adh_strip_point_init (adh_strip_point *pt, mpfr_prec_t prec);
 void adh_strip_point_clear (adh_strip_point *pt);
-/* The row at a (pt->a is left alone); status of adh_load_G. */
+/* The row at a (pt->a is left alone), by the series route cut at
+   st->log_tol (the closed form if st->K > 0); status of the cut. */
 int adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a,
                     int form);
-/* The a with P_2(a) = P > 0, verified: pt->a holds a ball around the root
-   and the rest of pt the row at its midpoint.  ADH_EROUND: the bracket
-   could not be verified at this precision; ADH_ERANGE: beyond the radius,
-   or P_2 not shown increasing up to a (the root may not be unique). */
+/* G at x = mu a by the closed form, K automatic (st->K = 0): for the
+   second route of row.c. */
+int adh_strip_G_closed (adh_ball *G, adh_trunc *tr, adh_strip *st,
+                        const adh_ball *x);
+/* The a with P_2(a) = P > 0 (order 2: P2_order2(a) = P), verified: pt->a
+   holds a ball around the root and the rest of pt the row at its
+   midpoint.  ADH_EROUND: the bracket could not be verified at this
+   precision; ADH_ERANGE: P_2 not shown increasing up to a (the root may
+   not be unique). */
 int adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P);
+
+/* ---------------------------------------------------------------- */
+/* The verified load row (row.c): what `adhcoef load` prints, for a C
+   program.  The Ziv loop is inside: the strip is set up at a working
+   precision, every value computed as a ball, and the precision raised
+   until every string is decided (adh_ziv).
+
+   Which digits stand on what (docs/convergence.md, "Which route"):
+   - order 1, K = 0 (default): G by the series (2.19) cut by
+     adh_series_cut, AND G by the closed form (2.22) with K chosen from
+     its deviation; both balls must round to the same string, for P2,
+     P2_halfplane and ratio alike (method "series+closed_form");
+   - order 1, K given: the closed form's load, which is the modified
+     punch's (2.27) (method "closed_form"), with punch_deviation;
+   - order 2: the series in a cut the same way, AND the same series
+     summed to half as many terms again (method "series+longer_series");
+     P2 (of (1.4)) as in the default.
+   The estimates of the cuts are argued, not proven; the agreement of
+   the two routes is what a printed digit rests on. */
+
+#define ADH_LOAD_DIGITS_LIMIT 1000
+
+typedef struct
+{
+  int digits;   /* 1 <= digits <= ADH_LOAD_DIGITS_LIMIT */
+  int order;    /* 1: (1.4), 2: add the O((a/h)^2) model */
+  long K;       /* 0, or the closed form's odd K >= 3 (order 1) */
+} adh_load_opts;
+
+typedef struct
+{
+  /* correctly rounded to opts->digits, as adh_ball_get_str writes them;
+     P2_order2 and order2_change "" unless order 2, punch_deviation ""
+     unless K given */
+  char *a, *eta, *mu_a, *P2, *P2_halfplane, *ratio, *P2_order2;
+  char model_error[32], punch_deviation[32], order2_change[32];
+  const char *method;    /* the routes behind the digits, as above */
+  long terms;            /* series terms summed (order 1) */
+  long K;                /* closed form's K used */
+  long terms_o2;         /* order 2's terms */
+  /* the verified balls (series route); the strings are their roundings */
+  adh_ball ab, P2b, P2_hpb, ratiob, P2_o2b;
+  double eta_d, ratio_d;       /* for plots */
+  double model_rel;            /* model_error/P2 = |b_2| eta^2 */
+  double corr_rel;             /* |P2/P2_halfplane - 1| */
+  int model_warning;           /* model_error >= |P2 - P2_halfplane| */
+  int digits_max;   /* after ADH_ELIMIT: digits the routes fix here (0: none) */
+} adh_load_row;
+
+void adh_load_row_init (adh_load_row *r, int digits);
+void adh_load_row_clear (adh_load_row *r);
+
+/* rows[i] at a[i], i < n, sharing one strip and one Ziv loop (each row
+   initialised with opts->digits).  Every row is computed before the
+   call returns, so a caller prints all or nothing.  ADH_ERANGE: an a/h
+   >= 1 (the thick-strip model does not apply) or K with order 2;
+   ADH_ELIMIT: at a[*failed] the routes cannot fix opts->digits digits
+   (rows[*failed].digits_max says how many they fix; 0 if none);
+   ADH_EPREC: undecided within the precision cap; failed may be NULL. */
+int adh_load_table (adh_load_row *rows, long *failed, const adh_material *m,
+                    const mpq_t E, const mpq_t h, const mpq_t R,
+                    const mpq_t *a, long n, const adh_load_opts *opts);
+/* One row. */
+int adh_load_eval (adh_load_row *row, const adh_material *m, const mpq_t E,
+                   const mpq_t h, const mpq_t R, const mpq_t a,
+                   const adh_load_opts *opts);
+/* The inverse: the row at the a with P_2(a) = P (order 2: P2_order2(a) =
+   P), a verified and rounded like the rest.  ADH_ERANGE: no unique root
+   shown, or the root has a/h >= 1; else as adh_load_table. */
+int adh_load_solve (adh_load_row *row, const adh_material *m, const mpq_t E,
+                    const mpq_t h, const mpq_t R, const mpq_t P,
+                    const adh_load_opts *opts);
 
 /* ---------------------------------------------------------------- */
 /* Contact stresses (stress.c), in double complex arithmetic inside;

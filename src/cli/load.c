@@ -1,6 +1,7 @@
 /* load.c -- adhcoef load: the load P_2(a) of a parabolic punch on a
-   thick strip, from (2.17) and the series (2.19), verified (src/load.c,
-   src/strip.c), or its inverse a(P). */
+   thick strip, or its inverse a(P).  Parsing and formatting only: the
+   rows, their verification and the model error come from the library
+   (adh_load_table, adh_load_solve in src/strip/row.c). */
 #define _POSIX_C_SOURCE 200809L
 #include <getopt.h>
 #include <math.h>
@@ -9,13 +10,12 @@
 #include "cli.h"
 #include "adhcoef_strip.h"
 
-#define LOAD_DIGITS_LIMIT 1000
 #define LOAD_COUNT_LIMIT 100000L
-#define NCOL 11
+#define NCOL 13
 
 static const char *col_name[NCOL] = {
   "a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "terms", "model_error",
-  "punch_deviation", "P2_order2", "order2_change"
+  "punch_deviation", "P2_order2", "order2_change", "K", "method"
 };
 
 typedef struct
@@ -28,13 +28,6 @@ typedef struct
   int col[NCOL], ncol;     /* the columns printed */
 } load_args;
 
-typedef struct
-{
-  char *s[NCOL];
-  double eta, ratio;
-  double model_rel;   /* model_error/P2 = |b_2| eta^2 */
-} load_row;
-
 static void
 load_usage (FILE *fp)
 {
@@ -46,46 +39,50 @@ load_usage (FILE *fp)
     "\n"
     "The load per unit length P_2 needed for a contact half-width a of a rigid\n"
     "parabolic punch (radius R) pressed with adhesion into a strip of thickness\n"
-    "h bonded to a rigid base: (2.17) of the paper with psi from the series\n"
-    "(2.19) in mu = chi c_12/h.  P_2 = (m a^2/(2R)) G(mu a), m = pi E/(2(1-nu^2))\n"
-    "(plane strain; pi E/2 in plane stress).  Units: E any pressure unit; h, R,\n"
-    "a one length unit; P_2 in E times length.\n"
+    "h bonded to a rigid base: (2.17) of the paper, the model (1.4), with psi\n"
+    "from the series (2.19) in mu = chi c_12/h.  P_2 = (m a^2/(2R)) G(mu a),\n"
+    "m = pi E/(2(1-nu^2)) (plane strain; pi E/2 in plane stress).  Units: E any\n"
+    "pressure unit; h, R, a one length unit; P_2 in E times length.\n"
     "\n"
-    "Columns: a, eta = a/h, mu_a = mu a, P2, P2_halfplane = m a^2/(2 R delta_1)\n"
-    "(the limit h -> oo), ratio = P2/P2_halfplane, terms (of the series summed),\n"
-    "model_error = |b_2| eta^2 P2, an estimate of the O(eta^2) term that the\n"
-    "kernel expansion (1.2) drops: P2 is the model's load to the digits printed,\n"
-    "and the model is this far from the strip.  With --closed-form also\n"
+    "Columns: a, eta = a/h, mu_a = mu a, P2 (the model (1.4)), P2_halfplane =\n"
+    "m a^2/(2 R delta_1) (the limit h -> oo), ratio = P2/P2_halfplane, terms\n"
+    "(of the series summed), model_error = |b_2| eta^2 P2, an estimate of the\n"
+    "O(eta^2) term that the kernel expansion (1.2) drops, K (the closed form's\n"
+    "K) and method (the routes behind the digits).  With --closed-form also\n"
     "punch_deviation = |r_K| |mu a|^(K-1), the largest relative difference of\n"
-    "the slope of the modified punch (2.27) from the parabola's over the contact.\n"
-    "With --order 2 also P2_order2, the load of the O(eta^2) model that keeps\n"
-    "b_1, b_2 of the kernels (docs/math.md; verified like P2, its series in a\n"
-    "bounded the same way), and order2_change = P2_order2/P2 - 1 (4 digits,\n"
-    "resolved by the balls): how much the term the paper drops moves the load.\n"
+    "the slope of the modified punch (2.27) from the parabola's.  With\n"
+    "--order 2 also P2_order2, the load of the O(eta^2) model that keeps b_1,\n"
+    "b_2 of the kernels (docs/math.md), and order2_change = P2_order2/P2 - 1\n"
+    "(4 digits): how much the term the paper drops moves the load.\n"
     "\n"
-    "Verification: every printed digit is correctly rounded from a ball that\n"
-    "holds the terms of the series rigorously, chi c_12 to its quadrature\n"
-    "estimate times 2^%d (as in 'adhcoef constants'), and the tail of the\n"
-    "series by a bound that assumes |t_n| <= C (%.2f/rho)^n beyond the terms\n"
-    "computed, rho the radius of convergence in |mu| a (docs/convergence.md).\n"
-    "Refused: a/h >= 1 (the thick-strip model (1.3) does not apply), and\n"
-    "|mu| a >= rho/%.2f (the series diverges or converges too slowly to be\n"
-    "bounded): use --closed-form K there.  A warning is printed when\n"
-    "model_error exceeds 1%% of P2.\n"
+    "Verification (docs/convergence.md): every printed digit of P2 and ratio is\n"
+    "the correct rounding of two balls that agree: the series summed to where\n"
+    "its terms have fallen below the target (at most to its smallest term),\n"
+    "and the closed form (2.22) with K chosen from its deviation (method\n"
+    "series+closed_form); both hold the terms rigorously and chi c_12 to its\n"
+    "quadrature estimate times 2^%d, and each its truncation by an argued\n"
+    "estimate.  P2_order2: its series in a, cut the same way, and summed to\n"
+    "half as many terms again.  --closed-form K gives the modified punch's\n"
+    "own load.  Refused: a/h >= 1 (the thick-strip model (1.3) does not\n"
+    "apply), and more digits than the series fixes at that a/h (the message\n"
+    "says how many it fixes).  A whole --a range is computed before anything\n"
+    "is printed: a row that fails fails the command, with no output.  A\n"
+    "warning is printed when model_error is not below the strip correction\n"
+    "|P2 - P2_halfplane|: the digits are (1.4)'s, but (1.4) does not resolve\n"
+    "the thickness effect there (try --order 2).\n"
     "\n"
     CLI_STRIP_USAGE
     "  --a A             one half-width, or COUNT >= 2 equally spaced values\n"
     "                    from A0 to A1 > A0 (COUNT <= %ld)\n"
-    "  --load P          solve P_2(a) = P > 0 for a (verified likewise)\n"
+    "  --load P          solve P_2(a) = P > 0 for a (with --order 2:\n"
+    "                    P2_order2(a) = P), verified likewise\n"
     "  --order N         1 (default): the paper's model (1.4); 2: add the\n"
-    "                    O((a/h)^2) model's columns (not with --load or\n"
-    "                    --closed-form)\n"
+    "                    O((a/h)^2) model's columns (not with --closed-form)\n"
     "  --digits D        1 <= D <= %d (default 16)\n"
-    "  --format F        csv (default) or json\n"
+    "  --format F        csv (default) or json (numbers as strings)\n"
     "  --plot FILE.svg   draw P2/P2_halfplane against a/h\n"
     "  -o FILE           write FILE atomically instead of standard output\n",
-    ADH_CONST_SAFETY_BITS, ADH_RADIUS_MARGIN, ADH_RADIUS_MARGIN,
-    LOAD_COUNT_LIMIT, LOAD_DIGITS_LIMIT);
+    ADH_CONST_SAFETY_BITS, LOAD_COUNT_LIMIT, ADH_LOAD_DIGITS_LIMIT);
 }
 
 /* --a A or --a A0:A1:COUNT. */
@@ -147,218 +144,76 @@ a_value (mpq_t a, const load_args *g, long i)
   mpq_clear (t);
 }
 
-/* A ball to a string of the chosen digits; ADH_EROUND if undecided. */
-static int
-ball_str (char *buf, const adh_ball *b, int digits, mpfr_prec_t prec)
+/* The value of column j of a row. */
+static const char *
+cell (char *buf, const adh_load_row *r, int j)
 {
-  adh_ball t;
-  int st;
-  mpfr_init2 (t.mid, prec);
-  adh_ball_set (&t, b);
-  st = adh_ball_get_str (buf, &t, digits);
-  mpfr_clear (t.mid);
-  return st;
+  switch (j)
+    {
+    case 0: return r->a;
+    case 1: return r->eta;
+    case 2: return r->mu_a;
+    case 3: return r->P2;
+    case 4: return r->P2_halfplane;
+    case 5: return r->ratio;
+    case 6: sprintf (buf, "%ld", r->terms); return buf;
+    case 7: return r->model_error;
+    case 8: return r->punch_deviation;
+    case 9: return r->P2_order2;
+    case 10: return r->order2_change;
+    case 11: sprintf (buf, "%ld", r->K); return buf;
+    default: return r->method;
+    }
 }
 
 static void
-rows_free (load_row *rows, long n)
+write_csv (FILE *fp, const adh_load_row *rows, long n, const load_args *g)
 {
-  for (long i = 0; i < n; i++)
-    for (int j = 0; j < NCOL; j++)
-      free (rows[i].s[j]);
-  free (rows);
-}
-
-/* Format one computed point; ADH_EROUND if a value is undecided. */
-static int
-format_row (load_row *r, const adh_strip_point *pt, const adh_strip *st,
-            const load_args *g)
-{
-  const adh_ball *b[6] = { &pt->a, &pt->eta, &pt->x, &pt->P2, &pt->P2_hp,
-                            &pt->ratio };
-  int s = ADH_OK;
-  for (int j = 0; j < 6 && s == ADH_OK; j++)
-    s = ball_str (r->s[j], b[j], g->digits, st->prec);
-  if (s != ADH_OK)
-    return s;
-  sprintf (r->s[6], "%ld", pt->terms);
-  {
-    /* |b_2| eta^2 P2 and P2_order2/P2 - 1 in MPFR: a load near 1e-600
-       must not print 0 or nan */
-    mpfr_t t, u;
-    mpfr_inits2 (64, t, u, (mpfr_ptr) 0);
-    mpfr_sqr (t, pt->eta.mid, MPFR_RNDN);
-    mpfr_mul (t, t, pt->P2.mid, MPFR_RNDN);
-    mpfr_mul (t, t, st->b2x.mid, MPFR_RNDN);
-    mpfr_abs (t, t, MPFR_RNDN);
-    mpfr_sprintf (r->s[7], "%.2Re", t);
-    mpfr_clears (t, u, (mpfr_ptr) 0);
-  }
-  if (g->order == 2)
-    {
-      /* P2_order2/P2 - 1 from the balls, to 4 digits; refine (Ziv) while
-         the balls cannot resolve it (a/h tiny) */
-      adh_ball d;
-      int rs;
-      adh_ball_init (&d, st->prec);
-      adh_ball_sub (&d, &pt->P2_o2, &pt->P2);
-      rs = adh_ball_div (&d, &d, &pt->P2);
-      if (rs == ADH_OK && d.rad != 0)
-        {
-          /* resolved: radius below 1e-5 of the value */
-          mpfr_t t, r;
-          mpfr_inits2 (64, t, r, (mpfr_ptr) 0);
-          mpfr_abs (t, d.mid, MPFR_RNDD);
-          mpfr_mul_d (t, t, 1e-5, MPFR_RNDD);
-          adh_ball_get_rad (r, &d);
-          if (mpfr_cmp (r, t) > 0)
-            rs = ADH_EROUND;
-          mpfr_clears (t, r, (mpfr_ptr) 0);
-        }
-      if (rs == ADH_OK)
-        mpfr_sprintf (r->s[10], "%.3Re", d.mid);
-      adh_ball_clear (&d);
-      if (rs != ADH_OK)
-        return ADH_EROUND;
-    }
-  if (g->s.K > 0)
-    {
-      /* |r_K| |mu a|^(K-1) */
-      adh_ball rk;
-      mpfr_t t;
-      adh_ball_init (&rk, 64);
-      mpfr_init2 (t, 64);
-      adh_load_series_rK (&rk, st->ser);
-      mpfr_abs (t, pt->x.mid, MPFR_RNDN);
-      mpfr_pow_ui (t, t, (unsigned long) g->s.K - 1, MPFR_RNDN);
-      mpfr_mul (t, t, rk.mid, MPFR_RNDN);
-      mpfr_abs (t, t, MPFR_RNDN);
-      mpfr_sprintf (r->s[8], "%.2Re", t);
-      mpfr_clear (t);
-      adh_ball_clear (&rk);
-    }
-  else
-    r->s[8][0] = '\0';
-  if (g->order == 2)
-    {
-      if ((s = ball_str (r->s[9], &pt->P2_o2, g->digits, st->prec)) != ADH_OK)
-        return s;
-    }
-  r->eta = mpfr_get_d (pt->eta.mid, MPFR_RNDN);
-  r->model_rel = fabs (st->b2) * r->eta * r->eta;
-  r->ratio = mpfr_get_d (pt->ratio.mid, MPFR_RNDN);
-  return ADH_OK;
-}
-
-static int
-refuse_point (int s, const adh_strip *st, const char *what, const char *val)
-{
-  if (s == ADH_ERANGE)
-    cli_error ("%s = %s: |mu| a reaches rho/%.2f = %.3g, where rho = %.4g is "
-               "the radius of convergence of the series (2.19) in |mu| a for "
-               "this material (docs/convergence.md); use a thicker strip, a "
-               "smaller load or --closed-form K", what, val, ADH_RADIUS_MARGIN,
-               st->rho / ADH_RADIUS_MARGIN, st->rho);
-  else if (s == ADH_ELIMIT)
-    cli_error ("%s = %s: the series needs more than %ld terms so close to its "
-               "radius (rho = %.4g in |mu| a); use --closed-form K", what, val,
-               ADH_LOAD_TERMS_LIMIT, st->rho);
-  else
-    return cli_report_status (s, -1, "the load");
-  return CLI_RUNTIME;
-}
-
-/* All rows at `bits`; ADH_EROUND to retry with more, CLI_* codes
-   (negated) for a refusal already reported. */
-static int
-compute (load_row *rows, long *nrows, const load_args *g, mpfr_prec_t bits)
-{
-  adh_strip st;
-  adh_strip_point pt;
-  mpq_t a;
-  int s;
-  char val[64];
-
-  s = adh_strip_init (&st, &g->s.m, g->s.qE, g->s.qh, g->s.qR, bits, g->s.K);
-  if (s != ADH_OK)
-    {
-      adh_strip_clear (&st);
-      cli_report_status (s, -1, "chi c_12");
-      return -CLI_RUNTIME;
-    }
-  adh_strip_point_init (&pt, st.prec);
-  st.order = (int) g->order;
-  mpq_init (a);
-  if (g->load)
-    {
-      *nrows = 1;
-      s = adh_strip_solve (&pt, &st, g->qP);
-      if (s == ADH_OK)
-        s = format_row (&rows[0], &pt, &st, g);
-      if (s != ADH_OK && s != ADH_EROUND)
-        s = -refuse_point (s, &st, "--load", g->load);
-    }
-  else
-    {
-      a_value (a, g, g->count - 1);
-      s = adh_strip_prepare (&st, a);
-      *nrows = g->count;
-      for (long i = 0; i < g->count && s == ADH_OK; i++)
-        {
-          a_value (a, g, i);
-          adh_ball_set_q (&pt.a, a);
-          s = adh_strip_load (&pt, &st, a, ADH_LOAD_FORM_217);
-          if (s == ADH_OK)
-            s = format_row (&rows[i], &pt, &st, g);
-        }
-      if (s != ADH_OK && s != ADH_EROUND)
-        {
-          mpfr_t t;
-          mpfr_init2 (t, 64);
-          mpfr_set_q (t, a, MPFR_RNDN);
-          mpfr_sprintf (val, "%.6Rg", t);
-          mpfr_clear (t);
-          s = -refuse_point (s, &st, "a", val);
-        }
-    }
-  mpq_clear (a);
-  adh_strip_point_clear (&pt);
-  adh_strip_clear (&st);
-  return s;
-}
-
-static void
-write_csv (FILE *fp, const load_row *rows, long n, const load_args *g)
-{
+  char buf[32];
   for (int j = 0; j < g->ncol; j++)
     fprintf (fp, "%s%s", j ? "," : "", col_name[g->col[j]]);
   fputc ('\n', fp);
   for (long i = 0; i < n; i++)
     for (int j = 0; j < g->ncol; j++)
-      fprintf (fp, "%s%s", rows[i].s[g->col[j]], j + 1 < g->ncol ? "," : "\n");
+      {
+        const char *v = cell (buf, &rows[i], g->col[j]);
+        /* the method holds no comma but may hold a space */
+        fprintf (fp, "%s%s", v, j + 1 < g->ncol ? "," : "\n");
+      }
 }
 
 static void
-write_json (FILE *fp, const load_row *rows, long n, const load_args *g)
+write_json (FILE *fp, const adh_load_row *rows, long n, const load_args *g)
 {
+  char buf[32];
   fputs ("{\n  \"material\": \"", fp);
   cli_material_describe (fp, &g->s.m);
   fprintf (fp, "\",\n  \"E\": \"%s\", \"h\": \"%s\", \"R\": \"%s\",\n"
-           "  \"digits\": %d,\n  \"rows\": [\n", g->s.E, g->s.h, g->s.R,
-           g->digits);
+           "  \"digits\": %d,\n", g->s.E, g->s.h, g->s.R, g->digits);
+  fprintf (fp, "  \"model\": {\"P2\": \"(1.4)\"%s},\n",
+           g->order == 2 ? ", \"P2_order2\": \"O((a/h)^2)\"" : "");
+  fprintf (fp, "  \"method\": \"%s\",\n  \"rows\": [\n",
+           n > 0 ? rows[0].method : "");
   for (long i = 0; i < n; i++)
     {
       fputs ("    {", fp);
       for (int j = 0; j < g->ncol; j++)
-        fprintf (fp, "%s\"%s\": %s", j ? ", " : "", col_name[g->col[j]],
-                 rows[i].s[g->col[j]]);
+        {
+          int c = g->col[j];
+          const char *v = cell (buf, &rows[i], c);
+          /* counts as JSON numbers (as `values` writes n), values as strings */
+          if (c == 6 || c == 11)
+            fprintf (fp, "%s\"%s\": %s", j ? ", " : "", col_name[c], v);
+          else
+            fprintf (fp, "%s\"%s\": \"%s\"", j ? ", " : "", col_name[c], v);
+        }
       fprintf (fp, "}%s\n", i + 1 < n ? "," : "");
     }
   fputs ("  ]\n}\n", fp);
 }
 
 static int
-plot (const load_row *rows, long n, const char *path)
+plot (const adh_load_row *rows, long n, const char *path)
 {
   double *x = malloc ((size_t) n * sizeof *x), *y = malloc ((size_t) n * sizeof *y);
   cli_plot p = { "P2 / P2_halfplane against a/h", "a/h", "P2 / P2_halfplane",
@@ -372,7 +227,7 @@ plot (const load_row *rows, long n, const char *path)
       return CLI_RUNTIME;
     }
   for (long i = 0; i < n; i++)
-    x[i] = rows[i].eta, y[i] = rows[i].ratio;
+    x[i] = rows[i].eta_d, y[i] = rows[i].ratio_d;
   st = cli_plot_write (&p, path);
   free (x);
   free (y);
@@ -396,10 +251,10 @@ validate (load_args *g)
     return st;
   if (g->a && (st = parse_a (g)) != CLI_OK)
     return st;
-  if (g->order == 2 && (g->s.K > 0 || g->load))
+  if (g->order == 2 && g->s.K > 0)
     {
-      cli_error ("--order 2: not with %s (the O((a/h)^2) model is solved for "
-                 "the parabola, a given)", g->s.K > 0 ? "--closed-form" : "--load");
+      cli_error ("--order 2: not with --closed-form (the O((a/h)^2) model is "
+                 "solved for the parabola)");
       return CLI_USAGE;
     }
   g->ncol = 0;
@@ -409,80 +264,117 @@ validate (load_args *g)
     g->col[g->ncol++] = 8;
   if (g->order == 2)
     g->col[g->ncol++] = 9, g->col[g->ncol++] = 10;
+  g->col[g->ncol++] = 11;
+  g->col[g->ncol++] = 12;
   if (g->a)
     return cli_strip_check_eta (&g->s, g->a1, g->count > 1 ? "--a (A1)" : "--a");
   return CLI_OK;
 }
 
+/* The message of a failed computation at a (NULL: the inverse). */
+static int
+refuse (int s, const adh_load_row *r, const load_args *g, const mpq_t a)
+{
+  char what[80];
+  if (a)
+    {
+      mpfr_t t, e;
+      mpfr_inits2 (64, t, e, (mpfr_ptr) 0);
+      mpfr_set_q (t, a, MPFR_RNDN);
+      mpfr_set_q (e, a, MPFR_RNDN);
+      mpfr_div_q (e, e, g->s.qh, MPFR_RNDN);
+      mpfr_snprintf (what, sizeof what, "a = %.6Rg (a/h = %.4Rg)", t, e);
+      mpfr_clears (t, e, (mpfr_ptr) 0);
+    }
+  else
+    snprintf (what, sizeof what, "--load %.40s", g->load);
+  if (s == ADH_ELIMIT && r->digits_max > 0)
+    cli_error ("%s: the series (2.19) and the closed form (2.22) fix only %d "
+               "digits of the load of (1.4) here (their terms are smallest "
+               "there); use --digits %d or fewer, or a thicker strip", what,
+               r->digits_max, r->digits_max);
+  else if (s == ADH_ELIMIT)
+    cli_error ("%s: the series (2.19) does not fix the load here, not even "
+               "to 1 digit (%s); use a thicker strip", what,
+               "its terms do not fall far enough before they turn up");
+  else if (s == ADH_ERANGE && !a)
+    cli_error ("%s: no unique a with a/h < 1 was found for this load (the "
+               "thick-strip model (1.3) needs a/h < 1); use a smaller load "
+               "or a thicker strip", what);
+  else if (s == ADH_ERANGE)
+    cli_error ("%s: a/h >= 1: the thick-strip model (1.3) does not apply",
+               what);
+  else
+    return cli_report_status (s, -1, "the load");
+  return CLI_RUNTIME;
+}
+
 static int
 run (load_args *g)
 {
-  load_row *rows;
-  long n = g->load ? 1 : g->count, nrows = 0;
-  mpfr_prec_t bits = adh_target_bits_for_digits (g->digits) + 8;
-  int st = ADH_EROUND;
+  long n = g->load ? 1 : g->count, failed = -1;
+  adh_load_row *rows = calloc ((size_t) n, sizeof *rows);
+  mpq_t *a = calloc ((size_t) n, sizeof *a);
+  adh_load_opts opts;
+  int st = CLI_OK, s;
   cli_out o;
 
-  rows = calloc ((size_t) n, sizeof *rows);
-  if (rows == NULL)
+  if (rows == NULL || a == NULL)
     {
+      free (rows);
+      free (a);
       cli_error ("out of memory");
       return CLI_RUNTIME;
     }
   for (long i = 0; i < n; i++)
-    for (int j = 0; j < NCOL; j++)
-      if ((rows[i].s[j] = malloc (ADH_STR_SIZE (g->digits))) == NULL)
-        {
-          rows_free (rows, n);
-          cli_error ("out of memory");
-          return CLI_RUNTIME;
-        }
-  /* Ziv: double the precision until every value is decided */
-  for (int attempt = 0; attempt < 4 && st == ADH_EROUND; attempt++, bits *= 2)
-    st = compute (rows, &nrows, g, bits);
-  if (st < 0)
     {
-      rows_free (rows, n);
-      return -st;
+      adh_load_row_init (&rows[i], g->digits);
+      mpq_init (a[i]);
+      a_value (a[i], g, i);
     }
-  if (st != ADH_OK)
-    {
-      rows_free (rows, n);
-      return cli_report_status (st == ADH_EROUND ? ADH_EPREC : st, -1,
-                                "the load");
-    }
+  opts.digits = g->digits;
+  opts.order = (int) g->order;
+  opts.K = g->s.K;
   if (g->load)
+    s = adh_load_solve (&rows[0], &g->s.m, g->s.qE, g->s.qh, g->s.qR, g->qP,
+                        &opts);
+  else
+    s = adh_load_table (rows, &failed, &g->s.m, g->s.qE, g->s.qh, g->s.qR,
+                        (const mpq_t *) a, n, &opts);
+  if (s != ADH_OK)
     {
-      /* the solved a must be in the model's range too */
-      if (rows[0].eta >= 1)
-        {
-          cli_error ("--load: a/h = %.4g >= 1: the thick-strip model (1.3) "
-                     "does not apply", rows[0].eta);
-          rows_free (rows, n);
-          return CLI_RUNTIME;
-        }
+      st = refuse (s, failed >= 0 ? &rows[failed] : &rows[0], g,
+                   g->load ? NULL : failed >= 0 ? a[failed] : a[0]);
+      goto out;
     }
-  for (long i = 0; i < nrows; i++)
-    if (rows[i].model_rel > 0.01)
+  for (long i = 0; i < n; i++)
+    if (rows[i].model_warning)
       {
-        cli_error ("warning: at a/h = %.4g the O((a/h)^2) term that (1.2) "
-                   "drops is %.2g%% of the load (column model_error)",
-                   rows[i].eta, 100 * rows[i].model_rel);
+        cli_error ("warning: at a/h = %.4g model_error (%.2g %% of P2, the "
+                   "O((a/h)^2) term that (1.2) drops) is not below the strip "
+                   "correction |P2/P2_halfplane - 1| = %.2g %%: the digits "
+                   "are those of (1.4), which does not resolve the thickness "
+                   "effect there (see --order 2)", rows[i].eta_d,
+                   100 * rows[i].model_rel, 100 * rows[i].corr_rel);
         break;
       }
   if ((st = cli_out_open (&o, g->out)) != CLI_OK)
-    {
-      rows_free (rows, n);
-      return st;
-    }
+    goto out;
   if (g->format == CLI_FMT_JSON)
-    write_json (o.fp, rows, nrows, g);
+    write_json (o.fp, rows, n, g);
   else
-    write_csv (o.fp, rows, nrows, g);
+    write_csv (o.fp, rows, n, g);
   st = cli_out_commit (&o);
   if (st == CLI_OK && g->plot)
-    st = plot (rows, nrows, g->plot);
-  rows_free (rows, n);
+    st = plot (rows, n, g->plot);
+out:
+  for (long i = 0; i < n; i++)
+    {
+      adh_load_row_clear (&rows[i]);
+      mpq_clear (a[i]);
+    }
+  free (rows);
+  free (a);
   return st;
 }
 
@@ -523,7 +415,7 @@ cli_load (int argc, char **argv)
         case 'o': g.out = optarg; break;
         case 'p': g.plot = optarg; break;
         case 'd':
-          st = cli_parse_long (&digits, "--digits", optarg, 1, LOAD_DIGITS_LIMIT);
+          st = cli_parse_long (&digits, "--digits", optarg, 1, ADH_LOAD_DIGITS_LIMIT);
           break;
         case 'O':
           st = cli_parse_long (&g.order, "--order", optarg, 1, 2);

@@ -1,4 +1,5 @@
-/* load.c -- the load P_2(a) of the parabolic punch as a series in x = mu a.
+/* load.c -- the load P_2(a) of the parabolic punch as a series in x = mu a,
+   and the closed form (2.22) beside it.
 
    With psi(x) = sum_n mu^n A_{n+1}^0 x^{n+1}/R and L1(a; x^j) = a^j delta_j,
    L2(a; x^j) = a^{j+1} gamma_{j+1} (docs/math.md), the load (2.17) is
@@ -6,82 +7,55 @@
        G(x) = (2/delta_0) [delta_0 (1 + tau^2)/2 + sum_n x^n tI_n],
        tI_n = A_{n+1}^0 (tau delta_{n+1} - gamma_{n+2})        (form 2.17).
    A second form comes from the equilibrium of the loads before P_2 is
-   eliminated (docs/math.md, "The load"): P_2 (1 + mu tau a) =
-   (m/delta_0) [int_0^a x g'(x) cos(alpha)/sqrt(a^2 - x^2) dx - L2(a; psi)],
+   eliminated (docs/math.md, "The load"):
        G(x) = 2/(delta_0 (1 + tau x)) [delta_2 - sum_n x^n tII_n],
        tII_n = A_{n+1}^0 gamma_{n+2}                            (form P).
-   The two agree wherever (2.16) holds, i.e. for the whole series, and
-   differ for a truncated one by its residual: they check each other.
+   The two agree for the whole series and differ for a truncated one by
+   its residual in (2.16).
 
-   The modified punch (2.27) of odd K >= 3 has the finite solution (2.22),
-   psi = sum_{n <= K-2} mu^n A_{n+1}^0 x^{n+1}/R + mu^(K-1) A_K^+ x^K/R,
-   and g' gains mu^(K-1) r_K x^K/R; the same two forms give
-       G = (2/delta_0) [delta_0 (1 + tau^2)/2 + sum_{n <= K-2} x^n tI_n
-           + x^(K-1) (r_K (delta_{K+1} + tau gamma_K)
-                      + A_K^+ (tau delta_K - gamma_{K+1}))],
-       G = 2/(delta_0 (1 + tau x)) [delta_2 - sum_{n <= K-2} x^n tII_n
-           + x^(K-1) (r_K delta_{K+1} - A_K^+ gamma_{K+1})],
-   equal to the working precision since (2.28) holds exactly.
+   The modified punch (2.27) of odd K >= 3 has the finite solution (2.22);
+   the same two forms give
+       G_K = (2/delta_0) [delta_0 (1 + tau^2)/2 + sum_{n <= K-2} x^n tI_n
+             + x^(K-1) (r_K (delta_{K+1} + tau gamma_K)
+                        + A_K^+ (tau delta_K - gamma_{K+1}))],
+       G_K = 2/(delta_0 (1 + tau x)) [delta_2 - sum_{n <= K-2} x^n tII_n
+             + x^(K-1) (r_K delta_{K+1} - A_K^+ gamma_{K+1})],
+   equal to the working precision since (2.28) holds exactly.  Rows
+   0..nrows of the engine give every term n <= nrows - 2 and the pieces of
+   every odd K <= nrows - 1, so one stream serves both routes.
 
-   Truncation.  The terms are verified balls from the engine; the tail
-   sum_{n >= N} x^n t_n is bounded by C q^N/(1 - q), q = |x| B with
-   B = ADH_RADIUS_MARGIN/rho(tau) (radius.c) and C = max |t_n|/B^n over
-   the terms computed, at least twice as many as are summed.  That
-   |t_n| <= C B^n holds beyond them is the one assumption: it rests on
-   limsup |t_n|^(1/n) = 1/rho (docs/convergence.md), with the margin
-   covering the approach to the limit (at nu = 0, where the limit is
-   reached by n = 1000, the largest |A_n^0|^(1/n) exceeds 1/rho by 0.7 %).
-   |x| B >= 1 is refused: beyond the margin the series is not summed. */
+   Truncation (docs/convergence.md, "The plateau").  The radius rho of the
+   series in x is finite, but it is set by the terms near n ~ 10^3 (nu = 0)
+   to 10^108 (nu = 0.49); long before, |x^(n+1) t_(n+1)/(x^n t_n)| =
+   |x| |tau + tan psi_n| (1 + O(1/n)) with the phase psi_n moving by
+   tau/(2n) per term, so the terms fall geometrically over a long
+   plateau.  The series is summed to the first N where the estimate of
+   adh_series_cut meets the target, or to its smallest term; the closed
+   form's K is chosen the same way from its deviation.  Neither estimate
+   is a proof; both are rounded to the same digits before a digit is
+   printed (row.c), the rule the kernel constants follow. */
 #include <math.h>
 #include <stdlib.h>
-#include "adhcoef_strip.h"
-
-#define LOAD_DONE 1000   /* the callback's "enough rows" */
+#include "strip/impl.h"
 
 struct adh_load_series
 {
   mpfr_prec_t prec;
-  long K;                  /* 0: the series; odd >= 3: the closed form */
+  long nrows;              /* rows 0..nrows were read */
   long n, alloc;           /* terms stored: tI[0..n-1], tII[0..n-1] */
   adh_ball *tI, *tII;
+  double *lI, *lII;        /* ln of upper bounds of |tI_k|, |tII_k| */
   mpfr_t *A;               /* A[k] = A_{k+1}^0 (midpoints), for psi */
+  /* closed form, indexed by K (odd, 3 <= K < kalloc): the x^(K-1) pieces */
+  long kalloc, kmax;
+  adh_ball *eI, *eII, *rK, *ApK;
+  double *lr;              /* ln |r_K| (upper bound) */
   adh_ball tau, delta0, delta1, delta2, half_c;   /* half_c = delta_0 (1 + tau^2)/2 */
-  adh_ball eI, eII, rK;   /* closed form: the x^(K-1) terms and r_K */
-  double rho, log_B, log_C[2];
-  double target;           /* ln of the absolute tolerance of the sums */
-  double xmax;
   int tau_zero;
   /* the engine's stream */
-  adh_ball A_prev, d_prev, g_K, d_K, Aplus_K;
+  adh_ball A_prev, d_prev, g_prev;
   int status;
 };
-
-static int
-grow (adh_load_series *s)
-{
-  long alloc = s->alloc ? 2 * s->alloc : 64;
-  adh_ball *a = realloc (s->tI, (size_t) alloc * sizeof *a);
-  adh_ball *b;
-  if (a == NULL)
-    return ADH_ENOMEM;
-  s->tI = a;
-  b = realloc (s->tII, (size_t) alloc * sizeof *b);
-  if (b == NULL)
-    return ADH_ENOMEM;
-  s->tII = b;
-  mpfr_t *c = realloc (s->A, (size_t) alloc * sizeof *c);
-  if (c == NULL)
-    return ADH_ENOMEM;
-  s->A = c;
-  for (long i = s->alloc; i < alloc; i++)
-    {
-      adh_ball_init (&s->tI[i], s->prec);
-      adh_ball_init (&s->tII[i], s->prec);
-      mpfr_init2 (s->A[i], s->prec);
-    }
-  s->alloc = alloc;
-  return ADH_OK;
-}
 
 /* ln(|mid| + rad), -inf for 0. */
 static double
@@ -97,103 +71,205 @@ log_mag (const adh_ball *b)
   return d == 0 ? -INFINITY : log (d) + (double) e * ADH_LN2;
 }
 
-/* The smallest N with C q^N/(1 - q) <= e^target, or -1 if q >= 1. */
-static long
-terms_needed (double log_C, double q, double target)
+/* The one truncation rule of the strip's series (load.c, order2.c).
+
+   Terms T_k with ln |T_k| <= lt[k] + k lx, k < n.  With
+       q_N = max_{N-3 <= k <= N} |T_k/T_{k-1}|   (0 where T_k = 0),
+   the tail sum_{k >= N} T_k is estimated by
+       E_N = 4 |T_N|/(1 - q_N)   (q_N < 1):
+   the geometric bound with the current ratio, times 4 for its slow drift
+   (the ratio follows a phase moving by tau/(2k) per term in the load
+   series; in the O((a/h)^2) series the same ratio plus the b_j coupling).
+   (A zero term counts as ratio 0 and is no cut; the next nonzero one is
+   compared per index with the last nonzero one.)  A series that ends
+   (tau = 0) is the caller's case.  The cut is the first N >= nmin with ln E_N <= log_tol.  If the terms
+   turn up first (|T_k| above 2^32 times their smallest so far), the cut
+   is the point of the smallest E_N and tr->limited says the target is out
+   of reach.  ADH_ELIMIT: neither happened within the n terms given (ask
+   for more).  The terms past the cut are never summed: the work follows
+   the terms, not a bound on the radius. */
+int
+adh_series_cut (adh_trunc *tr, const double *lt, long n, double lx,
+                double log_tol, long nmin)
 {
-  double n;
-  if (!(q < 1))
-    return -1;
-  if (q == 0 || log_C == -INFINITY)
-    return 1;
-  n = ceil ((target - log_C + log1p (-q)) / log (q));
-  return n < 1 ? 1 : n > 1e15 ? (long) 1e15 : (long) n;
+  double best = INFINITY, tmin = INFINITY;
+  long bestN = -1;
+
+  if (nmin < 1)
+    nmin = 1;
+  for (long N = 1; N < n; N++)
+    {
+      double t = lt[N] + N * lx, q = 0, l;
+      if (lt[N] == -INFINITY)
+        continue;   /* no estimate from a zero term */
+      for (long k = N - 3; k <= N; k++)
+        {
+          /* the ratio per index to the nearest nonzero term before k (a
+             series in a^2 has zeros between its terms) */
+          double r = INFINITY;
+          long j = k - 1;
+          if (k < 1)
+            continue;
+          while (j >= 0 && lt[j] == -INFINITY)
+            j--;
+          if (lt[k] == -INFINITY)
+            r = 0;
+          else if (j >= 0)
+            r = exp ((lt[k] - lt[j]) / (double) (k - j) + lx);
+          q = fmax (q, r);
+        }
+      l = q < 1 ? log (4.0) + t - log1p (-q) : INFINITY;
+      if (N >= nmin && l < best)
+        best = l, bestN = N;
+      if (N >= nmin && l <= log_tol)
+        {
+          tr->N = N;
+          tr->log_err = l;
+          tr->limited = 0;
+          return ADH_OK;
+        }
+      if (t < tmin)
+        tmin = t;
+      else if (t > tmin + 32 * ADH_LN2 && bestN >= 0 && isfinite (best))
+        {
+          tr->N = bestN;
+          tr->log_err = best;
+          tr->limited = 1;
+          return ADH_OK;
+        }
+    }
+  return ADH_ELIMIT;
 }
 
-/* Record the terms of index n - 2 from row n (and the closed form's
-   pieces at rows K and K + 1). */
+static int
+grow (adh_load_series *s)
+{
+  long alloc = s->alloc ? 2 * s->alloc : 64;
+  adh_ball *a = realloc (s->tI, (size_t) alloc * sizeof *a), *b;
+  double *l1, *l2;
+  mpfr_t *c;
+  if (a == NULL)
+    return ADH_ENOMEM;
+  s->tI = a;
+  if ((b = realloc (s->tII, (size_t) alloc * sizeof *b)) == NULL)
+    return ADH_ENOMEM;
+  s->tII = b;
+  if ((c = realloc (s->A, (size_t) alloc * sizeof *c)) == NULL)
+    return ADH_ENOMEM;
+  s->A = c;
+  if ((l1 = realloc (s->lI, (size_t) alloc * sizeof *l1)) == NULL)
+    return ADH_ENOMEM;
+  s->lI = l1;
+  if ((l2 = realloc (s->lII, (size_t) alloc * sizeof *l2)) == NULL)
+    return ADH_ENOMEM;
+  s->lII = l2;
+  for (long i = s->alloc; i < alloc; i++)
+    {
+      adh_ball_init (&s->tI[i], s->prec);
+      adh_ball_init (&s->tII[i], s->prec);
+      mpfr_init2 (s->A[i], s->prec);
+    }
+  s->alloc = alloc;
+  return ADH_OK;
+}
+
+static int
+kgrow (adh_load_series *s, long K)
+{
+  long alloc = s->kalloc ? s->kalloc : 64;
+  while (alloc <= K)
+    alloc *= 2;
+  if (alloc == s->kalloc)
+    return ADH_OK;
+  adh_ball **arr[4] = { &s->eI, &s->eII, &s->rK, &s->ApK };
+  for (int j = 0; j < 4; j++)
+    {
+      adh_ball *p = realloc (*arr[j], (size_t) alloc * sizeof *p);
+      if (p == NULL)
+        return ADH_ENOMEM;
+      *arr[j] = p;
+      for (long i = s->kalloc; i < alloc; i++)
+        adh_ball_init (&p[i], s->prec);
+    }
+  double *l = realloc (s->lr, (size_t) alloc * sizeof *l);
+  if (l == NULL)
+    return ADH_ENOMEM;
+  s->lr = l;
+  for (long i = s->kalloc; i < alloc; i++)
+    l[i] = INFINITY;
+  s->kalloc = alloc;
+  return ADH_OK;
+}
+
+/* Record the terms of index n - 2 from row n, r_n and A_n^+ at odd n, and
+   the closed form's pieces of K = n - 1 once row n = K + 1 is read. */
 static int
 take_row (void *vs, const adh_row *row)
 {
   adh_load_series *s = (adh_load_series *) vs;
   long n = row->n, k = n - 2;
-  adh_ball g, d, t;
+  const adh_ball *g = &row->gamma, *d = &row->delta;
+  adh_ball t, u;
   int st = ADH_OK;
 
-  adh_ball_init (&g, s->prec);
-  adh_ball_init (&d, s->prec);
   adh_ball_init (&t, s->prec);
-  adh_ball_set (&g, &row->gamma);
-  adh_ball_set (&d, &row->delta);
+  adh_ball_init (&u, s->prec);
   if (n == 0)
     {
       adh_ball_set (&s->tau, row->tau);
       adh_ball_set (&s->delta0, row->delta0);
     }
   else if (n == 1)
-    adh_ball_set (&s->delta1, &d);
+    adh_ball_set (&s->delta1, d);
   else if (n == 2)
-    adh_ball_set (&s->delta2, &d);
-  if (k >= 0 && (s->K == 0 || k <= s->K - 2))
+    adh_ball_set (&s->delta2, d);
+  if (k >= 0)
     {
-      if (s->n == s->alloc && (st = grow (s)) != ADH_OK)
+      if (k >= s->alloc && (st = grow (s)) != ADH_OK)
         goto done;
       /* tI_k = A_{k+1} (tau delta_{k+1} - gamma_{k+2}), tII_k = A_{k+1} gamma_{k+2} */
       adh_ball_mul (&t, &s->tau, &s->d_prev);
-      adh_ball_sub (&t, &t, &g);
+      adh_ball_sub (&t, &t, g);
       adh_ball_mul (&s->tI[k], &s->A_prev, &t);
-      adh_ball_mul (&s->tII[k], &s->A_prev, &g);
+      adh_ball_mul (&s->tII[k], &s->A_prev, g);
       mpfr_set (s->A[k], s->A_prev.mid, MPFR_RNDN);
-      for (int f = 0; f < 2; f++)
-        {
-          double l = log_mag (f ? &s->tII[k] : &s->tI[k]) - k * s->log_B;
-          if (s->tau_zero)
-            l = -INFINITY;
-          if (l > s->log_C[f])
-            s->log_C[f] = l;
-        }
+      s->lI[k] = s->tau_zero && k > 0 ? -INFINITY : log_mag (&s->tI[k]);
+      s->lII[k] = s->tau_zero && k > 0 ? -INFINITY : log_mag (&s->tII[k]);
       s->n = k + 1;
     }
-  if (s->K > 0 && n == s->K)
+  if (row->has_rk)
     {
-      adh_ball_set (&s->rK, &row->r);
-      adh_ball_set (&s->Aplus_K, &row->Aplus);
-      adh_ball_set (&s->g_K, &g);
-      adh_ball_set (&s->d_K, &d);
+      if ((st = kgrow (s, n + 1)) != ADH_OK)
+        goto done;
+      adh_ball_set (&s->rK[n], &row->r);
+      adh_ball_set (&s->ApK[n], &row->Aplus);
+      s->lr[n] = s->tau_zero ? -INFINITY : log_mag (&row->r);
     }
-  if (s->K > 0 && n == s->K + 1)
+  if (n >= 4 && n % 2 == 0)
     {
-      /* eI = r_K (delta_{K+1} + tau gamma_K) + A_K^+ (tau delta_K - gamma_{K+1}) */
-      adh_ball u;
-      adh_ball_init (&u, s->prec);
-      adh_ball_mul (&t, &s->tau, &s->g_K);
-      adh_ball_add (&t, &t, &d);
-      adh_ball_mul (&s->eI, &s->rK, &t);
-      adh_ball_mul (&t, &s->tau, &s->d_K);
-      adh_ball_sub (&t, &t, &g);
-      adh_ball_mul (&u, &s->Aplus_K, &t);
-      adh_ball_add (&s->eI, &s->eI, &u);
-      /* eII = r_K delta_{K+1} - A_K^+ gamma_{K+1} */
-      adh_ball_mul (&s->eII, &s->rK, &d);
-      adh_ball_mul (&u, &s->Aplus_K, &g);
-      adh_ball_sub (&s->eII, &s->eII, &u);
-      adh_ball_clear (&u);
+      /* K = n - 1: eI = r_K (delta_{K+1} + tau gamma_K) + A_K^+ (tau delta_K - gamma_{K+1}),
+         eII = r_K delta_{K+1} - A_K^+ gamma_{K+1} */
+      long K = n - 1;
+      adh_ball_mul (&t, &s->tau, &s->g_prev);
+      adh_ball_add (&t, &t, d);
+      adh_ball_mul (&s->eI[K], &s->rK[K], &t);
+      adh_ball_mul (&t, &s->tau, &s->d_prev);
+      adh_ball_sub (&t, &t, g);
+      adh_ball_mul (&u, &s->ApK[K], &t);
+      adh_ball_add (&s->eI[K], &s->eI[K], &u);
+      adh_ball_mul (&s->eII[K], &s->rK[K], d);
+      adh_ball_mul (&u, &s->ApK[K], g);
+      adh_ball_sub (&s->eII[K], &s->eII[K], &u);
+      s->kmax = K;
     }
   if (row->has_A0)
     adh_ball_set (&s->A_prev, &row->A0);
-  adh_ball_set (&s->d_prev, &d);
-  /* enough terms for |x| <= xmax, counted twice over */
-  if (s->K == 0 && k >= 8)
-    {
-      long need = terms_needed (fmax (s->log_C[0], s->log_C[1]),
-                                s->xmax * exp (s->log_B), s->target);
-      if (need > 0 && s->n >= 2 * need + 8)
-        st = LOAD_DONE;
-    }
+  adh_ball_set (&s->d_prev, d);
+  adh_ball_set (&s->g_prev, g);
+  s->nrows = n;
 done:
-  adh_ball_clear (&g);
-  adh_ball_clear (&d);
   adh_ball_clear (&t);
+  adh_ball_clear (&u);
   return st;
 }
 
@@ -208,6 +284,10 @@ one_plus (adh_ball *r, const adh_ball *a)
   adh_ball_clear (&one);
 }
 
+#define NSCALAR 8
+#define SCALARS(s) { &s->tau, &s->delta0, &s->delta1, &s->delta2, \
+      &s->half_c, &s->A_prev, &s->d_prev, &s->g_prev }
+
 void
 adh_load_series_free (adh_load_series *s)
 {
@@ -219,84 +299,47 @@ adh_load_series_free (adh_load_series *s)
       adh_ball_clear (&s->tII[i]);
       mpfr_clear (s->A[i]);
     }
+  for (long i = 0; i < s->kalloc; i++)
+    {
+      adh_ball_clear (&s->eI[i]);
+      adh_ball_clear (&s->eII[i]);
+      adh_ball_clear (&s->rK[i]);
+      adh_ball_clear (&s->ApK[i]);
+    }
   free (s->tI);
   free (s->tII);
   free (s->A);
-  adh_ball *b[] = { &s->tau, &s->delta0, &s->delta1, &s->delta2, &s->half_c,
-                     &s->eI, &s->eII, &s->rK, &s->A_prev, &s->d_prev,
-                     &s->g_K, &s->d_K, &s->Aplus_K };
-  for (size_t i = 0; i < sizeof b / sizeof *b; i++)
+  free (s->lI);
+  free (s->lII);
+  free (s->eI);
+  free (s->eII);
+  free (s->rK);
+  free (s->ApK);
+  free (s->lr);
+  adh_ball *b[NSCALAR] = SCALARS (s);
+  for (int i = 0; i < NSCALAR; i++)
     adh_ball_clear (b[i]);
   free (s);
 }
 
 int
 adh_load_series_new (adh_load_series **sp, const adh_material *m,
-                     mpfr_prec_t bits, double xmax, long K, double rho)
+                     mpfr_prec_t bits, long nrows)
 {
-  adh_load_series *s = calloc (1, sizeof *s);
-  double tau, log_limsup;
-  long nmax;
+  adh_load_series *s;
   int st;
 
   *sp = NULL;
-  if (s == NULL)
+  if (nrows < 4 || nrows > ADH_LOAD_TERMS_LIMIT + 2)
+    return ADH_ELIMIT;
+  if ((s = calloc (1, sizeof *s)) == NULL)
     return ADH_ENOMEM;
-  if (K != 0 && (K < 3 || K % 2 == 0 || K > ADH_LOAD_K_LIMIT))
-    {
-      free (s);
-      return ADH_ERANGE;
-    }
   s->prec = bits + 32;
-  s->K = K;
-  s->xmax = xmax;
-  s->target = -((double) bits + 8) * ADH_LN2;
-  adh_ball *b[] = { &s->tau, &s->delta0, &s->delta1, &s->delta2, &s->half_c,
-                     &s->eI, &s->eII, &s->rK, &s->A_prev, &s->d_prev,
-                     &s->g_K, &s->d_K, &s->Aplus_K };
-  for (size_t i = 0; i < sizeof b / sizeof *b; i++)
+  adh_ball *b[NSCALAR] = SCALARS (s);
+  for (int i = 0; i < NSCALAR; i++)
     adh_ball_init (b[i], s->prec);
   s->tau_zero = adh_material_tau_is_zero (m);
-  s->log_C[0] = s->log_C[1] = -INFINITY;
-
-  /* tau as a double is enough for the radius (used with a margin) */
-  if (rho > 0)
-    log_limsup = -log (rho);
-  else
-    {
-      tau = adh_material_tau_d (m);
-      rho = adh_radius (tau, &log_limsup);
-    }
-  s->rho = rho;
-  s->log_B = s->tau_zero ? -INFINITY : log (ADH_RADIUS_MARGIN) + log_limsup;
-  if (K > 0)
-    nmax = K + 1;
-  else if (s->tau_zero)
-    nmax = 4;
-  else
-    {
-      double q = xmax * exp (s->log_B);
-      long need = terms_needed (0.0, q, s->target);
-      if (need < 0)
-        {
-          adh_load_series_free (s);
-          return ADH_ERANGE;
-        }
-      /* the callback stops once 2 N + 8 terms cover the observed C */
-      nmax = need > ADH_LOAD_TERMS_LIMIT ? ADH_LOAD_TERMS_LIMIT + 2
-        : 8 * need + 64 < ADH_LOAD_TERMS_LIMIT + 2 ? 8 * need + 64
-        : ADH_LOAD_TERMS_LIMIT + 2;
-    }
-  st = adh_run (m, nmax, s->prec, take_row, s);
-  if (st == LOAD_DONE)
-    st = ADH_OK;
-  else if (st == ADH_OK && K == 0 && !s->tau_zero)
-    {
-      long need = terms_needed (fmax (s->log_C[0], s->log_C[1]),
-                                xmax * exp (s->log_B), s->target);
-      if (need < 0 || s->n < 2 * need + 8)
-        st = ADH_ELIMIT;
-    }
+  st = adh_run (m, nrows, s->prec, take_row, s);
   if (st != ADH_OK)
     {
       adh_load_series_free (s);
@@ -317,10 +360,10 @@ adh_load_series_count (const adh_load_series *s)
   return s->n;
 }
 
-double
-adh_load_series_rho (const adh_load_series *s)
+long
+adh_load_series_kmax (const adh_load_series *s)
 {
-  return s->rho;
+  return s->kmax;
 }
 
 void
@@ -329,19 +372,24 @@ adh_load_series_delta1 (adh_ball *rop, const adh_load_series *s)
   adh_ball_set (rop, &s->delta1);
 }
 
-void
-adh_load_series_rK (adh_ball *rop, const adh_load_series *s)
+int
+adh_load_series_rK (adh_ball *rop, const adh_load_series *s, long K)
 {
-  adh_ball_set (rop, &s->rK);
+  if (K < 3 || K % 2 == 0 || K > s->kmax)
+    return ADH_ERANGE;
+  adh_ball_set (rop, &s->rK[K]);
+  return ADH_OK;
 }
 
 long
-adh_load_series_psi (double *w, double *cK, long N, const adh_load_series *s,
-                     const mpfr_t x)
+adh_load_series_psi (double *w, double *cK, long N, long K,
+                     const adh_load_series *s, const mpfr_t x)
 {
   mpfr_t xn, t;
-  long n = s->K > 0 ? s->n : N < s->n ? N : s->n;
+  long n = K > 0 ? K - 1 : N < s->n ? N : s->n;
 
+  if (K > 0 && (K > s->kmax || K % 2 == 0))
+    return -1;
   mpfr_inits2 (s->prec, xn, t, (mpfr_ptr) 0);
   mpfr_set_ui (xn, 1, MPFR_RNDN);
   for (long k = 0; k < n; k++)
@@ -351,12 +399,12 @@ adh_load_series_psi (double *w, double *cK, long N, const adh_load_series *s,
       mpfr_mul (xn, xn, x, MPFR_RNDN);
     }
   *cK = 0;
-  if (s->K > 0)
+  if (K > 0)
     {
       /* x^(K-1) A_K^+ |u|^K in psi, x^(K-1) r_K u^K in g' */
-      mpfr_mul (t, xn, s->Aplus_K.mid, MPFR_RNDN);
+      mpfr_mul (t, xn, s->ApK[K].mid, MPFR_RNDN);
       w[n++] = mpfr_get_d (t, MPFR_RNDN);
-      mpfr_mul (t, xn, s->rK.mid, MPFR_RNDN);
+      mpfr_mul (t, xn, s->rK[K].mid, MPFR_RNDN);
       *cK = mpfr_get_d (t, MPFR_RNDN);
     }
   mpfr_clears (xn, t, (mpfr_ptr) 0);
@@ -375,11 +423,11 @@ horner (adh_ball *S, const adh_ball *t, long N, const adh_ball *x)
     }
 }
 
-/* G from the first N terms, plus `tail` (an MPFR bound) in the radius
-   when it is not NULL. */
+/* G from the first N terms (and x^(K-1) e_K for K > 0), plus the
+   estimate e^log_err (absolute, in the sum S) in the radius. */
 static int
 G_from_terms (adh_ball *G, const adh_load_series *s, const adh_ball *x,
-              long N, const mpfr_t tail, int form)
+              long N, long K, double log_err, int form)
 {
   adh_ball S, t;
   int st;
@@ -387,20 +435,26 @@ G_from_terms (adh_ball *G, const adh_load_series *s, const adh_ball *x,
   adh_ball_init (&S, s->prec);
   adh_ball_init (&t, s->prec);
   horner (&S, form ? s->tII : s->tI, N, x);
-  if (s->K > 0)
+  if (K > 0)
     {
-      /* + x^(K-1) e */
       adh_ball_set_si (&t, 1);
-      for (long i = 0; i < s->K - 1; i++)
+      for (long i = 0; i < K - 1; i++)
         adh_ball_mul (&t, &t, x);
-      adh_ball_mul (&t, &t, form ? &s->eII : &s->eI);
+      adh_ball_mul (&t, &t, form ? &s->eII[K] : &s->eI[K]);
       if (form)
         adh_ball_sub (&S, &S, &t);
       else
         adh_ball_add (&S, &S, &t);
     }
-  if (tail)
-    adh_ball_add_error (&S, tail);
+  if (log_err > -INFINITY)
+    {
+      mpfr_t e;
+      mpfr_init2 (e, 64);
+      mpfr_set_d (e, log_err + 1e-9 * (1 + fabs (log_err)), MPFR_RNDU);
+      mpfr_exp (e, e, MPFR_RNDU);
+      adh_ball_add_error (&S, e);
+      mpfr_clear (e);
+    }
   if (form == ADH_LOAD_FORM_217)
     {
       /* G = (2/delta_0) (delta_0 (1 + tau^2)/2 + S) */
@@ -422,65 +476,116 @@ G_from_terms (adh_ball *G, const adh_load_series *s, const adh_ball *x,
   return st;
 }
 
-int
-adh_load_G (adh_ball *G, long *terms, const adh_load_series *s,
-            const adh_ball *x, int form)
+/* ln of an upper bound of |x|. */
+static double
+log_abs (const adh_ball *x)
 {
-  mpfr_t mag;
-  long N = s->n;
-  int st, has_tail = 0;
+  return log_mag (x);
+}
 
-  mpfr_init2 (mag, 64);
-  if (s->K == 0 && !s->tau_zero)
+int
+adh_load_G_series (adh_ball *G, adh_trunc *tr, const adh_load_series *s,
+                   const adh_ball *x, double log_tol, int form)
+{
+  adh_trunc t;
+  int st;
+
+  if (s->tau_zero)
     {
-      double q, l;
-      adh_ball_abs_bound (mag, x);
-      q = mpfr_get_d (mag, MPFR_RNDU) * exp (s->log_B);
-      N = terms_needed (s->log_C[form], q, s->target);
-      if (N < 0 || 2 * N + 8 > s->n)
-        {
-          mpfr_clear (mag);
-          return N < 0 ? ADH_ERANGE : ADH_ELIMIT;
-        }
-      /* the tail: C q^N/(1 - q), rounded up */
-      l = s->log_C[form] + N * log (q) - log1p (-q);
-      has_tail = l > -INFINITY;
-      if (has_tail)
-        {
-          mpfr_set_d (mag, l + 1e-9 * (1 + fabs (l)), MPFR_RNDU);
-          mpfr_exp (mag, mag, MPFR_RNDU);
-        }
+      /* tI_n = tII_n = 0 for n >= 1 (A_n^0 = 0 for n >= 3, gamma_n = 0) */
+      t.N = s->n < 2 ? s->n : 2;
+      t.log_err = -INFINITY;
+      t.limited = 0;
     }
-  st = G_from_terms (G, s, x, N, has_tail ? mag : NULL, form);
-  if (terms)
-    *terms = N + (s->K > 0);
-  mpfr_clear (mag);
-  return st;
+  else if ((st = adh_series_cut (&t, form ? s->lII : s->lI, s->n,
+                                 log_abs (x), log_tol, 4)) != ADH_OK)
+    return st;
+  if (tr)
+    *tr = t;
+  return G_from_terms (G, s, x, t.N, 0, t.log_err, form);
+}
+
+/* The closed form's error in G: |G_K - G| <= 4 |r_K| |x|^(K-1).  The load
+   is linear in the punch's slope, and (2.27) changes the slope x/R by
+   the factor 1 + (mu x)^(K-1) r_K (x/a)^(K-1), at most
+   dev = |r_K| |mu a|^(K-1) over the contact; measured, |G_K - G| stays
+   between 0.1 and 0.7 dev (nu = 0, 1/3, 0.49, a/h = 0.5, K = 3..551,
+   docs/convergence.md): the factor 4 is the margin. */
+#define CF_FACTOR_LOG 1.3862943611198906   /* ln 4 */
+
+int
+adh_load_G_closed (adh_ball *G, adh_trunc *tr, const adh_load_series *s,
+                   const adh_ball *x, double log_tol, long K, int form)
+{
+  double lx = log_abs (x), best = INFINITY, dmin = INFINITY;
+  long bestK = -1;
+  adh_trunc t;
+
+  if (K > 0)
+    {
+      if (K < 3 || K % 2 == 0 || K > s->kmax)
+        return ADH_ERANGE;
+      t.N = K;
+      t.log_err = -INFINITY;   /* the modified punch's load: exact */
+      t.limited = 0;
+    }
+  else
+    {
+      t.N = -1;
+      for (long k = 3; k <= s->kmax; k += 2)
+        {
+          double d = s->lr[k] + (k - 1) * lx;
+          double l = s->tau_zero ? -INFINITY : CF_FACTOR_LOG + d;
+          if (s->lr[k] == -INFINITY)
+            l = -INFINITY;
+          if (l < best)
+            best = l, bestK = k;
+          if (l <= log_tol)
+            {
+              t.N = k;
+              t.log_err = l;
+              t.limited = 0;
+              break;
+            }
+          if (d < dmin)
+            dmin = d;
+          else if (d > dmin + 32 * ADH_LN2)
+            {
+              t.N = bestK;
+              t.log_err = best;
+              t.limited = 1;
+              break;
+            }
+        }
+      if (t.N < 0)
+        return ADH_ELIMIT;
+    }
+  if (tr)
+    *tr = t;
+  return G_from_terms (G, s, x, t.N - 1, t.N, t.log_err, form);
 }
 
 int
 adh_load_G_truncated (adh_ball *G, const adh_load_series *s,
                       const adh_ball *x, long N, int form)
 {
-  if (s->K > 0 || N < 0 || N > s->n)
+  if (N < 0 || N > s->n)
     return ADH_ERANGE;
-  return G_from_terms (G, s, x, N, NULL, form);
+  return G_from_terms (G, s, x, N, 0, -INFINITY, form);
 }
 
-/* G(x) and G'(x) from the midpoints (form 2.17), for Newton's method. */
 void
 adh_load_G_approx (mpfr_t G, mpfr_t dG, const adh_load_series *s,
-                   const mpfr_t x)
+                   const mpfr_t x, long N)
 {
   mpfr_prec_t p = mpfr_get_prec (G);
-  mpfr_t S, D, t;
-  long N = s->n;
+  mpfr_t S, D;
 
-  mpfr_inits2 (p, S, D, t, (mpfr_ptr) 0);
+  mpfr_inits2 (p, S, D, (mpfr_ptr) 0);
   mpfr_set_zero (S, 1);
   mpfr_set_zero (D, 1);
-  if (s->K == 0 && N > 1)
-    N = (N - 8) / 2;
+  if (N > s->n)
+    N = s->n;
   for (long n = N - 1; n >= 0; n--)
     {
       mpfr_mul (D, D, x, MPFR_RNDN);
@@ -488,50 +593,54 @@ adh_load_G_approx (mpfr_t G, mpfr_t dG, const adh_load_series *s,
       mpfr_mul (S, S, x, MPFR_RNDN);
       mpfr_add (S, S, s->tI[n].mid, MPFR_RNDN);
     }
-  if (s->K > 0)
-    {
-      mpfr_pow_ui (t, x, (unsigned long) s->K - 2, MPFR_RNDN);
-      mpfr_mul (t, t, s->eI.mid, MPFR_RNDN);
-      mpfr_mul_ui (t, t, (unsigned long) s->K - 1, MPFR_RNDN);
-      mpfr_add (D, D, t, MPFR_RNDN);
-      mpfr_pow_ui (t, x, (unsigned long) s->K - 1, MPFR_RNDN);
-      mpfr_mul (t, t, s->eI.mid, MPFR_RNDN);
-      mpfr_add (S, S, t, MPFR_RNDN);
-    }
   mpfr_add (S, S, s->half_c.mid, MPFR_RNDN);
   mpfr_div (G, S, s->delta0.mid, MPFR_RNDN);
   mpfr_mul_2ui (G, G, 1, MPFR_RNDN);
   mpfr_div (dG, D, s->delta0.mid, MPFR_RNDN);
   mpfr_mul_2ui (dG, dG, 1, MPFR_RNDN);
-  mpfr_clears (S, D, t, (mpfr_ptr) 0);
+  mpfr_clears (S, D, (mpfr_ptr) 0);
 }
 
 /* A lower bound of (2 G + x G')(delta_0/2) = delta_0 (1 + tau^2)
-   + sum (n + 2) x^n tI_n over |x| <= X, in doubles with a safety
-   factor: positive means P_2 = (m/(2R)) a^2 G(mu a) increases with a
-   while |mu a| <= X. */
+   + sum (n + 2) x^n tI_n over |x| <= X: positive means P_2 increases
+   with a while |mu a| <= X.  The terms (n + 2) |tI_n| X^n are cut by
+   adh_series_cut at 2^-30 of the constant term and the estimate is
+   subtracted (K > 0: the closed form's terms, n <= K - 2, and its
+   x^(K-1) term); NAN if they cannot be cut. */
 double
-adh_load_slope_lower (const adh_load_series *s, double X)
+adh_load_slope_lower (const adh_load_series *s, double X, long K)
 {
   double lo = 2 * mpfr_get_d (s->half_c.mid, MPFR_RNDN), lX = log (X);
-  long N = s->K > 0 ? s->n : (s->n - 8) / 2;
-  for (long n = 0; n < N; n++)
-    if (n == 0)
-      lo += 2 * mpfr_get_d (s->tI[0].mid, MPFR_RNDN);
-    else
-      /* in logarithms: |tI_n| spans thousands of decades */
-      lo -= exp (log_mag (&s->tI[n]) + n * lX + log (n + 2.0));
-  if (s->K > 0)
-    lo -= (s->K + 1) * pow (X, (double) s->K - 1)
-      * fabs (mpfr_get_d (s->eI.mid, MPFR_RNDN));
-  else if (!s->tau_zero)
+  double *lt;
+  adh_trunc tr;
+
+  lo += 2 * mpfr_get_d (s->tI[0].mid, MPFR_RNDN);
+  if (s->tau_zero)
+    return lo * (1 - 1e-6) - 1e-12;
+  if ((lt = malloc ((size_t) s->n * sizeof *lt)) == NULL)
+    return NAN;
+  for (long n = 0; n < s->n; n++)
+    lt[n] = s->lI[n] + log (n + 2.0);
+  if (K > 0)
     {
-      /* the tail sum_{n >= N} (n + 2) C q^n, q = X B */
-      double q = X * exp (s->log_B);
-      if (q >= 1)
-        return -1;
-      /* in logarithms, like the terms */
-      lo -= exp (s->log_C[0] + N * log (q) + log (N + 2.0) - 2 * log1p (-q));
+      if (K > s->kmax)
+        {
+          free (lt);
+          return NAN;
+        }
+      tr.N = K - 1;
+      tr.log_err = log (K + 1.0) + (K - 1) * lX + log_mag (&s->eI[K]);
     }
+  else if (adh_series_cut (&tr, lt, s->n, lX, log (lo) - 30 * ADH_LN2, 4)
+           != ADH_OK || tr.limited)
+    {
+      free (lt);
+      return NAN;
+    }
+  for (long n = 1; n < tr.N; n++)
+    /* in logarithms: |tI_n| spans thousands of decades */
+    lo -= exp (lt[n] + n * lX);
+  lo -= exp (tr.log_err);
+  free (lt);
   return lo * (1 - 1e-6) - 1e-12;
 }

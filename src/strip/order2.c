@@ -20,22 +20,21 @@
        p_k = -delta_0 (tau rho_{k-1} + c_k)/delta_k.
    With beta_1 = beta_2 = 0 this is exactly the series (2.19) (p_k =
    mu^(k-1) A_k^0/R); with tau = 0 it gives P_2 = m a^2/(2R)/(1 - b_2 a^2/h^2)
-   whatever mu (gamma_n = 0).  All in balls; the tail of sum P_k a^k is
-   bounded by C (a B)^N/(1 - a B), B = ADH_RADIUS_MARGIN (|mu|/rho +
-   sqrt(max(|beta_1|, |beta_2|))) (the series in mu a has radius rho, a
-   pure beta coupling like 1/(1 - b_2 a^2/h^2) the radius
-   sqrt(2/|beta_2|)), C the largest |P_k| B^-k over twice the terms
-   summed: the same kind of assumption as load.c's. */
+   whatever mu (gamma_n = 0).  All in balls; sum P_k a^k is cut by the
+   strip's one truncation rule, adh_series_cut (load.c): to the first N
+   whose tail estimate meets the target, or to the smallest term.  The
+   terms follow the load series' plateau (the mu part) and a geometric
+   beta part of radius h/sqrt(|b_2|) ~ h, far beyond a. */
 #include <math.h>
 #include <stdlib.h>
-#include "adhcoef_strip.h"
+#include "strip/impl.h"
 
 struct adh_order2
 {
   mpfr_prec_t prec;
   long n;                   /* coefficients 0..n-1 */
   adh_ball *P, *M, *p, *c, *rho;
-  double log_B, log_C;     /* |P_k| <= (m/(2R)) C B^k, assumed beyond n */
+  double *lP;              /* ln of upper bounds of |P_k| */
   double log_scale;        /* ln(m/(2R)) */
   double target;           /* relative: the tail below e^target P_2 */
 };
@@ -70,6 +69,7 @@ adh_order2_free (adh_order2 *o)
   xb_array_free (o->p, o->n);
   xb_array_free (o->c, o->n);
   xb_array_free (o->rho, o->n);
+  free (o->lP);
   free (o);
 }
 
@@ -106,20 +106,6 @@ log_q (const mpq_t a)
   return l;
 }
 
-/* The terms of sum P_k a^k to sum at ln a = la so that the tail
-   (m/(2R)) C (aB)^N/(1 - aB) is below e^target (m/(2R)) a^2 (P_2 is
-   about (m/(2R)) a^2/delta_1); -1 beyond the radius. */
-static long
-terms_for (const adh_order2 *o, double la)
-{
-  double lq = la + o->log_B, q, n;
-  if (!(lq < 0))
-    return -1;
-  q = exp (lq);
-  n = ceil ((o->target + 2 * la - o->log_C + log1p (-q)) / lq);
-  return n < 3 ? 3 : n > 1e15 ? (long) 1e15 : (long) n;
-}
-
 static void
 arrays_free (adh_order2 *o)
 {
@@ -129,9 +115,11 @@ arrays_free (adh_order2 *o)
   xb_array_free (o->c, o->n);
   xb_array_free (o->rho, o->n);
   o->P = o->M = o->p = o->c = o->rho = NULL;
+  free (o->lP);
+  o->lP = NULL;
 }
 
-/* The coefficients k < N, and log_C over them. */
+/* The coefficients k < N, and lP over them. */
 static int
 build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
        long N)
@@ -151,7 +139,8 @@ build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
   o->p = xb_array (N, prec);
   o->c = xb_array (N, prec);
   o->rho = xb_array (N, prec);
-  if (!rc.g || !rc.d || !o->P || !o->M || !o->p || !o->c || !o->rho)
+  o->lP = malloc ((size_t) N * sizeof *o->lP);
+  if (!o->lP || !rc.g || !rc.d || !o->P || !o->M || !o->p || !o->c || !o->rho)
     st = ADH_ENOMEM;
   else
     st = adh_run (m, N + 2, prec, keep_row, &rc);
@@ -179,7 +168,6 @@ build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
       adh_ball_div (&k6, &k6, &t);
       adh_ball_set_si (&t, 2);
       adh_ball_div (&half_c, &half_c, &t);
-      o->log_C = -INFINITY;
       for (long k = 0; k < N && st == ADH_OK; k++)
         {
           /* P_k = (m/delta_0) [delta_2 rho_{k-2} - p_{k-1} gamma_k
@@ -240,8 +228,7 @@ build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
             mpfr_init2 (mg, 64);
             adh_ball_abs_bound (mg, &o->P[k]);
             dd = mpfr_get_d_2exp (&e, mg, MPFR_RNDU);
-            if (dd > 0)
-              o->log_C = fmax (o->log_C, log (dd) + e * ADH_LN2 - o->log_scale - k * o->log_B);
+            o->lP[k] = dd > 0 ? log (dd) + e * ADH_LN2 : -INFINITY;
             mpfr_clear (mg);
           }
         }
@@ -260,60 +247,47 @@ build (adh_order2 *o, const adh_material *m, const adh_order2_input *in,
   return st;
 }
 
+/* ln of the absolute target of the P series at ln a = la: P_2 is about
+   (m/(2R)) a^2. */
+static double
+tol_at (const adh_order2 *o, double la)
+{
+  return o->target + o->log_scale + 2 * la;
+}
+
 int
 adh_order2_new (adh_order2 **op, const adh_material *m,
                 const adh_order2_input *in, mpfr_prec_t bits, double amax)
 {
   adh_order2 *o = calloc (1, sizeof *o);
-  long N, need;
-  double q, rho, la = log (amax);
-  int st = ADH_OK;
-  mpfr_t r, r2;
+  double la = log (amax);
+  int st = ADH_ELIMIT;
+  mpfr_t r;
 
   *op = NULL;
   if (o == NULL)
     return ADH_ENOMEM;
   o->prec = bits + 32;
   o->target = -((double) bits + 8) * ADH_LN2;
-  mpfr_inits2 (64, r, r2, (mpfr_ptr) 0);
-  rho = in->rho;
-  adh_ball_abs_bound (r, &in->mu);
-  q = mpfr_get_d (r, MPFR_RNDU) / rho;
-  adh_ball_abs_bound (r, &in->beta1);
-  adh_ball_abs_bound (r2, &in->beta2);
-  q += sqrt (fmax (mpfr_get_d (r, MPFR_RNDU), mpfr_get_d (r2, MPFR_RNDU)));
+  mpfr_init2 (r, 64);
   /* ln(m/(2R)) */
   mpfr_mul (r, in->m.mid, in->inv_R.mid, MPFR_RNDN);
   mpfr_abs (r, r, MPFR_RNDN);
   mpfr_div_2ui (r, r, 1, MPFR_RNDN);
   mpfr_log (r, r, MPFR_RNDN);
   o->log_scale = mpfr_get_d (r, MPFR_RNDN);
-  mpfr_clears (r, r2, (mpfr_ptr) 0);
-  o->log_B = log (ADH_RADIUS_MARGIN * q);
-  if (!(la + o->log_B < 0))
+  mpfr_clear (r);
+  /* as many terms as the cut at amax asks for, and half as many again
+     for the second evaluation of row.c: double until it is found */
+  for (long N = 48; N <= ADH_LOAD_TERMS_LIMIT; N *= 2)
     {
-      free (o);
-      return ADH_ERANGE;
-    }
-  /* first with C = B^-2 (P_2 ~ (m/(2R)) a^2), then as many terms as the
-     observed C asks for, computed twice over */
-  o->log_C = -2 * o->log_B;
-  need = terms_for (o, la);
-  for (int attempt = 0; attempt < 4 && st == ADH_OK; attempt++)
-    {
-      N = 2 * need + 8;
-      if (N > ADH_LOAD_TERMS_LIMIT)
-        {
-          st = ADH_ELIMIT;
-          break;
-        }
+      adh_trunc tr;
       if ((st = build (o, m, in, N)) != ADH_OK)
         break;
-      need = terms_for (o, la);
-      if (2 * need + 8 <= o->n)
+      st = adh_series_cut (&tr, o->lP, o->n, la, tol_at (o, la), 3);
+      if (st == ADH_OK && tr.N + tr.N / 2 + 8 < o->n)
         break;
-      if (attempt == 3)
-        st = ADH_ELIMIT;
+      st = ADH_ELIMIT;
     }
   if (st != ADH_OK)
     {
@@ -342,32 +316,84 @@ series_at (adh_ball *S, const adh_ball *c, long N, const mpq_t a,
 }
 
 int
-adh_order2_load (adh_ball *P2, long *terms, const adh_order2 *o,
-                 const mpq_t a)
+adh_order2_load (adh_ball *P2, adh_trunc *tr, const adh_order2 *o,
+                 const mpq_t a, int second)
 {
-  double la = log_q (a), l;
-  long N = terms_for (o, la);
-  mpfr_t t;
+  double la = log_q (a);
+  adh_trunc t;
+  int st;
 
-  if (N < 0)
-    return ADH_ERANGE;
-  if (2 * N + 8 > o->n)
-    return ADH_ELIMIT;
-  series_at (P2, o->P, N, a, o->prec);
-  /* the tail (m/(2R)) C q^N/(1 - q), q = a B, rounded up */
-  l = o->log_scale + o->log_C + N * (la + o->log_B)
-    - log1p (-exp (la + o->log_B));
-  if (l > -INFINITY)
+  if ((st = adh_series_cut (&t, o->lP, o->n, la, tol_at (o, la), 3)) != ADH_OK)
+    return st;
+  if (second)
     {
-      mpfr_init2 (t, 64);
-      mpfr_set_d (t, l + 1e-9 * (1 + fabs (l)), MPFR_RNDU);
-      mpfr_exp (t, t, MPFR_RNDU);
-      adh_ball_add_error (P2, t);
-      mpfr_clear (t);
+      /* half as many terms again, with the estimate at that cut */
+      long N2 = t.N + t.N / 2 + 4;
+      if (N2 >= o->n)
+        return ADH_ELIMIT;
+      if ((st = adh_series_cut (&t, o->lP, o->n, la, INFINITY, N2)) != ADH_OK)
+        return st;
     }
-  if (terms)
-    *terms = N;
+  series_at (P2, o->P, t.N, a, o->prec);
+  if (t.log_err > -INFINITY)
+    {
+      mpfr_t e;
+      mpfr_init2 (e, 64);
+      mpfr_set_d (e, t.log_err + 1e-9 * (1 + fabs (t.log_err)), MPFR_RNDU);
+      mpfr_exp (e, e, MPFR_RNDU);
+      adh_ball_add_error (P2, e);
+      mpfr_clear (e);
+    }
+  if (tr)
+    *tr = t;
   return ADH_OK;
+}
+
+/* A lower bound of (dP_2/da)/a = 2 P_2 + sum_{k >= 3} k P_k a^(k-2) over
+   0 < a <= A (P_0 = P_1 = 0), from the midpoints with the cut's estimate;
+   positive: P_2 increases on (0, A].  NAN if the terms cannot be cut. */
+double
+adh_order2_slope_lower (const adh_order2 *o, double A)
+{
+  double lA = log (A), lo = 2 * mpfr_get_d (o->P[2].mid, MPFR_RNDN);
+  double *lt = malloc ((size_t) o->n * sizeof *lt);
+  adh_trunc tr;
+  if (lt == NULL || o->n < 4)
+    {
+      free (lt);
+      return NAN;
+    }
+  /* terms k |P_k| A^(k-2), as k' = k - 2 >= 1 */
+  for (long k = 0; k + 2 < o->n; k++)
+    lt[k] = o->lP[k + 2] + log (k + 2.0);
+  if (adh_series_cut (&tr, lt, o->n - 2, lA, log (fabs (lo)) - 30 * ADH_LN2, 3)
+      != ADH_OK || tr.limited)
+    {
+      free (lt);
+      return NAN;
+    }
+  for (long k = 1; k < tr.N; k++)
+    lo -= exp (lt[k] + k * lA);
+  lo -= exp (tr.log_err);
+  free (lt);
+  return lo * (1 - 1e-6);
+}
+
+/* P_2(a) and dP_2/da from the midpoints of the first N coefficients, for
+   Newton's method. */
+void
+adh_order2_approx (mpfr_t P, mpfr_t dP, const adh_order2 *o, const mpfr_t a)
+{
+  long N = o->n;
+  mpfr_set_zero (P, 1);
+  mpfr_set_zero (dP, 1);
+  for (long k = N - 1; k >= 0; k--)
+    {
+      mpfr_mul (dP, dP, a, MPFR_RNDN);
+      mpfr_add (dP, dP, P, MPFR_RNDN);
+      mpfr_mul (P, P, a, MPFR_RNDN);
+      mpfr_add (P, P, o->P[k].mid, MPFR_RNDN);
+    }
 }
 
 long

@@ -52,7 +52,14 @@ adh_stress_init (adh_stress *s, const adh_strip *st,
   s->w = malloc ((size_t) cap * sizeof *s->w);
   if (s->w == NULL)
     return ADH_ENOMEM;
-  s->n = adh_load_series_psi (s->w, &s->cK, pt->terms, st->ser, pt->x.mid);
+  s->n = adh_load_series_psi (s->w, &s->cK, pt->terms, st->K, st->ser,
+                              pt->x.mid);
+  if (s->n < 0)
+    {
+      free (s->w);
+      s->w = NULL;
+      return ADH_ERANGE;
+    }
   if (st->K == 0)
     trim (s);
   s->K = st->K;

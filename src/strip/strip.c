@@ -11,8 +11,9 @@
      and two forms of its integral; its radius is the larger of their
      estimated errors and their difference, times 2^ADH_CONST_SAFETY_BITS
      (the same standard as `adhcoef constants`);
-   - G(mu a) is the ball of load.c (verified terms, the tail bounded as
-     documented there). */
+   - G(mu a) is the ball of load.c: verified terms, the series cut by
+     adh_series_cut with its estimate in the radius (argued, and
+     confirmed by the closed form in row.c). */
 #include <math.h>
 #include <stdlib.h>
 #include "strip/impl.h"
@@ -96,6 +97,7 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   st->order = 1;
   st->o2 = NULL;
   st->o2_amax = 0;
+  st->log_tol = -((double) bits + 8) * ADH_LN2;
   adh_material_init (&st->mat);
   adh_material_set (&st->mat, m);
   mpq_inits (st->E, st->h, st->R, f, (mpq_ptr) 0);
@@ -203,30 +205,71 @@ prepare_order2 (adh_strip *st, const mpq_t amax)
   return s;
 }
 
+/* Do the stored rows let both routes be cut at |x| <= X? */
+static int
+rows_enough (const adh_strip *st, double X)
+{
+  adh_ball x, G;
+  mpfr_t t;
+  int s1, s2;
+
+  adh_ball_init (&x, 64);
+  adh_ball_init (&G, st->prec);
+  mpfr_init2 (t, 64);
+  mpfr_set_d (t, X, MPFR_RNDU);
+  mpfr_mul_2si (t, t, -1, MPFR_RNDU);
+  adh_ball_set_fr_err (&x, t, t);   /* [0, X] */
+  s1 = adh_load_G_series (&G, NULL, st->ser, &x, st->log_tol, 0);
+  s2 = st->K > 0 ? ADH_OK
+    : adh_load_G_closed (&G, NULL, st->ser, &x, st->log_tol, 0, 1);
+  mpfr_clear (t);
+  adh_ball_clear (&x);
+  adh_ball_clear (&G);
+  return (s1 == ADH_OK || s1 == ADH_EROUND)
+    && (s2 == ADH_OK || s2 == ADH_EROUND);
+}
+
 int
 adh_strip_prepare (adh_strip *st, const mpq_t amax)
 {
   double x = x_upper (st, amax);
+  long nrows;
   int s;
 
   if (st->order == 2 && (s = prepare_order2 (st, amax)) != ADH_OK)
     return s;
   if (st->ser != NULL && (st->K > 0 || x <= st->xmax))
     return ADH_OK;
-  adh_load_series_free (st->ser);
-  st->ser = NULL;
   /* a little room, so that a range or a solve rarely rebuilds */
-  s = adh_load_series_new (&st->ser, &st->mat, st->bits, x * 1.0625, st->K,
-                           st->rho);
-  if ((s == ADH_ERANGE || s == ADH_ELIMIT) && st->K == 0)   /* the room */
-    s = adh_load_series_new (&st->ser, &st->mat, st->bits, x, 0, st->rho);
-  else
-    x *= 1.0625;
-  if (s != ADH_OK)
-    return s;
+  x *= 1.0625;
+  nrows = st->ser ? 2 * adh_load_series_count (st->ser) : 48;
+  if (st->K > 0)
+    nrows = st->K + 1;
+  for (;;)
+    {
+      adh_load_series_free (st->ser);
+      st->ser = NULL;
+      s = adh_load_series_new (&st->ser, &st->mat, st->bits, nrows);
+      if (s != ADH_OK)
+        return s;
+      if (st->K > 0 || rows_enough (st, x))
+        break;
+      if (nrows > ADH_LOAD_TERMS_LIMIT)
+        return ADH_ELIMIT;
+      nrows = 2 * nrows > ADH_LOAD_TERMS_LIMIT + 2 ? ADH_LOAD_TERMS_LIMIT + 2
+        : 2 * nrows;
+    }
   st->xmax = x;
   adh_load_series_delta1 (&st->delta1, st->ser);
   return ADH_OK;
+}
+
+int
+adh_strip_G_closed (adh_ball *G, adh_trunc *tr, adh_strip *st,
+                    const adh_ball *x)
+{
+  return adh_load_G_closed (G, tr, st->ser, x, st->log_tol, 0,
+                            ADH_LOAD_FORM_P);
 }
 
 int
@@ -242,7 +285,13 @@ adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a, int form)
   adh_ball_init (&a2, st->prec);
   /* x = mu a */
   adh_ball_mul_q (&pt->x, &st->mu, a);
-  s = adh_load_G (&pt->ratio, &pt->terms, st->ser, &pt->x, form);
+  if (st->K > 0)
+    s = adh_load_G_closed (&pt->ratio, &pt->trunc, st->ser, &pt->x,
+                           st->log_tol, st->K, form);
+  else
+    s = adh_load_G_series (&pt->ratio, &pt->trunc, st->ser, &pt->x,
+                           st->log_tol, form);
+  pt->terms = pt->trunc.N;
   if (s == ADH_OK)
     {
       /* P2 = (m/(2R)) a^2 G, P2_halfplane = (m/(2R)) a^2/delta_1,
@@ -255,7 +304,11 @@ adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a, int form)
       mpq_div (q, a, st->h);
       adh_ball_set_q (&pt->eta, q);
       if (st->order == 2)
-        s = adh_order2_load (&pt->P2_o2, &pt->terms_o2, st->o2, a);
+        {
+          adh_trunc t2;
+          s = adh_order2_load (&pt->P2_o2, &t2, st->o2, a, 0);
+          pt->terms_o2 = t2.N;
+        }
     }
   adh_ball_clear (&a2);
   mpq_clear (q);
@@ -274,6 +327,9 @@ adh_strip_point_init (adh_strip_point *pt, mpfr_prec_t prec)
   adh_ball_init (&pt->P2_o2, prec);
   pt->terms_o2 = 0;
   pt->terms = 0;
+  pt->trunc.N = 0;
+  pt->trunc.log_err = -INFINITY;
+  pt->trunc.limited = 0;
 }
 
 void
@@ -311,19 +367,66 @@ ball_vs (const adh_ball *b, const mpq_t P, int dir)
   return ok;
 }
 
+/* The approximate load and its derivative in a at a (midpoints), for
+   Newton: order 1 from the series cut at mu a, order 2 from its series. */
+static int
+approx (mpfr_t f, mpfr_t df, adh_strip *st, const mpfr_t a)
+{
+  mpfr_prec_t p = mpfr_get_prec (f);
+  mpfr_t G, dG, x, t;
+  int s = ADH_OK;
+
+  if (st->order == 2)
+    {
+      adh_order2_approx (f, df, st->o2, a);
+      return ADH_OK;
+    }
+  mpfr_inits2 (p, G, dG, x, t, (mpfr_ptr) 0);
+  mpfr_mul (x, st->mu.mid, a, MPFR_RNDN);
+  {
+    adh_ball xb, Gb;
+    adh_trunc tr;
+    adh_ball_init (&xb, p);
+    adh_ball_init (&Gb, p);
+    mpfr_set (xb.mid, x, MPFR_RNDN);
+    if (st->K > 0)
+      tr.N = st->K - 1;
+    else
+      s = adh_load_G_series (&Gb, &tr, st->ser, &xb, st->log_tol, 0);
+    adh_ball_clear (&xb);
+    adh_ball_clear (&Gb);
+    if (s != ADH_OK && s != ADH_EROUND)
+      goto out;
+    s = ADH_OK;
+    adh_load_G_approx (G, dG, st->ser, x, tr.N);
+  }
+  /* f = mfac a^2 G, f' = mfac a (2 G + x G') */
+  mpfr_mul (f, a, a, MPFR_RNDN);
+  mpfr_mul (f, f, G, MPFR_RNDN);
+  mpfr_mul (f, f, st->mfac.mid, MPFR_RNDN);
+  mpfr_mul (df, x, dG, MPFR_RNDN);
+  mpfr_mul_2ui (t, G, 1, MPFR_RNDN);
+  mpfr_add (df, df, t, MPFR_RNDN);
+  mpfr_mul (df, df, a, MPFR_RNDN);
+  mpfr_mul (df, df, st->mfac.mid, MPFR_RNDN);
+out:
+  mpfr_clears (G, dG, x, t, (mpfr_ptr) 0);
+  return s;
+}
+
 int
 adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P)
 {
   mpfr_prec_t p = st->prec;
-  mpfr_t a, c, G, dG, x, f, df, t;
+  mpfr_t a, f, df, t;
   mpq_t q, alo, ahi;
   int s = ADH_OK, found = 0;
+  const adh_ball *Pb = st->order == 2 ? &pt->P2_o2 : &pt->P2;
 
-  mpfr_inits2 (p, a, c, G, dG, x, f, df, t, (mpfr_ptr) 0);
+  mpfr_inits2 (p, a, f, df, t, (mpfr_ptr) 0);
   mpq_inits (q, alo, ahi, (mpq_ptr) 0);
   /* the frictionless a = sqrt(P/(m/(2R))) to start (G varies by a few
-     per cent), then Newton on (m/(2R)) a^2 G(mu a) = P with the
-     midpoints */
+     per cent), then Newton with the midpoints */
   mpfr_set_q (a, P, MPFR_RNDN);
   mpfr_div (a, a, st->mfac.mid, MPFR_RNDN);
   mpfr_sqrt (a, a, MPFR_RNDN);
@@ -332,20 +435,13 @@ adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P)
       mpfr_get_q (q, a);
       mpq_set_ui (alo, 9, 8);            /* room for the iterates */
       mpq_mul (q, q, alo);
+      if (mpq_cmp (q, st->h) >= 0)
+        mpq_set (q, st->h);
       if ((s = adh_strip_prepare (st, q)) != ADH_OK)
         goto done;
-      mpfr_mul (x, st->mu.mid, a, MPFR_RNDN);
-      adh_load_G_approx (G, dG, st->ser, x);
-      /* f = mfac a^2 G - P, f' = mfac (2 a G + mu a^2 G') */
-      mpfr_mul (f, a, a, MPFR_RNDN);
-      mpfr_mul (f, f, G, MPFR_RNDN);
-      mpfr_mul (f, f, st->mfac.mid, MPFR_RNDN);
+      if ((s = approx (f, df, st, a)) != ADH_OK)
+        goto done;
       mpfr_sub_q (f, f, P, MPFR_RNDN);
-      mpfr_mul (df, x, dG, MPFR_RNDN);
-      mpfr_mul_2ui (t, G, 1, MPFR_RNDN);
-      mpfr_add (df, df, t, MPFR_RNDN);
-      mpfr_mul (df, df, a, MPFR_RNDN);
-      mpfr_mul (df, df, st->mfac.mid, MPFR_RNDN);
       if (mpfr_sgn (df) <= 0)
         {
           s = ADH_ERANGE;
@@ -353,7 +449,7 @@ adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P)
         }
       mpfr_div (t, f, df, MPFR_RNDN);
       mpfr_sub (a, a, t, MPFR_RNDN);
-      if (mpfr_sgn (a) <= 0)
+      if (mpfr_sgn (a) <= 0 || mpfr_cmp_q (a, st->h) >= 0)
         {
           s = ADH_ERANGE;
           goto done;
@@ -386,14 +482,14 @@ adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P)
       mpfr_get_q (ahi, f);
       if ((s = adh_strip_load (pt, st, alo, ADH_LOAD_FORM_217)) != ADH_OK)
         goto done;
-      if (!ball_vs (&pt->P2, P, -1))
+      if (!ball_vs (Pb, P, -1))
         {
           s = ADH_EROUND;
           continue;
         }
       if ((s = adh_strip_load (pt, st, ahi, ADH_LOAD_FORM_217)) != ADH_OK)
         goto done;
-      if (!ball_vs (&pt->P2, P, +1))
+      if (!ball_vs (Pb, P, +1))
         {
           s = ADH_EROUND;
           continue;
@@ -413,18 +509,26 @@ adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P)
       if (s == ADH_OK)
         {
           /* uniqueness: P_2 increases on [0, a_hi] */
-          mpfr_t X;
-          mpfr_init2 (X, 64);
-          adh_ball_abs_bound (X, &st->mu);
-          mpfr_mul_q (X, X, ahi, MPFR_RNDU);
-          if (!(adh_load_slope_lower (st->ser, mpfr_get_d (X, MPFR_RNDU)) > 0))
+          double lo;
+          if (st->order == 2)
+            lo = adh_order2_slope_lower (st->o2, mpq_get_d (ahi) * (1 + 1e-9));
+          else
+            {
+              mpfr_t X;
+              mpfr_init2 (X, 64);
+              adh_ball_abs_bound (X, &st->mu);
+              mpfr_mul_q (X, X, ahi, MPFR_RNDU);
+              lo = adh_load_slope_lower (st->ser, mpfr_get_d (X, MPFR_RNDU),
+                                         st->K);
+              mpfr_clear (X);
+            }
+          if (!(lo > 0))
             s = ADH_ERANGE;
-          mpfr_clear (X);
         }
       break;
     }
 done:
-  mpfr_clears (a, c, G, dG, x, f, df, t, (mpfr_ptr) 0);
+  mpfr_clears (a, f, df, t, (mpfr_ptr) 0);
   mpq_clears (q, alo, ahi, (mpq_ptr) 0);
   return s;
 }
