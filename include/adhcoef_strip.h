@@ -180,6 +180,15 @@ typedef struct
   int limited;
 } adh_trunc;
 
+/* The one truncation rule of the strip's series (load.c; order2.c uses
+   it too): terms with ln |T_k| <= lt[k] + k lx, cut at the first
+   N >= nmin whose tail estimate 4 |T_N|/(1 - q_N), q_N the largest ratio
+   of the last four terms, is below e^log_tol, or at the smallest estimate
+   once the terms turn up by 2^32 (tr->limited); ADH_ELIMIT if neither
+   happens within n terms. */
+int adh_series_cut (adh_trunc *tr, const double *lt, long n, double lx,
+                    double log_tol, long nmin);
+
 /* Rows 0..nrows (>= 4) of the engine at about 2^-bits: the terms of G
    for n <= nrows - 2 and the closed form's pieces for every odd
    3 <= K <= nrows - 1.  ADH_ELIMIT beyond ADH_LOAD_TERMS_LIMIT; or the
@@ -242,6 +251,7 @@ typedef struct
 {
   adh_ball m, inv_R, mu, beta1, beta2;
   double rho;
+  mpfr_prec_t tol_bits;   /* the cut's relative target 2^-(tol_bits + 8); 0: bits */
 } adh_order2_input;
 
 /* The power series in a of P_2, M_1, psi, c, rho, with as many terms as
@@ -252,8 +262,9 @@ int adh_order2_new (adh_order2 **o, const adh_material *m,
                     double amax);
 void adh_order2_free (adh_order2 *o);
 long adh_order2_count (const adh_order2 *o);
-/* P_2(a) as a ball, cut as adh_load_G_series; second = 1: summed to half
-   as many terms again (the second evaluation of the row).  tr may be
+/* P_2(a) as a ball, cut as adh_load_G_series; second = 1: summed to the
+   first cut past N + N/4 whose estimate is no larger (the second
+   evaluation of the row).  tr may be
    NULL.  ADH_ELIMIT: more terms needed. */
 int adh_order2_load (adh_ball *P2, adh_trunc *tr, const adh_order2 *o,
                      const mpq_t a, int second);
@@ -288,7 +299,9 @@ typedef struct
   double rho;             /* the radius in mu a (information) */
   adh_load_series *ser;   /* built on demand for |mu a| <= xmax */
   double xmax;
-  double log_tol;         /* the cut's target in G: 2^-(bits + 8) */
+  double log_tol;         /* the cut's target in G: 2^-(bits + 8), or as
+                             adh_strip_set_tol set it */
+  mpfr_prec_t tol_bits;   /* 0, or the bits of that target */
 } adh_strip;
 
 /* One row of the load table, by the series route (or the user's closed
@@ -308,6 +321,10 @@ typedef struct
 int adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
                     const mpq_t h, const mpq_t R, mpfr_prec_t bits, long K);
 void adh_strip_clear (adh_strip *st);
+/* Cut the series at 2^-(tol_bits + 8) whatever the working precision
+   (before adh_strip_prepare): a Ziv loop then raises the precision of
+   the terms without moving the cut onto the plateau's floor. */
+void adh_strip_set_tol (adh_strip *st, mpfr_prec_t tol_bits);
 /* Make the series (and the closed form, and order 2's series) cover
    0 < a <= amax: rows are added until both routes can be cut there. */
 int adh_strip_prepare (adh_strip *st, const mpq_t amax);
@@ -343,7 +360,7 @@ int adh_strip_solve (adh_strip_point *pt, adh_strip *st, const mpq_t P);
    - order 1, K given: the closed form's load, which is the modified
      punch's (2.27) (method "closed_form"), with punch_deviation;
    - order 2: the series in a cut the same way, AND the same series
-     summed to half as many terms again (method "series+longer_series");
+     summed at least a quarter more terms (method "series+longer_series");
      P2 (of (1.4)) as in the default.
    The estimates of the cuts are argued, not proven; the agreement of
    the two routes is what a printed digit rests on. */
@@ -375,6 +392,7 @@ typedef struct
   double corr_rel;             /* |P2/P2_halfplane - 1| */
   int model_warning;           /* model_error >= |P2 - P2_halfplane| */
   int digits_max;   /* after ADH_ELIMIT: digits the routes fix here (0: none) */
+  int limit_order;  /* after ADH_ELIMIT: the model whose series stopped (1, 2) */
 } adh_load_row;
 
 void adh_load_row_init (adh_load_row *r, int digits);

@@ -62,7 +62,7 @@ load_usage (FILE *fp)
     "series+closed_form); both hold the terms rigorously and chi c_12 to its\n"
     "quadrature estimate times 2^%d, and each its truncation by an argued\n"
     "estimate.  P2_order2: its series in a, cut the same way, and summed to\n"
-    "half as many terms again.  --closed-form K gives the modified punch's\n"
+    "at least a quarter more terms.  --closed-form K gives the modified punch's\n"
     "own load.  Refused: a/h >= 1 (the thick-strip model (1.3) does not\n"
     "apply), and more digits than the series fixes at that a/h (the message\n"
     "says how many it fixes).  A whole --a range is computed before anything\n"
@@ -289,14 +289,23 @@ refuse (int s, const adh_load_row *r, const load_args *g, const mpq_t a)
   else
     snprintf (what, sizeof what, "--load %.40s", g->load);
   if (s == ADH_ELIMIT && r->digits_max > 0)
-    cli_error ("%s: the series (2.19) and the closed form (2.22) fix only %d "
-               "digits of the load of (1.4) here (their terms are smallest "
-               "there); use --digits %d or fewer, or a thicker strip", what,
-               r->digits_max, r->digits_max);
+    cli_error ("%s: %s fix only %d digits of the load of %s here (their "
+               "terms are smallest there); use --digits %d or fewer, or a "
+               "thicker strip", what, r->limit_order == 2
+               ? "the series in a of the O((a/h)^2) model and its longer sum"
+               : "the series (2.19) and the closed form (2.22)",
+               r->digits_max, r->limit_order == 2 ? "the O((a/h)^2) model"
+               : "(1.4)", r->digits_max);
+  else if (s == ADH_ELIMIT && !a)
+    cli_error ("%s: the a this load needs is beyond where the series fixes "
+               "the load of %s (the thick-strip model needs a/h < 1); use a "
+               "smaller load or a thicker strip", what,
+               r->limit_order == 2 ? "the O((a/h)^2) model" : "(1.4)");
   else if (s == ADH_ELIMIT)
-    cli_error ("%s: the series (2.19) does not fix the load here, not even "
-               "to 1 digit (%s); use a thicker strip", what,
-               "its terms do not fall far enough before they turn up");
+    cli_error ("%s: the series of %s does not fix the load here, not even "
+               "to 1 digit (its terms turn up before they fall far enough); "
+               "use a thicker strip", what,
+               r->limit_order == 2 ? "the O((a/h)^2) model" : "(1.4)");
   else if (s == ADH_ERANGE && !a)
     cli_error ("%s: no unique a with a/h < 1 was found for this load (the "
                "thick-strip model (1.3) needs a/h < 1); use a smaller load "

@@ -43,7 +43,7 @@ typedef struct
 {
   cli_strip s;
   const char *a, *plot, *out;
-  long points;
+  long points, order;
   int format;
   mpq_t qa;
 } stress_args;
@@ -55,16 +55,18 @@ load_point (adh_strip *st, adh_strip_point *pt, stress_args *g)
   int s = adh_strip_init (st, &g->s.m, g->s.qE, g->s.qh, g->s.qR,
                           adh_target_bits_for_digits (20), g->s.K);
   adh_strip_point_init (pt, st->prec);
+  st->order = (int) g->order;
   if (s != ADH_OK)
     return cli_report_status (s, -1, "chi c_12");
   s = adh_strip_load (pt, st, g->qa, ADH_LOAD_FORM_217);
-  if (s == ADH_ERANGE || s == ADH_ELIMIT)
+  /* the stresses are doubles: the series must fix G to 1e-13 */
+  if (s == ADH_ELIMIT
+      || (s == ADH_OK && pt->trunc.limited && pt->trunc.log_err > -13 * log (10.0)))
     {
-      cli_error ("--a %s: |mu| a = %.4g is beyond rho/%.2f = %.3g, rho = %.4g "
-                 "the radius of convergence of the series (2.19) in |mu| a "
-                 "(docs/convergence.md); use --closed-form K", g->a,
-                 fabs (mpfr_get_d (pt->x.mid, MPFR_RNDN)), ADH_RADIUS_MARGIN,
-                 st->rho / ADH_RADIUS_MARGIN, st->rho);
+      cli_error ("--a %s: the series (2.19) does not fix the load of (1.4) to "
+                 "the 13 digits the stresses need at a/h = %.4g for this "
+                 "material (its terms turn up first); use a thicker strip or "
+                 "--closed-form K", g->a, mpq_get_d (g->qa) / mpq_get_d (g->s.qh));
       return CLI_RUNTIME;
     }
   if (s != ADH_OK)
@@ -84,7 +86,14 @@ compute (double *x, double *q1, double *q2, stress_args *g)
 
   if ((s = load_point (&st, &pt, g)) != CLI_OK)
     goto out;
-  if (adh_stress_init (&str, &st, &pt) != ADH_OK)
+  if (g->order == 2)
+    {
+      double M1;
+      s = adh_stress_init_order2 (&str, &st, g->qa, pt.terms_o2 + 2, &M1);
+    }
+  else
+    s = adh_stress_init (&str, &st, &pt);
+  if (s != ADH_OK)
     {
       cli_error ("out of memory");
       s = CLI_RUNTIME;
@@ -137,7 +146,9 @@ write_table (FILE *fp, const double *x, const double *q1, const double *q2,
       fputs ("{\n  \"material\": \"", fp);
       cli_material_describe (fp, &g->s.m);
       fprintf (fp, "\",\n  \"E\": \"%s\", \"h\": \"%s\", \"R\": \"%s\", "
-               "\"a\": \"%s\",\n  \"rows\": [\n", g->s.E, g->s.h, g->s.R, g->a);
+               "\"a\": \"%s\",\n  \"model\": \"%s\",\n  \"rows\": [\n",
+               g->s.E, g->s.h, g->s.R, g->a,
+               g->order == 2 ? "O((a/h)^2)" : "(1.4)");
     }
   else
     fputs ("x,q1,q2\n", fp);
@@ -146,7 +157,7 @@ write_table (FILE *fp, const double *x, const double *q1, const double *q2,
       /* -0 prints as 0: the ends and the centre are exact zeros */
       double v[3] = { x[i] + 0.0, q1[i] + 0.0, q2[i] + 0.0 };
       if (g->format == CLI_FMT_JSON)
-        fprintf (fp, "    {\"x\": %.*e, \"q1\": %.*e, \"q2\": %.*e}%s\n",
+        fprintf (fp, "    {\"x\": \"%.*e\", \"q1\": \"%.*e\", \"q2\": \"%.*e\"}%s\n",
                  STRESS_DIGITS - 1, v[0], STRESS_DIGITS - 1, v[1],
                  STRESS_DIGITS - 1, v[2], i + 1 < g->points ? "," : "");
       else
@@ -200,6 +211,7 @@ cli_stress (int argc, char **argv)
     CLI_STRIP_OPTIONS,
     {"a", required_argument, NULL, 'a'},
     {"points", required_argument, NULL, 'M'},
+    {"order", required_argument, NULL, 'O'},
     {"format", required_argument, NULL, 'f'},
     {"plot", required_argument, NULL, 'p'},
     {"help", no_argument, NULL, '?' + 256},
@@ -210,6 +222,7 @@ cli_stress (int argc, char **argv)
 
   memset (&g, 0, sizeof g);
   g.points = 101;
+  g.order = 1;
   g.format = CLI_FMT_CSV;
   cli_strip_init (&g.s);
   mpq_init (g.qa);
@@ -227,6 +240,9 @@ cli_stress (int argc, char **argv)
         case 'M':
           st = cli_parse_long (&g.points, "--points", optarg, 2,
                                STRESS_POINTS_LIMIT);
+          break;
+        case 'O':
+          st = cli_parse_long (&g.order, "--order", optarg, 1, 2);
           break;
         case 'f':
           st = cli_parse_format_table (&g.format, optarg, "stress");
@@ -251,6 +267,12 @@ cli_stress (int argc, char **argv)
     st = cli_parse_positive (g.qa, "--a", g.a);
   if (st == CLI_OK)
     st = cli_strip_check_eta (&g.s, g.qa, "--a");
+  if (st == CLI_OK && g.order == 2 && g.s.K > 0)
+    {
+      cli_error ("--order 2: not with --closed-form (the O((a/h)^2) model is "
+                 "solved for the parabola)");
+      st = CLI_USAGE;
+    }
   if (st == CLI_OK)
     st = run (&g);
 out:

@@ -10,12 +10,8 @@
 int adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
                       const mpfr_t v2, const mpfr_t e2);
 
-/* The one truncation rule of the strip's series (load.c): terms with
-   ln |T_k| <= lt[k] + k lx, cut at the first N >= nmin whose tail
-   estimate 4 |T_N|/(1 - q_N) is below e^log_tol, or at the smallest
-   estimate once the terms turn up (tr->limited); ADH_ELIMIT if neither
-   happens within n terms. */
-int adh_series_cut (adh_trunc *tr, const double *lt, long n, double lx,
-                    double log_tol, long nmin);
+/* Double the rows of the strip's series (a smaller |mu| a than the one
+   it was prepared for may need more before its terms turn up). */
+int adh_strip_grow (adh_strip *st);
 
 #endif /* ADH_STRIP_IMPL_H */

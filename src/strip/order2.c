@@ -268,7 +268,7 @@ adh_order2_new (adh_order2 **op, const adh_material *m,
   if (o == NULL)
     return ADH_ENOMEM;
   o->prec = bits + 32;
-  o->target = -((double) bits + 8) * ADH_LN2;
+  o->target = -((double) (in->tol_bits ? in->tol_bits : bits) + 8) * ADH_LN2;
   mpfr_init2 (r, 64);
   /* ln(m/(2R)) */
   mpfr_mul (r, in->m.mid, in->inv_R.mid, MPFR_RNDN);
@@ -327,12 +327,21 @@ adh_order2_load (adh_ball *P2, adh_trunc *tr, const adh_order2 *o,
     return st;
   if (second)
     {
-      /* half as many terms again, with the estimate at that cut */
-      long N2 = t.N + t.N / 2 + 4;
-      if (N2 >= o->n)
-        return ADH_ELIMIT;
-      if ((st = adh_series_cut (&t, o->lP, o->n, la, INFINITY, N2)) != ADH_OK)
+      /* more terms: the first cut past N + N/4 whose estimate is no
+         larger than the first's (or the smallest past it) */
+      double l1 = t.log_err;
+      if (t.limited)
+        {
+          /* at the smallest term already: no longer sum to compare */
+          if (tr)
+            *tr = t;
+          return ADH_ELIMIT;
+        }
+      st = adh_series_cut (&t, o->lP, o->n, la, l1, t.N + t.N / 4 + 2);
+      if (st != ADH_OK)
         return st;
+      if (!isfinite (t.log_err) && t.log_err > 0)
+        return ADH_ELIMIT;
     }
   series_at (P2, o->P, t.N, a, o->prec);
   if (t.log_err > -INFINITY)

@@ -99,6 +99,7 @@ row_at (adh_load_row *row, adh_strip *st, adh_strip_point *pt, const mpq_t a,
   adh_ball_init (&t, st->prec);
   mpq_init (q);
   row->digits_max = 0;
+  row->limit_order = 1;
   adh_ball_set_q (&pt->a, a);
   if ((s = adh_strip_load (pt, st, a, ADH_LOAD_FORM_217)) != ADH_OK)
     goto out;
@@ -185,8 +186,15 @@ row_at (adh_load_row *row, adh_strip *st, adh_strip_point *pt, const mpq_t a,
       if ((s = adh_ball_get_str (row->P2_order2, &pt->P2_o2, D)) != ADH_OK)
         goto undecided;
       row->terms_o2 = pt->terms_o2;
-      /* the second evaluation: half as many terms again */
+      /* the second evaluation: more terms (order2.c) */
+      t2.limited = 0;
       s = adh_order2_load (&t, &t2, st->o2, a, 1);
+      if (t2.limited)
+        {
+          /* relative to P2_order2 */
+          lim = t2.log_err - log (fabs (mpfr_get_d (pt->P2_o2.mid, MPFR_RNDN)));
+          row->limit_order = 2;
+        }
       if (s != ADH_OK)
         goto undecided;
       /* error bound: as P2, the cut's estimate at the longer cut */
@@ -260,6 +268,14 @@ check_opts (const adh_load_opts *o)
   return ADH_OK;
 }
 
+/* The cut's target: 2^-20 below the last digit, the same at every
+   precision of the Ziv loop. */
+static mpfr_prec_t
+tol_bits (const adh_load_opts *o)
+{
+  return adh_digits_to_bits (o->digits) + 20;
+}
+
 /* a/h < 1 */
 static int
 thick (const mpq_t a, const mpq_t h)
@@ -287,6 +303,7 @@ table_at (adh_load_row *rows, long *failed, const adh_material *m,
   s = adh_strip_init (&st, m, E, h, R, bits, o->K);
   adh_strip_point_init (&pt, st.prec);
   st.order = o->order;
+  adh_strip_set_tol (&st, tol_bits (o));
   for (long i = 0; i < n; i++)
     if (mpq_cmp (a[i], amax) > 0)
       mpq_set (amax, a[i]);
@@ -295,6 +312,10 @@ table_at (adh_load_row *rows, long *failed, const adh_material *m,
   for (long i = 0; i < n && s == ADH_OK; i++)
     {
       s = row_at (&rows[i], &st, &pt, a[i], o);
+      /* more rows, where the cut ran out of terms rather than digits */
+      while (s == ADH_ELIMIT && rows[i].digits_max == 0
+             && adh_strip_grow (&st) == ADH_OK)
+        s = row_at (&rows[i], &st, &pt, a[i], o);
       if (s != ADH_OK && failed)
         *failed = i;
     }
@@ -368,6 +389,7 @@ solve_at (adh_load_row *row, const adh_material *m, const mpq_t E,
   s = adh_strip_init (&st, m, E, h, R, bits, o->K);
   adh_strip_point_init (&pt, st.prec);
   st.order = o->order;
+  adh_strip_set_tol (&st, tol_bits (o));
   if (s == ADH_OK)
     s = adh_strip_solve (&pt, &st, P);
   if (s == ADH_OK)

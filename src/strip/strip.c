@@ -98,6 +98,7 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   st->o2 = NULL;
   st->o2_amax = 0;
   st->log_tol = -((double) bits + 8) * ADH_LN2;
+  st->tol_bits = 0;
   adh_material_init (&st->mat);
   adh_material_set (&st->mat, m);
   mpq_inits (st->E, st->h, st->R, f, (mpq_ptr) 0);
@@ -132,6 +133,13 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
       mpq_clear (ih);
     }
   return s;
+}
+
+void
+adh_strip_set_tol (adh_strip *st, mpfr_prec_t tol_bits)
+{
+  st->tol_bits = tol_bits;
+  st->log_tol = -((double) tol_bits + 8) * ADH_LN2;
 }
 
 void
@@ -187,6 +195,7 @@ prepare_order2 (adh_strip *st, const mpq_t amax)
   adh_ball_set_q (&in.inv_R, t);
   adh_ball_set (&in.mu, &st->mu);
   in.rho = st->rho;
+  in.tol_bits = st->tol_bits;
   mpq_mul (t, st->h, st->h);
   mpq_inv (t, t);
   mpq_mul_2exp (t, t, 1);
@@ -261,6 +270,21 @@ adh_strip_prepare (adh_strip *st, const mpq_t amax)
     }
   st->xmax = x;
   adh_load_series_delta1 (&st->delta1, st->ser);
+  return ADH_OK;
+}
+
+int
+adh_strip_grow (adh_strip *st)
+{
+  long nrows = 2 * adh_load_series_count (st->ser) + 2;
+  adh_load_series *s;
+  int r;
+  if (st->K > 0 || nrows > ADH_LOAD_TERMS_LIMIT + 2)
+    return ADH_ELIMIT;
+  if ((r = adh_load_series_new (&s, &st->mat, st->bits, nrows)) != ADH_OK)
+    return r;
+  adh_load_series_free (st->ser);
+  st->ser = s;
   return ADH_OK;
 }
 

@@ -6,8 +6,11 @@
 #
 #   - bad physical inputs (E, h, R, a <= 0, a range backwards, a/h >= 1,
 #     --tau, an even K, a text format) exit 2 with one "adhcoef: " line and
-#     nothing on stdout and no file; |mu| a beyond the radius exits 1 and
-#     names the a refused; an unwritable -o exits 1 and leaves nothing;
+#     nothing on stdout and no file; more digits than the series fixes
+#     exits 1 and names the a and the digits it fixes, a range holding such
+#     a row prints nothing; an unwritable -o exits 1 and leaves nothing;
+#   - a/h = 0.05 .. 0.5 answer for nu = 0, 1/3, 0.49 (issue 11); MATH.md's
+#     independent values at h = 10 a; stress at a/h = 1/4;
 #   - the CSV has the columns of the issue, the JSON parses (python3) with
 #     the same values;
 #   - D = 15 is D = 30 rounded; h = 1e30 gives P2 = P2_halfplane to 20
@@ -82,13 +85,49 @@ refuse 2 "--format text" "csv or json" -- load $STRIP --a 1 --format text
 refuse 2 "--digits 0" "--digits" -- load $STRIP --a 1 --digits 0
 refuse 2 "--digits 1001" "--digits" -- load $STRIP --a 1 --digits 1001
 refuse 2 "unknown option" "--frobnicate" -- load $STRIP --a 1 --frobnicate
-refuse 1 "beyond the radius" "a = 1.5" -- load $STRIP --a 3/2
-refuse 1 "a range crossing the radius" "radius" -- load $STRIP --a 1:2:11
-refuse 1 "a load beyond the radius" "radius" -- load $STRIP --load 1
+# What remains refused at run time: more digits than the series fixes
+# (nu = 0, a/h = 1/2: its terms are smallest near 1e-22), and a range
+# with such a row is refused whole (validate first: no rows, no file).
+refuse 1 "digits the series does not fix" "fix only" -- load --nu 0 --E 1 --h 1 --R 1 --a 1/2 --digits 30
+refuse 1 "a range with such a row" "fix only" -- load --nu 0 --E 1 --h 1 --R 1 --a 1/10:1/2:5 --digits 30
+refuse 1 "an inverse beyond a/h < 1" "smaller load" -- load $STRIP --load 1e6
 refuse 2 "stress without --a" "--a" -- stress $STRIP
 refuse 2 "stress a/h >= 1" "does not apply" -- stress $STRIP --a 31
 refuse 2 "stress --points 1" "--points" -- stress $STRIP --a 1 --points 1
-refuse 1 "stress beyond the radius" "radius" -- stress $STRIP --a 2
+refuse 1 "stress where the series stops short" "does not fix" -- stress --nu -9/10 --E 1 --h 1 --R 1 --a 1/2
+run stress --nu -9/10 --E 1 --h 1 --R 1 --a 1/2
+grep -F "|mu| a = 0" "$T/err" >/dev/null && bad "the refusal prints a value that is not set: $(cat "$T/err")"
+verdict "stress refusal prints no unset field"
+# Past the old radius: answers (issue 11).
+for nu in 0 1/3 0.49; do
+  for eta in 1/20 1/10 1/4 1/2; do
+    run load --nu $nu --E 1 --h 1 --R 1 --a $eta
+    expect_rc 0
+    [ "$(col "$T/out" method)" = "series+closed_form" ] || bad "nu = $nu, a/h = $eta: method $(col "$T/out" method)"
+  done
+done
+verdict "load answers for nu = 0, 1/3, 0.49 at a/h = 0.05 .. 0.5 (series + closed form)"
+run load $STRIP --a 1:2:11
+expect_rc 0
+[ "$(awk 'END { print NR }' "$T/out")" -eq 12 ] || bad "not 11 rows"
+verdict "load: an --a range past the old limit (|mu| a = rho/1.25 at a = 1.3)"
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --order 2 --digits 6
+[ "$(col "$T/out" P2)" = "9.20496e-01" ] && [ "$(col "$T/out" P2_order2)" = "9.27942e-01" ] \
+  || bad "h = 10: P2 $(col "$T/out" P2), P2_order2 $(col "$T/out" P2_order2); MATH.md 0.920496, 0.927942"
+expect_one_error "warning" "strip correction"
+verdict "load: MATH.md's h = 10 a ((1.4) and O((a/h)^2), independent), and the warning against the strip correction"
+run load --nu 1/3 --E 1 --h 4 --R 1 --a 1 --digits 20
+P2=$(col "$T/out" P2)
+run stress --nu 1/3 --E 1 --h 4 --R 1 --a 1 --points 2001
+p=$(awk -F, -v P="$P2" 'NR > 1 { x[NR] = $1; q1[NR] = $2; q2[NR] = $3; n = NR }
+  END { for (i = 3; i <= n; i++) { h = x[i] - x[i-1]; s1 += h * (q1[i] + q1[i-1]) / 2; s2 += h * (q2[i] + q2[i-1]) / 2 }
+    if (!((s2 - P) / P < 2e-4 && (P - s2) / P < 2e-4)) print "int q2 = " s2 " vs P2 = " P
+    if (!(s1 < 1e-12 && s1 > -1e-12)) print "int q1 = " s1 }' "$T/out")
+[ -n "$p" ] && bad "$p"
+verdict "stress at a/h = 1/4: int q_2 = P2, int q_1 = 0"
+run stress --nu 0.49 --E 1 --h 4 --R 1 --a 1 --points 11 --order 2
+expect_rc 0
+verdict "stress --order 2 at nu = 0.49, a/h = 1/4"
 
 run load $STRIP --a 1 -o "$T/missing/l.csv"
 expect_rc 1
@@ -103,7 +142,7 @@ run load $STRIP --a 1/10:1:10 --digits 30
 expect_rc 0
 expect_no_stderr
 cp "$T/out" "$T/l30"
-[ "$(head -n 1 "$T/l30")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error" ] \
+[ "$(head -n 1 "$T/l30")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error,K,method" ] \
   || bad "header is '$(head -n 1 "$T/l30")'"
 [ "$(awk 'END { print NR }' "$T/l30")" -eq 11 ] || bad "not 10 rows"
 [ "$(col "$T/l30" a 10)" = "1.00000000000000000000000000000e+00" ] || bad "last a is $(col "$T/l30" a 10)"
@@ -153,12 +192,12 @@ expect_rc 0
 if command -v python3 >/dev/null 2>&1; then
   printf '%s\n' "import json, sys" \
     "d = json.load(open(sys.argv[1]))" \
-    "print(len(d['rows']), repr(d['rows'][1]['P2']), d['rows'][1]['terms'])" > "$T/j.py"
+    "print(len(d['rows']), d['rows'][1]['P2'], d['rows'][1]['terms'])" > "$T/j.py"
   got=$(python3 "$T/j.py" "$T/out" 2>&1)
   run load $STRIP --a 1/2:1:2 --digits 12
-  want="2 $(python3 -c "print(repr(float('$(col "$T/out" P2 2)')))") $(col "$T/out" terms 2)"
+  want="2 $(col "$T/out" P2 2) $(col "$T/out" terms 2)"
   [ "$got" = "$want" ] || bad "json gives '$got', csv '$want'"
-  verdict "load --format json parses and carries the csv's values"
+  verdict "load --format json parses and carries the csv's strings"
 else
   skip "load --format json (no python3)"
 fi
@@ -170,7 +209,7 @@ prev=1
 for K in 3 5 9 21; do
   run load $STRIP --a 1 --digits 30 --closed-form $K
   expect_rc 0
-  [ "$(head -n 1 "$T/out")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error,punch_deviation" ] \
+  [ "$(head -n 1 "$T/out")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error,punch_deviation,K,method" ] \
     || bad "header: $(head -n 1 "$T/out")"
   d=$(awk -v a="$(col "$T/out" P2)" -v b="$s" 'BEGIN { d = (a - b) / b; print d < 0 ? -d : d }')
   awk -v d="$d" -v p="$prev" 'BEGIN { exit !(d < p || d < 1e-28) }' || bad "K = $K: |P2_K/P2 - 1| = $d, not below $prev"
@@ -191,11 +230,10 @@ verdict "load --closed-form 5 beyond the radius: punch_deviation = |r_K| |mu a|^
 
 # The O((a/h)^2) model.
 refuse 2 "--order 3" "--order" -- load $STRIP --a 1 --order 3
-refuse 2 "--order 2 with --load" "--order 2" -- load $STRIP --load 0.001 --order 2
 refuse 2 "--order 2 with --closed-form" "--order 2" -- load $STRIP --a 1 --order 2 --closed-form 5
 run load --nu 1/2 --E 1 --h 10 --R 100 --a 1:2:2 --order 2 --digits 25
 expect_rc 0
-[ "$(head -n 1 "$T/out")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error,P2_order2,order2_change" ] \
+[ "$(head -n 1 "$T/out")" = "a,eta,mu_a,P2,P2_halfplane,ratio,terms,model_error,P2_order2,order2_change,K,method" ] \
   || bad "header: $(head -n 1 "$T/out")"
 cp "$T/out" "$T/o2"
 if command -v bc >/dev/null 2>&1; then
@@ -232,7 +270,7 @@ verdict "load --order 2: E = 1e11 has the digits of E = 1 (P_2 linear in E)"
 run load --nu 3/10 --E 1 --h 1 --R 100 --a 1/1000:1/5:3 --closed-form 7
 expect_rc 0
 expect_one_error "warning" "model_error"
-verdict "load warns once when model_error exceeds 1 % of P2"
+verdict "load warns once when model_error is not below the strip correction"
 
 # ---------------------------------------------------------------------------
 # stress.
@@ -263,7 +301,7 @@ verdict "stress: nu = 1/2 gives the Hertz pressure (m/(pi R)) sqrt(a^2 - x^2)"
 run stress $STRIP --a 1 --points 5 --format json
 if command -v python3 >/dev/null 2>&1; then
   got=$(python3 -c "import json,sys; d=json.load(open('$T/out')); print(len(d['rows']), d['rows'][2]['x'])" 2>&1)
-  [ "$got" = "5 0.0" ] || bad "json: $got"
+  [ "$got" = "5 0.000000000e+00" ] || bad "json: $got"
 fi
 verdict "stress --format json"
 
@@ -295,8 +333,8 @@ hi=$(awk -v e="$eta" 'BEGIN { printf "%.6f", 30 * e * 1.001 }')
 run load $STRIP --a "$lo" --digits 10
 [ "$rc" -eq 0 ] || bad "a = $lo (just below eta_load h) refused"
 run load $STRIP --a "$hi" --digits 10
-[ "$rc" -eq 1 ] || bad "a = $hi (just above eta_load h) not refused"
-verdict "radius: load accepts a/h up to eta_load = $eta and refuses beyond"
+[ "$rc" -eq 0 ] || bad "a = $hi (just above eta_load h) refused"
+verdict "radius: load answers on both sides of eta_load = $eta (the plateau)"
 
 run radius --nu 0 --nmax 2000
 expect_rc 0

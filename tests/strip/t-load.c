@@ -28,8 +28,10 @@
        P_2 = m a^2/(2R)/(1 - b_2 a^2/h^2) (the issue's reduction), for any mu;
        elsewhere it raises the load by about b_2 (a/h)^2.  (Its check by the
        reconstructed traction is in t-stress.c.)
-   (7) Refusals: |mu| a beyond rho/1.25 (ADH_ERANGE), a series built for
-       a smaller |mu| a (ADH_ELIMIT); P_2 is seen increasing in a. */
+   (7) The truncation rule on synthetic terms (adh_series_cut), and a
+       series with too few rows (ADH_ELIMIT); P_2 is seen increasing in a.
+   (9)-(11) The verified rows of row.c: see check_rows, check_which_model
+   and check_row_refusals. */
 #include <math.h>
 #include <string.h>
 #include "tests.h"
@@ -200,8 +202,8 @@ check_forms_and_convergence (const char *nu, const char *h)
       q_set (f.a, as[i]);
       if (adh_strip_load (&f.pt, &f.st, f.a, 0) != ADH_OK)
         continue;   /* beyond the radius: (7) checks the refusal */
-      adh_load_G (&G1, NULL, f.st.ser, &f.pt.x, ADH_LOAD_FORM_217);
-      adh_load_G (&G2, NULL, f.st.ser, &f.pt.x, ADH_LOAD_FORM_P);
+      adh_load_G_series (&G1, NULL, f.st.ser, &f.pt.x, f.st.log_tol, ADH_LOAD_FORM_217);
+      adh_load_G_series (&G2, NULL, f.st.ser, &f.pt.x, f.st.log_tol, ADH_LOAD_FORM_P);
       if (!overlap (&G1, &G2) || !tight (&G1, BITS - 8) || !tight (&G2, BITS - 8))
         mpfr_printf ("FAIL nu = %s, h = %s, a = %s: G (2.17) = %.40Re +- %.3e 2^%ld,"
                      " G (P) = %.40Re +- %.3e 2^%ld\n", nu, h, as[i], G1.mid,
@@ -262,8 +264,10 @@ check_closed_form (const char *nu)
                          Ks[i], as[j]);
               continue;
             }
-          adh_load_G (&G1, NULL, f.st.ser, &f.pt.x, ADH_LOAD_FORM_217);
-          adh_load_G (&G2, NULL, f.st.ser, &f.pt.x, ADH_LOAD_FORM_P);
+          adh_load_G_closed (&G1, NULL, f.st.ser, &f.pt.x, f.st.log_tol, Ks[i],
+                             ADH_LOAD_FORM_217);
+          adh_load_G_closed (&G2, NULL, f.st.ser, &f.pt.x, f.st.log_tol, Ks[i],
+                             ADH_LOAD_FORM_P);
           if (!overlap (&G1, &G2) || !tight (&G1, BITS - 8))
             mpfr_printf ("FAIL nu = %s, K = %ld, a = %s: closed form G (2.17)"
                          " = %.40Re +- %.3e 2^%ld, G (P) = %.40Re +- %.3e 2^%ld\n", nu,
@@ -353,6 +357,37 @@ check_published (void)
   fix_clear (&f);
 }
 
+/* The truncation rule (adh_series_cut): on a geometric series
+   T_k = 2^-k the cut meets the target with the estimate above the true
+   tail; on terms that fall then rise it stops at the smallest estimate
+   (limited); with too few terms it asks for more. */
+static void
+check_cut (void)
+{
+  double lt[200];
+  adh_trunc tr;
+  int st;
+
+  for (int k = 0; k < 200; k++)
+    lt[k] = -k * ADH_LN2;
+  st = adh_series_cut (&tr, lt, 200, 0, -60 * ADH_LN2, 4);
+  /* tail sum_{k >= N} 2^-k = 2^(1-N) */
+  if (st != ADH_OK || tr.limited || !(tr.log_err <= -60 * ADH_LN2)
+      || !(tr.log_err >= (1 - tr.N) * ADH_LN2))
+    test_fail ("cut of 2^-k: status %d, N = %ld, log_err %g", st, tr.N,
+               tr.log_err);
+  /* |T_k| = e^((k - 50)^2/100 - 25): smallest at k = 50 */
+  for (int k = 0; k < 200; k++)
+    lt[k] = (k - 50.0) * (k - 50.0) / 100 - 25;
+  st = adh_series_cut (&tr, lt, 200, 0, -100, 4);
+  if (st != ADH_OK || !tr.limited || labs (tr.N - 50) > 10)
+    test_fail ("cut at the smallest term: status %d, N = %ld, limited %d", st,
+               tr.N, tr.limited);
+  st = adh_series_cut (&tr, lt, 30, 0, -100, 4);
+  if (st != ADH_ELIMIT)
+    test_fail ("cut with too few terms: status %d, not ADH_ELIMIT", st);
+}
+
 static void
 check_refusals (void)
 {
@@ -362,23 +397,18 @@ check_refusals (void)
   int st;
 
   fix_init (&f, "3/10", "30", 0);
-  /* rho(3/10) = 0.0354, chi c_12 = -0.650: |mu| a = 0.0283 at a = 1.306 */
-  q_set (f.a, "3/2");
-  st = adh_strip_load (&f.pt, &f.st, f.a, 0);
-  if (st != ADH_ERANGE)
-    test_fail ("nu = 3/10, h = 30, a = 3/2 (beyond rho/1.25): status %d", st);
-  st = adh_load_series_new (&s, &f.m, 64, 0.03, 0, 0);
-  if (st != ADH_ERANGE)
-    test_fail ("series for |x| <= 0.03 at nu = 3/10: status %d", st);
-  else if (s != NULL)
-    test_fail ("refused series left allocated");
-  st = adh_load_series_new (&s, &f.m, 64, 0.001, 0, 0);
+  /* too few rows for x = -0.3 */
+  st = adh_load_series_new (&s, &f.m, 64, 8);
   adh_ball_init (&G, 100);
-  mpfr_set_d (f.pt.x.mid, -0.02, MPFR_RNDN);
+  mpfr_set_d (f.pt.x.mid, -0.3, MPFR_RNDN);
   f.pt.x.rad = 0;  /* exact */
-  if (st != ADH_OK || adh_load_G (&G, NULL, s, &f.pt.x, 0) != ADH_ELIMIT)
-    test_fail ("a series built for |x| <= 0.001 must refuse x = -0.02");
-  if (!(adh_load_slope_lower (s, 0.001) > 0))
+  if (st != ADH_OK
+      || adh_load_G_series (&G, NULL, s, &f.pt.x, -200, 0) != ADH_ELIMIT
+      || adh_load_G_closed (&G, NULL, s, &f.pt.x, -200, 0, 0) != ADH_ELIMIT)
+    test_fail ("8 rows must not cut x = -0.3 at e^-200");
+  if (adh_load_G_closed (&G, NULL, s, &f.pt.x, -200, 9, 0) != ADH_ERANGE)
+    test_fail ("K = 9 from 8 rows must be ADH_ERANGE");
+  if (!(adh_load_slope_lower (s, 0.001, 0) > 0))
     test_fail ("P_2 not seen increasing for |x| <= 0.001");
   adh_ball_clear (&G);
   adh_load_series_free (s);
@@ -411,7 +441,7 @@ check_order2 (void)
   adh_ball_set (&in.mu, &f.st.mu);
   in.rho = f.st.rho;
   st = adh_order2_new (&o, &f.m, &in, BITS, 1.0);
-  if (st != ADH_OK || adh_order2_load (&P, NULL, o, f.a) != ADH_OK
+  if (st != ADH_OK || adh_order2_load (&P, NULL, o, f.a, 0) != ADH_OK
       || !overlap (&P, &f.pt.P2) || !tight (&P, BITS - 8))
     mpfr_printf ("FAIL order 2 with beta = 0: P = %.40Re +- %.3e 2^%ld, the series "
                  "%.40Re (status %d)\n", P.mid, P.rad, (long) P.rad_exp, f.pt.P2.mid, st),
@@ -465,6 +495,197 @@ check_order2 (void)
   fix_clear (&f);
 }
 
+/* A fixture for the verified rows: E = R = 1, h = 1 (a = a/h). */
+static void
+row_setup (adh_material *m, mpq_t E, mpq_t h, mpq_t R, const char *nu,
+           const char *hs)
+{
+  adh_material_init (m);
+  test_material_nu (m, nu);
+  mpq_inits (E, h, R, (mpq_ptr) 0);
+  q_set (E, "1");
+  q_set (h, hs);
+  q_set (R, "1");
+}
+
+/* (9) The verified rows of row.c (issue 11): nu = 0, 1/3, 0.49 at
+   a/h = 0.05, 0.1, 0.25, 0.5 (the old series refused all but the first
+   for nu = 1/3 and all for 0.49) answer at 16 digits by series + closed
+   form, and a third evaluation -- the series in form P summed 8 terms
+   past the row's cut, and the closed form (2.17) with K 10 above the
+   row's, from a strip of 200 bits -- rounds to the same P2. */
+static void
+check_rows (void)
+{
+  const char *nus[] = { "0", "1/3", "49/100" };
+  const char *etas[] = { "1/20", "1/10", "1/4", "1/2" };
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 4; j++)
+      {
+        adh_material m;
+        mpq_t E, h, R, a;
+        adh_load_row row;
+        adh_load_opts o = { 16, 1, 0 };
+        fixture f;
+        adh_ball G, P;
+        char buf[100];
+        int st;
+
+        row_setup (&m, E, h, R, nus[i], "1");
+        mpq_init (a);
+        q_set (a, etas[j]);
+        adh_load_row_init (&row, 16);
+        st = adh_load_eval (&row, &m, E, h, R, a, &o);
+        if (st != ADH_OK || strcmp (row.method, "series+closed_form"))
+          {
+            test_fail ("nu = %s, a/h = %s: status %d (digits_max %d), "
+                       "method '%s'", nus[i], etas[j], st, row.digits_max,
+                       row.method);
+            goto next;
+          }
+        fix_init (&f, nus[i], "1", 0);
+        q_set (f.R, "1");
+        q_set (f.E, "1");
+        adh_strip_clear (&f.st);
+        adh_strip_init (&f.st, &f.m, f.E, f.h, f.R, BITS, 0);
+        adh_strip_load (&f.pt, &f.st, a, 0);
+        adh_ball_init (&G, f.st.prec);
+        adh_ball_init (&P, f.st.prec);
+        for (int route = 0; route < 2; route++)
+          {
+            mpq_t q;
+            if (route == 0)
+              st = adh_load_G_truncated (&G, f.st.ser, &f.pt.x, row.terms + 8,
+                                         ADH_LOAD_FORM_P);
+            else
+              st = adh_load_G_closed (&G, NULL, f.st.ser, &f.pt.x, 0,
+                                      row.K + 10, ADH_LOAD_FORM_217);
+            mpq_init (q);
+            mpq_mul (q, a, a);
+            adh_ball_mul_q (&P, &f.st.mfac, q);
+            adh_ball_mul (&P, &P, &G);
+            mpq_clear (q);
+            if (st != ADH_OK || adh_ball_get_str (buf, &P, 16) != ADH_OK
+                || strcmp (buf, row.P2))
+              test_fail ("nu = %s, a/h = %s: P2 = %s, the %s gives %s "
+                         "(status %d)", nus[i], etas[j], row.P2,
+                         route ? "closed form K + 10" : "series to N + 8",
+                         buf, st);
+          }
+        adh_ball_clear (&G);
+        adh_ball_clear (&P);
+        fix_clear (&f);
+        /* order 2 answers there too (not yet for nu = 0 at a/h >= 1/4:
+           its series in a stops short of 16 digits, see the report) */
+        if (i == 0 && j >= 2)
+          goto next;
+        o.order = 2;
+        st = adh_load_eval (&row, &m, E, h, R, a, &o);
+        if (st != ADH_OK || row.P2_order2[0] == '\0')
+          test_fail ("nu = %s, a/h = %s: order 2 status %d", nus[i], etas[j],
+                     st);
+      next:
+        adh_load_row_clear (&row);
+        adh_material_clear (&m);
+        mpq_clears (E, h, R, a, (mpq_ptr) 0);
+      }
+}
+
+/* (10) MATH.md, "Which model where" (nu = 1/3, E = R = a = 1), from an
+   independent solution of (1.4) and of the O((a/h)^2) model without the
+   series: P2, P2_order2 and the half-plane to 6 digits. */
+static void
+check_which_model (void)
+{
+  const char *hs[] = { "100", "30", "10" };
+  const char *want[3][2] = { { "9.26555e-01", "9.26630e-01" },
+                             { "9.24975e-01", "9.25807e-01" },
+                             { "9.20496e-01", "9.27942e-01" } };
+  for (int i = 0; i < 3; i++)
+    {
+      adh_material m;
+      mpq_t E, h, R, a;
+      adh_load_row row;
+      adh_load_opts o = { 6, 2, 0 };
+      int st;
+      row_setup (&m, E, h, R, "1/3", hs[i]);
+      mpq_init (a);
+      q_set (a, "1");
+      adh_load_row_init (&row, 6);
+      st = adh_load_eval (&row, &m, E, h, R, a, &o);
+      if (st != ADH_OK || strcmp (row.P2, want[i][0])
+          || strcmp (row.P2_order2, want[i][1])
+          || strcmp (row.P2_halfplane, "9.27234e-01"))
+        test_fail ("nu = 1/3, h = %s: P2 %s, P2_order2 %s, half-plane %s "
+                   "(status %d); MATH.md: %s, %s, 9.27234e-01", hs[i], row.P2,
+                   row.P2_order2, row.P2_halfplane, st, want[i][0], want[i][1]);
+      /* h = 10 a: model_error (0.75 %) is not below the correction (0.73 %) */
+      if (st == ADH_OK && row.model_warning != (i == 2))
+        test_fail ("nu = 1/3, h = %s: model_warning %d", hs[i],
+                   row.model_warning);
+      adh_load_row_clear (&row);
+      adh_material_clear (&m);
+      mpq_clears (E, h, R, a, (mpq_ptr) 0);
+    }
+}
+
+/* (11) What remains refused, and the inverse of order 2. */
+static void
+check_row_refusals (void)
+{
+  adh_material m;
+  mpq_t E, h, R, a[2], P;
+  adh_load_row rows[2];
+  adh_load_opts o = { 30, 1, 0 };
+  long failed;
+  int st;
+
+  row_setup (&m, E, h, R, "0", "1");
+  mpq_inits (a[0], a[1], P, (mpq_ptr) 0);
+  for (int i = 0; i < 2; i++)
+    adh_load_row_init (&rows[i], 30);
+  /* nu = 0, a/h = 1/2: the terms are smallest near 1e-22 (n ~ 96) */
+  q_set (a[0], "1/2");
+  st = adh_load_table (rows, &failed, &m, E, h, R, (const mpq_t *) a, 1, &o);
+  if (st != ADH_ELIMIT || failed != 0 || rows[0].digits_max < 15
+      || rows[0].digits_max > 22)
+    test_fail ("nu = 0, a/h = 1/2, 30 digits: status %d, failed %ld, "
+               "digits_max %d (want ADH_ELIMIT, 15..22)", st, failed,
+               rows[0].digits_max);
+  /* a range reaching a/h = 1 fails whole, naming its row */
+  q_set (a[0], "1/10");
+  q_set (a[1], "1");
+  o.digits = 10;
+  st = adh_load_table (rows, &failed, &m, E, h, R, (const mpq_t *) a, 2, &o);
+  if (st != ADH_ERANGE || failed != 1)
+    test_fail ("a/h = 1 in a range: status %d, failed %ld", st, failed);
+  o.order = 2;
+  o.K = 5;
+  if (adh_load_table (rows, NULL, &m, E, h, R, (const mpq_t *) a, 1, &o)
+      != ADH_ERANGE)
+    test_fail ("order 2 with K = 5 accepted");
+  /* the inverse of order 2: P2_order2(1/10) at 25 digits gives back 1/10 */
+  o.K = 0;
+  o.digits = 25;
+  adh_load_row_clear (&rows[0]);
+  adh_load_row_init (&rows[0], 25);
+  st = adh_load_eval (&rows[0], &m, E, h, R, a[0], &o);
+  if (st == ADH_OK)
+    {
+      q_set (P, rows[0].P2_order2);
+      o.digits = 20;
+      adh_load_row_clear (&rows[1]);
+      adh_load_row_init (&rows[1], 20);
+      st = adh_load_solve (&rows[1], &m, E, h, R, P, &o);
+    }
+  if (st != ADH_OK || strcmp (rows[1].a, "1.0000000000000000000e-01"))
+    test_fail ("order 2 inverse: status %d, a = %s", st, rows[1].a);
+  for (int i = 0; i < 2; i++)
+    adh_load_row_clear (&rows[i]);
+  adh_material_clear (&m);
+  mpq_clears (E, h, R, a[0], a[1], P, (mpq_ptr) 0);
+}
+
 int
 main (void)
 {
@@ -480,6 +701,10 @@ main (void)
   check_inverse ("3/10");
   check_inverse ("0");
   check_published ();
+  check_cut ();
+  check_rows ();
+  check_which_model ();
+  check_row_refusals ();
   check_refusals ();
   check_order2 ();
   return test_exit ();

@@ -14,6 +14,8 @@
    (3) q_1 odd, q_2 even; both bounded, and vanishing at the edges:
        |Q(+-(1 - 1e-10))| below 1e-4 max |Q|; the two quadrature levels
        agree to ADH_STRESS_TOL;
+   These cases include a/h = 1/4 (h = 4, a = 1) for nu = 0 and 1/3 (0.49 in t-load-cli.sh),
+   where the series is summed past its old radius, to its cut.
    (4) nu = 1/2 (tau = chi = 0): q_2 is the Hertz pressure
        (m/(pi R)) sqrt(a^2 - x^2) for any h, Q_2 = sqrt(1 - u^2)/pi.
    (5) The O((a/h)^2) model of src/order2.c, its second method: the
@@ -267,6 +269,11 @@ main (void)
   check_case ("3/10", "30", "3", 5);
   check_case ("3/10", "1e30", "1", 0);
   check_case ("1/2", "3", "1", 0);
+  /* a/h = 1/4, beyond the old radius of the series (issue 11): the
+     series summed to its cut */
+  check_case ("0", "4", "1", 0);
+  check_case ("1/3", "4", "1", 0);
+  check_order2 ("1/3", "4", "1");
   check_order2 ("3/10", "30", "1");
   check_order2 ("0", "10", "1/2");
   check_order2 ("1/2", "5", "1");
