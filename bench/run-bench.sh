@@ -177,6 +177,17 @@ awk -v f="$m_first" -v l="$m_last" -v lo="$m_min" -v hi="$m_max" 'BEGIN {
     l / f, hi / lo, (hi / lo <= 1.25) ? "flat (<= 1.25)" : "NOT flat (> 1.25)" }'
 
 echo
+echo "strip: load and stress (issue 11 targets: load < 0.5 s, stress < 1 s)"
+run "$adh_lt" /dev/null "$adh" load --nu 3/10 --E 1 --h 10 --R 100 --a 1 --digits 20
+printf '  load --digits 20, a/h = 0.1     %6.3f s  %s\n' "$r_wall" \
+  "$(awk -v t="$r_wall" 'BEGIN { print (t < 0.5) ? "PASS" : "MISS" }')"
+run "$adh_lt" /dev/null "$adh" load --nu 49/100 --E 1 --h 2 --R 100 --a 1 --digits 20 --order 2
+printf '  load --order 2, nu = 0.49, a/h = 0.5 %6.3f s\n' "$r_wall"
+run "$adh_lt" /dev/null "$adh" stress --nu 3/10 --E 1 --h 30 --R 100 --a 1 --points 101
+printf '  stress --points 101             %6.3f s  %s\n' "$r_wall" \
+  "$(awk -v t="$r_wall" 'BEGIN { print (t < 1) ? "PASS" : "MISS" }')"
+
+echo
 verdict=$(awk -v r="$target_ratio" 'BEGIN { print (r + 0 <= 1.30) ? "PASS" : "MISS" }')
 echo "target: (10000, 1000) ratio <= 1.30: $verdict ($target_ratio)"
 exit 0
