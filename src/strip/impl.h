@@ -10,4 +10,8 @@
 int _adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
                       const mpfr_t v2, const mpfr_t e2);
 
+/* Double the rows of the strip's series (a smaller |mu| a than the one
+   it was prepared for may need more before its terms turn up). */
+int _adh_strip_grow (adh_strip *st);
+
 #endif /* ADH_STRIP_IMPL_H */
