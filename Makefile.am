@@ -23,7 +23,8 @@ QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
   src/strip/strip.c src/strip/stress.c src/strip/order2.c \
   src/strip/solver.c src/strip/solver-punch.c src/strip/solver-kernel.c \
-  src/strip/solver-api.c src/strip/solver-impl.h src/strip/row.c
+  src/strip/solver-api.c src/strip/solver-impl.h src/strip/row.c \
+  src/strip/model-row.c
 # Every object goes into one convenience library; the installed library
 # is made of it and exports the public API alone (adh_*; internals are
 # _adh_*, and tests/cli/t-symbols.sh compares the exports with the
@@ -68,7 +69,7 @@ check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/emit/t-stability tests/emit/t-header-api \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress \
-  tests/strip/t-solver tests/core/t-threads tests/fuzz/t-fuzz-replay
+  tests/strip/t-solver tests/strip/t-load-solver tests/core/t-threads tests/fuzz/t-fuzz-replay
 check_PROGRAMS += tests/audit/t-invariant tests/audit/t-aplus \
   tests/audit/t-quadrature tests/audit/t-residual tests/audit/t-run
 check_HEADERS = tests/tests.h tests/ref-digamma.h
@@ -105,6 +106,7 @@ tests_audit_t_run_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/core/t-gamma0
 tests_core_t_gamma0_LDADD = $(TESTLIBS)
 tests_strip_t_solver_LDADD = $(TESTLIBS)
+tests_strip_t_load_solver_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 tests_core_t_threads_CFLAGS = $(AM_CFLAGS) -pthread

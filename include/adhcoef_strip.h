@@ -313,6 +313,7 @@ typedef struct
   adh_trunc trunc;     /* how G was cut */
   adh_ball P2_o2;      /* order 2: P_2 of the O(eta^2) model */
   long terms_o2;
+  int status_o2;       /* order 2: the status of its series (P2_o2) */
 } adh_strip_point;
 
 /* E, h, R > 0 (not checked here); nu or kappa given (rational kappa).
@@ -393,6 +394,11 @@ typedef struct
   int model_warning;           /* model_error >= |P2 - P2_halfplane| */
   int digits_max;   /* after ADH_ELIMIT: digits the routes fix here (0: none) */
   int limit_order;  /* after ADH_ELIMIT: the model whose series stopped (1, 2) */
+  /* adh_load_strip_row: P2 is the strip's own; P2_paper the load of (1.4)
+     at the same a ("" where that model does not answer) and paper_change
+     = P2_paper/P2 - 1, order2_change = P2_order2/P2 - 1: the models'
+     errors, measured against the strip (3 digits) */
+  char P2_paper[80], paper_change[32];
 } adh_load_row;
 
 void adh_load_row_init (adh_load_row *r, int digits);
@@ -418,6 +424,20 @@ int adh_load_eval (adh_load_row *row, const adh_material *m, const mpq_t E,
 int adh_load_solve (adh_load_row *row, const adh_material *m, const mpq_t E,
                     const mpq_t h, const mpq_t R, const mpq_t P,
                     const adh_load_opts *opts);
+
+/* The row of the strip itself (model-row.c): P2 by the series-free
+   solver with the exact kernels of (1.1) (the digits two discretisations
+   agree on; opts->digits <= ADH_SOLVER_DIGITS_LIMIT, a/h <=
+   ADH_SOLVER_ETA_LIMIT), P2_halfplane and a, eta rigorous, ratio from
+   P2, and beside them P2_paper, paper_change and (order 2) P2_order2,
+   order2_change where those models answer; mu_a and terms are theirs,
+   method "superposition(two discretisations)", model_error "".
+   ADH_ELIMIT: digits or a/h beyond the solver's limits, or K given;
+   ADH_EPREC: fewer digits confirmed (row->digits_max says how many);
+   ADH_ERANGE: E, h, R or a not positive. */
+int adh_load_strip_row (adh_load_row *row, const adh_material *m,
+                        const mpq_t E, const mpq_t h, const mpq_t R,
+                        const mpq_t a, const adh_load_opts *opts);
 
 /* ---------------------------------------------------------------- */
 /* Contact stresses (stress.c), in double complex arithmetic inside;

@@ -155,8 +155,10 @@ void cli_strip_clear (cli_strip *g);
 int cli_strip_option (cli_strip *g, int ch, const char *arg, int *st);
 /* Check and parse them all for command cmd (messages, CLI_USAGE). */
 int cli_strip_resolve (cli_strip *g, const char *cmd);
-/* a/h < 1, or a message naming `what` and CLI_USAGE. */
-int cli_strip_check_eta (const cli_strip *g, const mpq_t a, const char *what);
+/* a/h < 1 (strip: a/h <= ADH_SOLVER_ETA_LIMIT, the strip solver's
+   reach), or a message naming `what` and CLI_USAGE. */
+int cli_strip_check_eta (const cli_strip *g, const mpq_t a, const char *what,
+                         int strip);
 /* A positive exact rational for flag (messages, CLI_USAGE). */
 int cli_parse_positive (mpq_t q, const char *flag, const char *s);
 

@@ -16,11 +16,12 @@
    digits, the cost growing like D^2): 2e6 bounds both to minutes and tens
    of MB and keeps the default 16 digits up to COUNT = 100000. */
 #define LOAD_COST_LIMIT 2000000.0
-#define NCOL 13
+#define NCOL 15
 
 static const char *col_name[NCOL] = {
   "a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "terms", "model_error",
-  "punch_deviation", "P2_order2", "order2_change", "K", "method"
+  "punch_deviation", "P2_order2", "order2_change", "K", "method",
+  "P2_paper", "paper_change"
 };
 
 typedef struct
@@ -29,6 +30,7 @@ typedef struct
   const char *a, *load, *plot, *out;
   int digits, format;
   long count, order;
+  int strip;               /* --model strip */
   mpq_t qP, a0, a1;
   int col[NCOL], ncol;     /* the columns printed */
 } load_args;
@@ -167,7 +169,9 @@ cell (char *buf, const adh_load_row *r, int j)
     case 9: return r->P2_order2;
     case 10: return r->order2_change;
     case 11: sprintf (buf, "%ld", r->K); return buf;
-    default: return r->method;
+    case 12: return r->method;
+    case 13: return r->P2_paper;
+    default: return r->paper_change;
     }
 }
 
@@ -195,7 +199,9 @@ write_json (FILE *fp, const adh_load_row *rows, long n, const load_args *g)
   cli_material_describe (fp, &g->s.m);
   fprintf (fp, "\",\n  \"E\": \"%s\", \"h\": \"%s\", \"R\": \"%s\",\n"
            "  \"digits\": %d,\n", g->s.E, g->s.h, g->s.R, g->digits);
-  fprintf (fp, "  \"model\": {\"P2\": \"(1.4)\"%s},\n",
+  fprintf (fp, "  \"model\": {\"P2\": \"%s\"%s%s},\n",
+           g->strip ? "strip (1.1)" : "(1.4)",
+           g->strip ? ", \"P2_paper\": \"(1.4)\"" : "",
            g->order == 2 ? ", \"P2_order2\": \"O((a/h)^2)\"" : "");
   fprintf (fp, "  \"method\": \"%s\",\n  \"rows\": [\n",
            n > 0 ? rows[0].method : "");
@@ -263,6 +269,21 @@ validate (load_args *g)
       cli_error ("load: -o and --plot name the same file");
       return CLI_USAGE;
     }
+  if (g->strip && g->digits > ADH_SOLVER_DIGITS_LIMIT)
+    {
+      cli_error ("load: --model strip confirms at most %d digits (its "
+                 "solver works in long double); use --digits %d or fewer",
+                 ADH_SOLVER_DIGITS_LIMIT, ADH_SOLVER_DIGITS_LIMIT);
+      return CLI_USAGE;
+    }
+  if (g->strip && (g->s.K > 0 || g->load))
+    {
+      cli_error ("load: --model strip: not with %s (%s)", g->load
+                 ? "--load" : "--closed-form", g->load ? "the inverse is "
+                 "solved for the paper's models only; tabulate --a instead"
+                 : "the strip is solved for the parabola");
+      return CLI_USAGE;
+    }
   if (g->order == 2 && g->s.K > 0)
     {
       cli_error ("--order 2: not with --closed-form (the O((a/h)^2) model is "
@@ -270,16 +291,25 @@ validate (load_args *g)
       return CLI_USAGE;
     }
   g->ncol = 0;
-  for (int j = 0; j < 8; j++)
-    g->col[g->ncol++] = j;
+  if (g->strip)
+    {
+      static const int strip_cols[] = { 0, 1, 3, 4, 5, 13, 14 };
+      for (int j = 0; j < 7; j++)
+        g->col[g->ncol++] = strip_cols[j];
+    }
+  else
+    for (int j = 0; j < 8; j++)
+      g->col[g->ncol++] = j;
   if (g->s.K > 0)
     g->col[g->ncol++] = 8;
   if (g->order == 2)
     g->col[g->ncol++] = 9, g->col[g->ncol++] = 10;
-  g->col[g->ncol++] = 11;
+  if (!g->strip)
+    g->col[g->ncol++] = 11;
   g->col[g->ncol++] = 12;
   if (g->a)
-    return cli_strip_check_eta (&g->s, g->a1, g->count > 1 ? "--a (A1)" : "--a");
+    return cli_strip_check_eta (&g->s, g->a1, g->count > 1 ? "--a (A1)" : "--a",
+                                g->strip);
   return CLI_OK;
 }
 
@@ -357,7 +387,15 @@ run (load_args *g)
   opts.digits = g->digits;
   opts.order = (int) g->order;
   opts.K = g->s.K;
-  if (g->load)
+  if (g->strip)
+    {
+      s = ADH_OK;
+      for (long i = 0; i < n && s == ADH_OK; i++)
+        if ((s = adh_load_strip_row (&rows[i], &g->s.m, g->s.qE, g->s.qh,
+                                     g->s.qR, a[i], &opts)) != ADH_OK)
+          failed = i;
+    }
+  else if (g->load)
     s = adh_load_solve (&rows[0], &g->s.m, g->s.qE, g->s.qh, g->s.qR, g->qP,
                         &opts);
   else
@@ -420,6 +458,7 @@ cli_load (int argc, char **argv)
     {"order", required_argument, NULL, 'O'},
     {"format", required_argument, NULL, 'f'},
     {"plot", required_argument, NULL, 'p'},
+    {"model", required_argument, NULL, 'M'},
     {"help", no_argument, NULL, '?' + 256},
     {NULL, 0, NULL, 0}
   };
@@ -447,6 +486,20 @@ cli_load (int argc, char **argv)
         case 'P': g.load = optarg; break;
         case 'o': g.out = optarg; break;
         case 'p': g.plot = optarg; break;
+        case 'M':
+          if (strcmp (optarg, "paper") == 0)
+            ;
+          else if (strcmp (optarg, "order2") == 0)
+            g.order = 2;
+          else if (strcmp (optarg, "strip") == 0)
+            g.strip = 1;
+          else
+            {
+              cli_error ("--model: '%s' is not paper, order2 or strip",
+                         cli_echo (optarg));
+              st = CLI_USAGE;
+            }
+          break;
         case 'd':
           st = cli_parse_long (&digits, "--digits", optarg, 1, ADH_LOAD_DIGITS_LIMIT);
           break;

@@ -345,7 +345,7 @@ cli_stress (int argc, char **argv)
   if (st == CLI_OK)
     st = cli_parse_positive (g.qa, "--a", g.a);
   if (st == CLI_OK)
-    st = cli_strip_check_eta (&g.s, g.qa, "--a");
+    st = cli_strip_check_eta (&g.s, g.qa, "--a", 0);
   if (st == CLI_OK && cli_same_output (g.out, g.plot))
     {
       cli_error ("stress: -o and --plot name the same file");

@@ -2,6 +2,7 @@
    material, the strip (E, h), the punch (R, --closed-form K). */
 #include <string.h>
 #include "cli.h"
+#include "adhcoef_strip.h"
 
 int
 cli_parse_positive (mpq_t q, const char *flag, const char *s)
@@ -87,20 +88,29 @@ cli_strip_resolve (cli_strip *g, const char *cmd)
 }
 
 int
-cli_strip_check_eta (const cli_strip *g, const mpq_t a, const char *what)
+cli_strip_check_eta (const cli_strip *g, const mpq_t a, const char *what,
+                     int strip)
 {
   mpq_t t;
   int bad;
   mpq_init (t);
   mpq_div (t, a, g->qh);
-  bad = mpq_cmp_ui (t, 1, 1) >= 0;
+  bad = strip ? mpq_cmp_ui (t, ADH_SOLVER_ETA_LIMIT, 1) > 0
+    : mpq_cmp_ui (t, 1, 1) >= 0;
   if (bad)
     {
       mpfr_t v;
       mpfr_init2 (v, 64);
       mpfr_set_q (v, t, MPFR_RNDN);
-      mpfr_fprintf (stderr, "adhcoef: %s: a/h = %.6Rg >= 1: the thick-strip "
-                    "model (1.3), a/h << 1, does not apply\n", what, v);
+      if (strip)
+        mpfr_fprintf (stderr, "adhcoef: %s: a/h = %.6Rg > %d: beyond the "
+                      "strip solver's reach (h >= a/%d)\n", what, v,
+                      ADH_SOLVER_ETA_LIMIT, ADH_SOLVER_ETA_LIMIT);
+      else
+        mpfr_fprintf (stderr, "adhcoef: %s: a/h = %.6Rg >= 1: the thick-strip "
+                      "model (1.3), a/h << 1, does not apply; --model strip "
+                      "solves the strip itself up to a/h = %d\n", what, v,
+                      ADH_SOLVER_ETA_LIMIT);
       mpfr_clear (v);
     }
   mpq_clear (t);

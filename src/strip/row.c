@@ -14,6 +14,48 @@
 static const char METHOD_SERIES_CF[] = "series+closed_form";
 static const char METHOD_CF[] = "closed_form";
 static const char METHOD_O2[] = "series+closed_form;order2:series+longer_series";
+static const char METHOD_O2_SOLVER[] =
+  "series+closed_form;order2:superposition(two discretisations)";
+
+/* P2_order2 by the series-free solver of the same model, where its series
+   in a cannot fix D digits (the terms turn up first, as at nu = 0 and
+   a/h >= 1/4): the digits two discretisations agree on (solver-api.c).
+   ADH_ELIMIT with row->digits_max when they agree on fewer. */
+static int
+order2_by_solver (adh_load_row *row, const adh_strip *st, const adh_strip_point *pt,
+                  const mpq_t a, int D)
+{
+  mpfr_t P, e;
+  int dc = 0, s;
+
+  if (D > ADH_SOLVER_DIGITS_LIMIT)
+    return ADH_ELIMIT;
+  mpfr_inits2 (adh_target_bits_for_digits (D) + 32, P, e, (mpfr_ptr) 0);
+  s = adh_solver_load (P, &dc, &st->mat, ADH_MODEL_ORDER2, st->E, st->h,
+                       st->R, a, D);
+  if (s == ADH_OK)
+    {
+      mpfr_sprintf (row->P2_order2, "%.*Re", D - 1, P);
+      /* the ball: the value and a unit of its D-th digit */
+      mpfr_abs (e, P, MPFR_RNDU);
+      mpfr_mul_d (e, e, pow (10.0, 1 - D), MPFR_RNDU);
+      adh_ball_clear (&row->P2_o2b);
+      adh_ball_init (&row->P2_o2b, mpfr_get_prec (P));
+      adh_ball_set_fr_err (&row->P2_o2b, P, e);
+      mpfr_div (e, P, pt->P2.mid, MPFR_RNDN);
+      mpfr_sub_ui (e, e, 1, MPFR_RNDN);
+      mpfr_snprintf (row->order2_change, 32, "%.3Re", e);
+      row->method = METHOD_O2_SOLVER;
+    }
+  else if (s == ADH_EPREC)
+    {
+      row->digits_max = dc;
+      row->limit_order = 2;
+      s = ADH_ELIMIT;
+    }
+  mpfr_clears (P, e, (mpfr_ptr) 0);
+  return s;
+}
 
 void
 adh_load_row_init (adh_load_row *r, int digits)
@@ -61,11 +103,13 @@ keep (adh_ball *rop, const adh_ball *b)
   adh_ball_set (rop, b);
 }
 
-/* The digits a relative error e^l (l natural log) leaves standing. */
+/* The digits a relative error e^l (l natural log) leaves standing, with
+   a digit to spare for the rounding test's guard (so that the count
+   said is one that then succeeds). */
 static int
 digits_for (double l, int digits)
 {
-  double d = floor (-l / log (10.0)) - 1;
+  double d = floor (-l / log (10.0)) - 2;
   return d < 0 ? 0 : d >= digits ? digits - 1 : (int) d;
 }
 
@@ -183,26 +227,51 @@ row_at (adh_load_row *row, adh_strip *st, adh_strip_point *pt, const mpq_t a,
       adh_trunc t2;
       adh_ball d;
       int rs;
-      if ((s = adh_ball_get_str (row->P2_order2, &pt->P2_o2, D)) != ADH_OK)
-        goto undecided;
       row->terms_o2 = pt->terms_o2;
+      if (pt->status_o2 == ADH_ENOMEM)
+        {
+          s = ADH_ENOMEM;
+          goto out;
+        }
+      /* the series in a undecided here: its coefficients' balls grow
+         faster than precision buys back (nu = 0, a/h >= 1/4) */
+      if (pt->status_o2 != ADH_OK
+          || adh_ball_get_str (row->P2_order2, &pt->P2_o2, D) != ADH_OK)
+        {
+          s = order2_by_solver (row, st, pt, a, D);
+          if (s != ADH_OK)
+            goto out;
+          goto order2_done;
+        }
       /* the second evaluation: more terms (order2.c) */
       t2.limited = 0;
       s = adh_order2_load (&t, &t2, st->o2, a, 1);
-      if (t2.limited)
-        {
-          /* relative to P2_order2 */
-          lim = t2.log_err - log (fabs (mpfr_get_d (pt->P2_o2.mid, MPFR_RNDN)));
-          row->limit_order = 2;
-        }
-      if (s != ADH_OK)
+      if (s != ADH_OK && !t2.limited)
         goto undecided;
-      /* error bound: as P2, the cut's estimate at the longer cut */
-      if (adh_ball_get_str (buf, &t, D) != ADH_OK
-          || strcmp (buf, row->P2_order2))
+      /* error bound: as P2, the cut's estimate at the longer cut; a ball
+         too wide to round asks for precision, but two sums that round
+         to different digits, or a cut at the smallest term, say that
+         the series cannot fix D digits here: the solver answers then */
+      if (!t2.limited && adh_ball_get_str (buf, &t, D) != ADH_OK)
         {
           s = ADH_EROUND;
           goto undecided;
+        }
+      if (t2.limited || strcmp (buf, row->P2_order2))
+        {
+          s = order2_by_solver (row, st, pt, a, D);
+          if (s == ADH_ELIMIT && D > ADH_SOLVER_DIGITS_LIMIT)
+            {
+              /* the solver would answer with fewer digits */
+              int ds = t2.limited ? digits_for (t2.log_err
+                - log (fabs (mpfr_get_d (pt->P2_o2.mid, MPFR_RNDN))), D) : 0;
+              row->digits_max = ds > ADH_SOLVER_DIGITS_LIMIT ? ds
+                : ADH_SOLVER_DIGITS_LIMIT;
+              row->limit_order = 2;
+            }
+          if (s != ADH_OK)
+            goto out;
+          goto order2_done;
         }
       /* P2_order2/P2 - 1 from the balls, to 4 digits */
       adh_ball_init (&d, st->prec);
@@ -230,6 +299,7 @@ row_at (adh_load_row *row, adh_strip *st, adh_strip_point *pt, const mpq_t a,
         }
       keep (&row->P2_o2b, &pt->P2_o2);
     }
+order2_done:
   keep (&row->ab, &pt->a);
   keep (&row->P2b, &pt->P2);
   keep (&row->P2_hpb, &pt->P2_hp);

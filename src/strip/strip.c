@@ -18,8 +18,8 @@
 #include <stdlib.h>
 #include "strip/impl.h"
 
-static void
-set_nu_factor (mpq_t f, const adh_material *m)
+void
+_adh_strip_nu_factor (mpq_t f, const adh_material *m)
 {
   /* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress) */
   mpq_t nu;
@@ -113,7 +113,7 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   adh_ball_init (&st->b2x, st->prec);
   adh_ball_init (&pi, st->prec);
   /* m/(2R) = pi E f/(4 R) */
-  set_nu_factor (f, m);
+  _adh_strip_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_div (f, f, R);
   mpq_div_2exp (f, f, 2);
@@ -329,8 +329,11 @@ adh_strip_load (adh_strip_point *pt, adh_strip *st, const mpq_t a, int form)
       adh_ball_set_q (&pt->eta, q);
       if (st->order == 2)
         {
+          /* its failure is the caller's to handle (row.c has a second
+             route), not the load's */
           adh_trunc t2;
-          s = adh_order2_load (&pt->P2_o2, &t2, st->o2, a, 0);
+          t2.N = 0;
+          pt->status_o2 = adh_order2_load (&pt->P2_o2, &t2, st->o2, a, 0);
           pt->terms_o2 = t2.N;
         }
     }

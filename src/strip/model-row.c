@@ -1,0 +1,169 @@
+/* model-row.c -- a load row of the strip itself (the exact kernels of
+   (1.1), by the series-free solver), with the paper's models beside it
+   and their errors measured against it.
+
+   What stands behind each string:
+   - P2 (the strip): the digits on which two discretisations of the
+     solver agree (solver-api.c), at most ADH_SOLVER_DIGITS_LIMIT;
+   - P2_halfplane = m a^2/(2 R delta_1): rigorous (pi and delta_1 as
+     correctly rounded balls, the rest exact), as in the load rows;
+   - P2 of (1.4) and of the O((a/h)^2) model beside it: the load rows of
+     row.c (series and closed form agreeing), where their models answer;
+   - their changes relative to the strip: from those digits, to three
+     significant digits. */
+#include <stdio.h>
+#include <string.h>
+#include "strip/impl.h"
+
+/* m a^2/(2 R delta_1) as a ball at precision prec. */
+static int
+halfplane_ball (adh_ball *P, const adh_material *m, const mpq_t E,
+                const mpq_t R, const mpq_t a, mpfr_prec_t prec)
+{
+  adh_ball pi, d1;
+  mpfr_t d;
+  mpq_t f;
+  int inex, st;
+
+  adh_ball_init (&pi, prec);
+  adh_ball_init (&d1, prec);
+  mpfr_init2 (d, prec);
+  mpq_init (f);
+  /* delta_1 rounded to nearest: within half an ulp, none if exact */
+  st = adh_value (d, &inex, ADH_DELTA, 1, m, MPFR_RNDN);
+  if (st == ADH_OK)
+    {
+      mpfr_t half;
+      mpfr_init2 (half, 2);
+      mpfr_set_ui_2exp (half, 1, mpfr_get_exp (d) - (mpfr_exp_t) prec - 1,
+                        MPFR_RNDU);
+      if (inex == 0)
+        mpfr_set_zero (half, 1);
+      adh_ball_set_fr_err (&d1, d, half);
+      mpfr_clear (half);
+      /* m/(2R) a^2 = pi E f a^2/(4 R) */
+      _adh_strip_nu_factor (f, m);
+      mpq_mul (f, f, E);
+      mpq_mul (f, f, a);
+      mpq_mul (f, f, a);
+      mpq_div (f, f, R);
+      mpq_div_2exp (f, f, 2);
+      adh_ball_const_pi (&pi);
+      adh_ball_mul_q (&pi, &pi, f);
+      st = adh_ball_div (P, &pi, &d1);
+    }
+  adh_ball_clear (&pi);
+  adh_ball_clear (&d1);
+  mpfr_clear (d);
+  mpq_clear (f);
+  return st;
+}
+
+/* x/y - 1 to three digits in buf; "" when x is empty. */
+static void
+change_str (char *buf, size_t size, const char *x, const mpfr_t y)
+{
+  mpfr_t t;
+  if (x[0] == '\0')
+    {
+      buf[0] = '\0';
+      return;
+    }
+  mpfr_init2 (t, 128);
+  mpfr_set_str (t, x, 10, MPFR_RNDN);
+  mpfr_div (t, t, y, MPFR_RNDN);
+  mpfr_sub_ui (t, t, 1, MPFR_RNDN);
+  mpfr_snprintf (buf, size, "%.2Re", t);
+  mpfr_clear (t);
+}
+
+/* v to `digits` significant digits, as adh_ball_get_str writes them. */
+static void
+digits_str (char *buf, const mpfr_t v, int digits)
+{
+  mpfr_sprintf (buf, "%.*Re", digits - 1, v);
+}
+
+int
+adh_load_strip_row (adh_load_row *row, const adh_material *m,
+                    const mpq_t E, const mpq_t h, const mpq_t R,
+                    const mpq_t a, const adh_load_opts *opts)
+{
+  mpfr_prec_t prec;
+  mpfr_t P2s, t;
+  adh_ball hp, ratio;
+  adh_load_row beside;
+  adh_load_opts bo;
+  mpq_t eta;
+  int st, dc = 0, ok;
+
+  if (opts->digits < 1 || opts->digits > ADH_SOLVER_DIGITS_LIMIT
+      || (opts->order != 1 && opts->order != 2) || opts->K != 0)
+    return ADH_ELIMIT;
+  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
+      || mpq_sgn (a) <= 0)
+    return ADH_ERANGE;
+  prec = adh_target_bits_for_digits (opts->digits) + 32;
+  mpfr_inits2 (prec, P2s, t, (mpfr_ptr) 0);
+  adh_ball_init (&hp, prec);
+  adh_ball_init (&ratio, prec);
+  mpq_init (eta);
+  mpq_div (eta, a, h);
+  st = adh_solver_load (P2s, &dc, m, ADH_MODEL_STRIP, E, h, R, a,
+                        opts->digits);
+  row->digits_max = dc;
+  if (st == ADH_OK)
+    st = halfplane_ball (&hp, m, E, R, a, prec);
+  if (st == ADH_OK)
+    {
+      adh_ball_set_q (&row->ab, a);
+      /* error bound: a and eta are exact rationals */
+      mpfr_set_q (t, a, MPFR_RNDN);
+      digits_str (row->a, t, opts->digits);
+      mpfr_set_q (t, eta, MPFR_RNDN);
+      digits_str (row->eta, t, opts->digits);
+      row->eta_d = mpq_get_d (eta);
+      digits_str (row->P2, P2s, opts->digits);
+      /* error bound: the ball's radius (rigorous); refine once if it
+         cannot round at this precision, which the 32 guard bits make
+         rare */
+      if (adh_ball_get_str (row->P2_halfplane, &hp, opts->digits) != ADH_OK)
+        st = ADH_EPREC;
+      mpfr_div (t, P2s, hp.mid, MPFR_RNDN);
+      digits_str (row->ratio, t, opts->digits);
+      row->ratio_d = mpfr_get_d (t, MPFR_RNDN);
+      row->mu_a[0] = '\0';
+      row->terms = 0;
+      row->K = 0;
+      row->method = "superposition(two discretisations)";
+    }
+  if (st == ADH_OK)
+    {
+      /* the paper's models beside, where they answer */
+      bo = *opts;
+      adh_load_row_init (&beside, opts->digits);
+      ok = adh_load_eval (&beside, m, E, h, R, a, &bo) == ADH_OK;
+      row->model_error[0] = row->P2_paper[0] = row->paper_change[0] = '\0';
+      row->P2_order2[0] = row->order2_change[0] = '\0';
+      if (ok)
+        {
+          snprintf (row->P2_paper, sizeof row->P2_paper, "%s", beside.P2);
+          change_str (row->paper_change, sizeof row->paper_change,
+                      beside.P2, P2s);
+          strcpy (row->mu_a, beside.mu_a);
+          if (opts->order == 2)
+            {
+              strcpy (row->P2_order2, beside.P2_order2);
+              change_str (row->order2_change, sizeof row->order2_change,
+                          beside.P2_order2, P2s);
+            }
+          row->terms = beside.terms;
+        }
+      adh_load_row_clear (&beside);
+    }
+  mpq_clear (eta);
+  adh_ball_clear (&hp);
+  adh_ball_clear (&ratio);
+  mpfr_clears (P2s, t, (mpfr_ptr) 0);
+  return st;
+}
