@@ -41,7 +41,8 @@ load_usage (FILE *fp)
   fprintf (fp,
     "Usage: adhcoef load (--nu X [--plane-stress] | --kappa K) --E E --h H --R R\n"
     "                    (--a A | --a A0:A1:COUNT | --load P) [--digits D]\n"
-    "                    [--closed-form K] [--order 1|2] [--format csv|json]\n"
+    "                    [--closed-form K] [--order 1|2]\n"
+    "                    [--model paper|order2|strip] [--format csv|json]\n"
     "                    [--plot FILE.svg] [-o FILE]\n"
     "\n"
     "The load per unit length P_2 needed for a contact half-width a of a rigid\n"
@@ -83,13 +84,24 @@ load_usage (FILE *fp)
     "                    from A0 to A1 > A0 (COUNT <= %ld, COUNT D <= 2e6)\n"
     "  --load P          solve P_2(a) = P > 0 for a (with --order 2:\n"
     "                    P2_order2(a) = P), verified likewise\n"
+    "  --model M         paper (default): the model (1.4); order2: as --order 2;\n"
+    "                    strip: the strip itself, the exact kernels of (1.1)\n"
+    "                    solved with no series by incremental superposition\n"
+    "                    (a/h <= %d, digits <= %d: those two discretisations\n"
+    "                    agree on), with columns a, eta, P2 (the strip's),\n"
+    "                    P2_halfplane, ratio, P2_paper (the load of (1.4), empty\n"
+    "                    where it does not answer) and paper_change =\n"
+    "                    P2_paper/P2 - 1, the paper's error measured; with\n"
+    "                    --order 2 also P2_order2 and order2_change against\n"
+    "                    the strip (not with --load or --closed-form)\n"
     "  --order N         1 (default): the paper's model (1.4); 2: add the\n"
     "                    O((a/h)^2) model's columns (not with --closed-form)\n"
     "  --digits D        1 <= D <= %d (default 16)\n"
     "  --format F        csv (default) or json (numbers as strings)\n"
     "  --plot FILE.svg   draw P2/P2_halfplane against a/h\n"
     "  -o FILE           write FILE atomically instead of standard output\n",
-    ADH_CONST_SAFETY_BITS, LOAD_COUNT_LIMIT, ADH_LOAD_DIGITS_LIMIT);
+    ADH_CONST_SAFETY_BITS, LOAD_COUNT_LIMIT, ADH_SOLVER_ETA_LIMIT,
+    ADH_SOLVER_DIGITS_LIMIT, ADH_LOAD_DIGITS_LIMIT);
 }
 
 /* --a A or --a A0:A1:COUNT. */

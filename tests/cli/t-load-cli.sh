@@ -345,9 +345,39 @@ verdict "radius --nmax: measured follows the prediction"
 refuse 2 "radius --every without --nmax" "--every" -- radius --nu 0 --every 5
 refuse 2 "radius --nmax at tau = 0" "tau" -- radius --nu 1/2 --nmax 100
 
+# --model strip: the strip itself (exact kernels), with (1.4) and the
+# O((a/h)^2) model beside it.  The references are docs/math.md's table
+# (nu = 1/3, E = R = a = 1, h = 10: (1.4) 0.920496, O((a/h)^2) 0.927942,
+# half-plane 0.927234, found by independent solutions), the strip lying
+# within O((a/h)^3) of the O((a/h)^2) model.
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --order 2 --digits 15
+expect_rc 0
+[ "$(col "$T/out" P2_paper | cut -c 1-8)" = "9.204964" ] || bad "P2_paper $(col "$T/out" P2_paper), not (1.4)'s 0.920496"
+[ "$(col "$T/out" P2_order2 | cut -c 1-8)" = "9.279418" ] || bad "P2_order2 $(col "$T/out" P2_order2), not 0.927942"
+[ "$(col "$T/out" P2_halfplane | cut -c 1-8)" = "9.272344" ] || bad "P2_halfplane $(col "$T/out" P2_halfplane)"
+awk -v s="$(col "$T/out" P2)" -v o="$(col "$T/out" P2_order2)" -v c="$(col "$T/out" order2_change)" 'BEGIN {
+  d = o / s - 1; if (d < 0) d = -d; e = c - (o / s - 1); if (e < 0) e = -e
+  exit !(d <= 2e-3 && e <= 2e-5) }' || bad "strip $(col "$T/out" P2) not within 2 (a/h)^3 of the O((a/h)^2) model, or order2_change wrong"
+[ "$(col "$T/out" method)" = "superposition(two discretisations)" ] || bad "method $(col "$T/out" method)"
+verdict "load --model strip: the strip beside (1.4) and the O((a/h)^2) model"
+run load --nu 1/3 --E 1 --h 1 --R 1 --a 3/2 --model strip --digits 12
+expect_rc 0
+[ -z "$(col "$T/out" P2_paper)" ] || bad "(1.4) answered at a/h = 1.5"
+awk -v r="$(col "$T/out" ratio)" 'BEGIN { exit !(r > 1.2 && r < 2) }' || bad "ratio $(col "$T/out" ratio) at a/h = 1.5"
+verdict "load --model strip at a/h = 1.5, where (1.4) does not apply"
+refuse 2 "(1.4) at a/h = 1.5 names --model strip" "model strip" -- load --nu 1/3 --E 1 --h 1 --R 1 --a 3/2
+refuse 2 "--model strip beyond a/h = 2" "a/h = 2.5 > 2" -- load --nu 1/3 --E 1 --h 2 --R 1 --a 5 --model strip
+refuse 2 "--model strip with 18 digits" "at most 17" -- load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --digits 18
+refuse 2 "--model strip with --load" "--load" -- load --nu 1/3 --E 1 --h 10 --R 1 --load 1 --model strip
+refuse 2 "--model bad" "not paper, order2 or strip" -- load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model exact
+run load --nu 0 --E 1 --h 2 --R 100 --a 1 --order 2 --digits 10
+expect_rc 0
+case "$(col "$T/out" method)" in *order2:superposition*) ;; *) bad "method $(col "$T/out" method)" ;; esac
+verdict "--order 2 at nu = 0, a/h = 1/2: the solver answers where the series in a cannot"
+
 run load --help
 expect_rc 0
-for w in --a --load --closed-form --plot model_error punch_deviation radius; do
+for w in --a --load --closed-form --plot --model model_error punch_deviation P2_paper paper_change radius; do
   grep -F -e "$w" "$T/out" >/dev/null || bad "help does not mention '$w'"
 done
 verdict "load --help"
