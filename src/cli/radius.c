@@ -14,6 +14,7 @@ radius_usage (FILE *fp)
   fprintf (fp,
     "Usage: adhcoef radius (--nu X [--plane-stress] | --kappa K | --tau T)\n"
     "                      [--nmax N [--every K]] [-o FILE]\n"
+    "                      [--progress | --quiet]\n"
     "\n"
     "The radius of convergence rho of the series (2.19) in |mu| a, from the\n"
     "asymptotics of gamma_n, delta_n (docs/convergence.md): ln |A_n^0|/n tends\n"
@@ -33,8 +34,8 @@ radius_usage (FILE *fp)
     "  --nu X, --plane-stress, --kappa K, --tau T   as for 'values'\n"
     "  --nmax N          20 <= N <= 10000000\n"
     "  --every K         1 <= K\n"
-    "  -o FILE           write FILE atomically instead of standard output\n",
-    ADH_RADIUS_MARGIN);
+    "  -o FILE           write FILE atomically instead of standard output\n"
+    CLI_PROGRESS_HELP, ADH_RADIUS_MARGIN);
 }
 
 typedef struct
@@ -42,6 +43,7 @@ typedef struct
   FILE *fp;
   double tau;
   long every;
+  cli_progress *prog;
 } cmp_ctx;
 
 static int
@@ -51,6 +53,7 @@ cmp_row (void *vc, const adh_row *row)
   mpfr_t t;
   double psi, s, l;
 
+  cli_progress_update (c->prog, (double) row->n);
   if (!row->has_A0 || row->n < 20 || (row->n > 2000 && row->n % c->every != 0))
     return ADH_OK;
   mpfr_init2 (t, 64);
@@ -108,6 +111,7 @@ cli_radius (int argc, char **argv)
     CLI_MATERIAL_OPTIONS,
     {"nmax", required_argument, NULL, 'N'},
     {"every", required_argument, NULL, 'e'},
+    CLI_PROGRESS_OPTIONS,
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
@@ -117,7 +121,7 @@ cli_radius (int argc, char **argv)
   const char *out_path = NULL;
   adh_material m;
   cli_out out;
-  int ch, st = CLI_OK;
+  int ch, st = CLI_OK, pmode = CLI_PROGRESS_AUTO, r;
 
   cli_once_init (&once, "radius", opts, NULL);
   opterr = 0;
@@ -133,6 +137,12 @@ cli_radius (int argc, char **argv)
       case 'o': out_path = optarg; break;
       case 'h': radius_usage (stdout); return CLI_OK;
       default:
+        if ((r = cli_progress_option (&pmode, ch)) != 0)
+          {
+            if (r < 0)
+              return CLI_USAGE;
+            break;
+          }
         if (!cli_material_option (&flags, ch, optarg))
           return cli_option_error ("radius", ch, argv);
       }
@@ -162,10 +172,14 @@ cli_radius (int argc, char **argv)
     }
   if (nmax)
     {
+      cli_progress prog;
       cmp_ctx c = { out.fp, adh_material_tau_d (&m),
-                    every ? every : (nmax + 1999) / 2000 };
+                    every ? every : (nmax + 1999) / 2000, &prog };
+      cli_progress_init (&prog, "radius", "rows", (double) nmax, pmode,
+                         nmax >= 100000);
       fputs ("n,measured,predicted\n", out.fp);
       st = adh_run (&m, nmax, 64, cmp_row, &c);
+      cli_progress_end (&prog);
       st = st == ADH_OK ? CLI_OK : cli_report_status (st, -1, "the engine");
     }
   else

@@ -70,5 +70,10 @@ cmp -s "$T/ref.csv" "$T/f.csv" || { echo "FAIL the table differs with --progress
 "$ADH" $args --progress --quiet >"$T/x" 2>"$T/x.err"; rc=$?
 { [ "$rc" = 2 ] && [ "$(wc -l <"$T/x.err")" = 1 ]; } \
   || { echo "FAIL --progress --quiet: exit $rc, stderr $(cat "$T/x.err")"; fail=1; }
+"$ADH" radius --nu 3/10 --nmax 100000 --progress -o "$T/r.csv" 2>"$T/r.err"
+grep -q 'adhcoef radius: 100000/100000 rows' "$T/r.err" || { echo "FAIL radius --progress shows no progress"; fail=1; }
+"$ADH" radius --nu 3/10 --nmax 100000 -o "$T/r2.csv" 2>"$T/r2.err"
+[ -s "$T/r2.err" ] && { echo "FAIL radius shows progress in a file"; fail=1; }
+cmp -s "$T/r.csv" "$T/r2.csv" || { echo "FAIL radius output differs with --progress"; fail=1; }
 [ "$fail" = 0 ] && echo "ok progress on a terminal only, erased, forced and silenced"
 exit $fail
