@@ -66,7 +66,7 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 check_PROGRAMS = tests/core/t-parse tests/core/t-rounding tests/core/t-bounds \
   tests/core/t-decimal tests/core/t-engine-api tests/core/t-invariant \
   tests/core/t-residual tests/core/t-value tests/emit/t-symbolic \
-  tests/emit/t-stability tests/emit/t-header-api \
+  tests/emit/t-stability tests/emit/t-header-api tests/emit/t-api-args \
   tests/quad/t-quad tests/quad/t-engine-quad tests/strip/t-constants \
   tests/strip/t-radius tests/strip/t-load tests/strip/t-stress \
   tests/strip/t-solver tests/strip/t-load-solver tests/core/t-threads tests/fuzz/t-fuzz-replay
@@ -92,6 +92,7 @@ tests_core_t_residual_LDADD = $(TESTLIBS)
 tests_core_t_decimal_LDADD = $(TESTLIBS)
 tests_core_t_value_LDADD = $(TESTLIBS)
 tests_emit_t_symbolic_LDADD = $(TESTLIBS)
+tests_emit_t_api_args_LDADD = $(TESTLIBS)
 tests_emit_t_stability_LDADD = $(TESTLIBS)
 tests_emit_t_header_api_LDADD = $(TESTLIBS)
 tests_strip_t_constants_LDADD = $(TESTLIBS)

@@ -182,7 +182,8 @@ int adh_ball_get_fr (mpfr_t rop, int *inex, const adh_ball *b,
 /* The exact value of b rounded to nearest with `digits` significant
    decimal digits, written as "-1.760251559e-01" (printf %e style, at least
    two exponent digits); an exact zero is "0".  buf must hold
-   ADH_STR_SIZE(digits) bytes.  ADH_OK or ADH_EROUND. */
+   ADH_STR_SIZE(digits) bytes.  ADH_OK, ADH_EROUND, or ADH_ELIMIT for
+   digits outside 1..ADH_DIGITS_LIMIT (nothing written then). */
 #define ADH_STR_SIZE(digits) ((size_t) (digits) + 48)
 int adh_ball_get_str (char *buf, const adh_ball *b, int digits);
 

@@ -94,20 +94,22 @@ void adh_symbolic_free (adh_symbolic *s);
 /* Advance to the next index (the first call gives n = 0). */
 int adh_symbolic_next (adh_symbolic *s);
 long adh_symbolic_index (const adh_symbolic *s);
-/* Degree in tau of component comp of gamma_n or delta_n (-1 for 0), and
-   its coefficient of tau^k, exactly. */
+/* Degree in tau of component comp of gamma_n or delta_n (-1 for 0, and
+   for a which or comp outside the enums above), and its coefficient of
+   tau^k, exactly (ADH_ERANGE for a which or comp outside the enums). */
 long adh_symbolic_degree (const adh_symbolic *s, int which, int comp);
-void adh_symbolic_coef (mpq_t rop, const adh_symbolic *s, int which,
-                        int comp, long k);
+int adh_symbolic_coef (mpq_t rop, const adh_symbolic *s, int which,
+                       int comp, long k);
 /* rop ~ a_n(tau) + b_n(tau) gamma0 + c_n(tau) delta0, evaluated at the
    precision of rop (no error bound: a check, not a verified value). */
-void adh_symbolic_eval (mpfr_t rop, const adh_symbolic *s, int which,
-                        const mpfr_t tau, const mpfr_t gamma0,
-                        const mpfr_t delta0);
+int adh_symbolic_eval (mpfr_t rop, const adh_symbolic *s, int which,
+                       const mpfr_t tau, const mpfr_t gamma0,
+                       const mpfr_t delta0);
 /* The exact rational coefficients of the recurrence at n >= 2:
-   X_{n+2} = (alpha0 + alpha2 tau^2) X_n + beta X_{n-2}. */
-void adh_symbolic_recurrence (mpq_t alpha0, mpq_t alpha2, mpq_t beta,
-                              long n);
+   X_{n+2} = (alpha0 + alpha2 tau^2) X_n + beta X_{n-2}, exact for every
+   n (GMP integers); ADH_ERANGE for n < 2. */
+int adh_symbolic_recurrence (mpq_t alpha0, mpq_t alpha2, mpq_t beta,
+                             long n);
 
 /* ---------------------------------------------------------------- */
 /* The recurrences in a fixed arithmetic (stability studies).        */
@@ -131,6 +133,10 @@ typedef struct adh_stepper adh_stepper;
    in the paper, or the difference form) and coefficient formulas, in
    float, double, long double, binary128 (where available) or MPFR at
    `bits`, from tau, gamma_0, delta_0 correctly rounded to it. */
+/* 0 for an arithmetic outside the enum, or binary128 where the compiler
+   or MPFR lacks it.  adh_stepper_new: ADH_ERANGE for such an arithmetic
+   or a form outside the enum, ADH_ELIMIT for MPFR beyond
+   ADH_BITS_LIMIT bits. */
 int adh_stepper_available (int arith);
 mpfr_prec_t adh_stepper_precision (int arith, mpfr_prec_t bits);
 int adh_stepper_new (adh_stepper **s, int arith, mpfr_prec_t bits, int form,

@@ -319,6 +319,8 @@ adh_ball_get_str_cached (char *buf, const adh_ball *b, int digits,
   adh_pow10 *c = cache;
   int st;
 
+  if (digits < 1 || digits > ADH_DIGITS_LIMIT)
+    return ADH_ELIMIT;
   if (!mpfr_number_p (b->mid) || !isfinite (b->rad) || b->rad < 0)
     return ADH_EOVERFLOW;
   if (mpfr_zero_p (b->mid))

@@ -255,6 +255,8 @@ struct adh_stepper
 int
 adh_stepper_available (int arith)
 {
+  if (arith < ADH_ARITH_FLOAT || arith > ADH_ARITH_MPFR)
+    return 0;
   return arith != ADH_ARITH_FLOAT128 || ADH_HAVE_F128;
 }
 
@@ -289,8 +291,11 @@ adh_stepper_new (adh_stepper **sp, int arith, mpfr_prec_t bits, int form,
   int st;
 
   *sp = NULL;
-  if (!adh_stepper_available (arith) || p < 2)
+  if (!adh_stepper_available (arith) || p < 2
+      || (form != ADH_FORM_THREE_TERM && form != ADH_FORM_DIFFERENCE))
     return ADH_ERANGE;
+  if (arith == ADH_ARITH_MPFR && p > ADH_BITS_LIMIT)
+    return ADH_ELIMIT;
   s = (adh_stepper *) calloc (1, sizeof *s);
   if (s == NULL)
     return ADH_ENOMEM;

@@ -252,6 +252,14 @@ adh_symbolic_index (const adh_symbolic *s)
   return s->n;
 }
 
+static int
+valid_component (int which, int comp)
+{
+  return (which == ADH_SYM_GAMMA || which == ADH_SYM_DELTA)
+    && (comp == ADH_SYM_FREE || comp == ADH_SYM_GAMMA0
+        || comp == ADH_SYM_DELTA0);
+}
+
 static const zpoly *
 component (const adh_symbolic *s, int which, int comp)
 {
@@ -262,22 +270,28 @@ component (const adh_symbolic *s, int which, int comp)
 long
 adh_symbolic_degree (const adh_symbolic *s, int which, int comp)
 {
+  if (!valid_component (which, comp))
+    return -1;
   return component (s, which, comp)->deg;
 }
 
-void
+int
 adh_symbolic_coef (mpq_t rop, const adh_symbolic *s, int which, int comp,
                    long k)
 {
-  const zpoly *p = component (s, which, comp);
+  const zpoly *p;
+  if (!valid_component (which, comp))
+    return ADH_ERANGE;
+  p = component (s, which, comp);
   if (k < 0 || k > p->deg)
     {
       mpq_set_ui (rop, 0, 1);
-      return;
+      return ADH_OK;
     }
   mpz_set (mpq_numref (rop), p->c[k]);
   mpz_set (mpq_denref (rop), s->x[s->n & 3].den);
   mpq_canonicalize (rop);
+  return ADH_OK;
 }
 
 /* rop = sum_k coef_k tau^k for one component, by Horner at rop's
@@ -299,13 +313,15 @@ eval_component (mpfr_t rop, const zpoly *p, const mpz_t den, const mpfr_t tau)
   mpfr_div_z (rop, rop, den, MPFR_RNDN);
 }
 
-void
+int
 adh_symbolic_eval (mpfr_t rop, const adh_symbolic *s, int which,
                    const mpfr_t tau, const mpfr_t gamma0, const mpfr_t delta0)
 {
   const sym_index *x = &s->x[s->n & 3];
   const zpoly *c = which == ADH_SYM_GAMMA ? x->g : x->d;
   mpfr_t t;
+  if (which != ADH_SYM_GAMMA && which != ADH_SYM_DELTA)
+    return ADH_ERANGE;
   mpfr_init2 (t, mpfr_get_prec (rop));
   eval_component (rop, &c[0], x->den, tau);
   eval_component (t, &c[1], x->den, tau);
@@ -313,21 +329,40 @@ adh_symbolic_eval (mpfr_t rop, const adh_symbolic *s, int which,
   eval_component (t, &c[2], x->den, tau);
   mpfr_fma (rop, t, delta0, rop, MPFR_RNDN);
   mpfr_clear (t);
+  return ADH_OK;
 }
 
 /* The exact coefficients of the recurrence at n >= 2:
    X_{n+2} = (alpha0 + alpha2 tau^2) X_n + beta X_{n-2} with
    alpha0 = (2n^2 + 2n + 1)/((n+1)(n+2)), alpha2 = -1/((n+1)(n+2)),
    beta = -(n-1) n/((n+1)(n+2)). */
-void
+int
 adh_symbolic_recurrence (mpq_t alpha0, mpq_t alpha2, mpq_t beta, long n)
 {
-  unsigned long u = (unsigned long) n, t = (u + 1) * (u + 2);
-  mpq_set_ui (alpha0, 2 * u * u + 2 * u + 1, t);
+  mpz_t u, t;
+  if (n < 2)
+    return ADH_ERANGE;
+  /* in GMP integers: (n+1)(n+2) overflows a long from n ~ 3e9 on */
+  mpz_inits (u, t, (mpz_ptr) 0);
+  mpz_set_si (u, n);
+  mpz_add_ui (t, u, 1);
+  mpz_mul (t, t, u);                        /* n (n + 1) */
+  mpz_mul_2exp (mpq_numref (alpha0), t, 1);
+  mpz_add_ui (mpq_numref (alpha0), mpq_numref (alpha0), 1);  /* 2n^2+2n+1 */
+  mpz_add_ui (t, u, 1);
+  mpz_add_ui (mpq_denref (alpha0), u, 2);
+  mpz_mul (mpq_denref (alpha0), mpq_denref (alpha0), t);      /* (n+1)(n+2) */
   mpq_canonicalize (alpha0);
-  mpq_set_si (alpha2, -1, t);
+  mpz_set_si (mpq_numref (alpha2), -1);
+  mpz_add_ui (t, u, 1);
+  mpz_add_ui (mpq_denref (alpha2), u, 2);
+  mpz_mul (mpq_denref (alpha2), mpq_denref (alpha2), t);
   mpq_canonicalize (alpha2);
-  mpq_set_ui (beta, (u - 1) * u, t);
-  mpq_neg (beta, beta);
+  mpz_sub_ui (t, u, 1);
+  mpz_mul (mpq_numref (beta), t, u);
+  mpz_neg (mpq_numref (beta), mpq_numref (beta));
+  mpz_set (mpq_denref (beta), mpq_denref (alpha2));
   mpq_canonicalize (beta);
+  mpz_clears (u, t, (mpz_ptr) 0);
+  return ADH_OK;
 }
