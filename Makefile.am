@@ -20,7 +20,7 @@ CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
 EMIT_SOURCES = src/emit/impl.h src/emit/header.c src/emit/fortran.c \
   src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
-STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
+STRIP_SOURCES = src/strip/impl.h src/strip/constants.c src/strip/radius.c src/strip/load.c \
   src/strip/strip.c src/strip/stress.c src/strip/order2.c \
   src/strip/solver.c src/strip/solver-punch.c src/strip/solver-kernel.c \
   src/strip/solver-api.c src/strip/solver-impl.h src/strip/row.c \
