@@ -359,6 +359,20 @@ thick (const mpq_t a, const mpq_t h)
   return ok;
 }
 
+/* The strip and a point of it for one attempt of Ziv's loop at `bits`;
+   the status of adh_strip_init (both are to be cleared either way). */
+static int
+strip_open (adh_strip *st, adh_strip_point *pt, const adh_material *m,
+            const mpq_t E, const mpq_t h, const mpq_t R,
+            const adh_load_opts *o, mpfr_prec_t bits)
+{
+  int s = adh_strip_init (st, m, E, h, R, bits, o->K);
+  adh_strip_point_init (pt, st->prec);
+  st->order = o->order;
+  adh_strip_set_tol (st, tol_bits (o));
+  return s;
+}
+
 static int
 table_at (adh_load_row *rows, long *failed, const adh_material *m,
           const mpq_t E, const mpq_t h, const mpq_t R, const mpq_t *a,
@@ -370,10 +384,7 @@ table_at (adh_load_row *rows, long *failed, const adh_material *m,
   int s;
 
   mpq_init (amax);
-  s = adh_strip_init (&st, m, E, h, R, bits, o->K);
-  adh_strip_point_init (&pt, st.prec);
-  st.order = o->order;
-  adh_strip_set_tol (&st, tol_bits (o));
+  s = strip_open (&st, &pt, m, E, h, R, o, bits);
   for (long i = 0; i < n; i++)
     if (mpq_cmp (a[i], amax) > 0)
       mpq_set (amax, a[i]);
@@ -456,10 +467,7 @@ solve_at (adh_load_row *row, const adh_material *m, const mpq_t E,
   int s;
 
   mpq_init (amid);
-  s = adh_strip_init (&st, m, E, h, R, bits, o->K);
-  adh_strip_point_init (&pt, st.prec);
-  st.order = o->order;
-  adh_strip_set_tol (&st, tol_bits (o));
+  s = strip_open (&st, &pt, m, E, h, R, o, bits);
   if (s == ADH_OK)
     s = adh_strip_solve (&pt, &st, P);
   if (s == ADH_OK)
