@@ -204,3 +204,28 @@ function round_plain(s, D,    sg, p, ip, fp, dig, e) {
   return round_digits(sg, dig, e, D)
 }
 '
+
+# consumer_flags: what a test needs to compile a consumer of the library
+# with the configured compilers (ADH_CC, ADH_CXX from Makefile.am; $CC
+# and $CXX override them): CC, CXX; XFLAGS, the configured CFLAGS that
+# the library's objects need at link time (sanitizers, -m options:
+# warnings or optimizations there must not change -Werror here);
+# XLDFLAGS; LIBS, the built library (static if there is one) and its
+# dependencies.
+consumer_flags ()
+{
+  CC=${CC:-${ADH_CC:-cc}}
+  CXX=${CXX:-${ADH_CXX:-c++}}
+  XFLAGS=
+  for f in ${ADH_CFLAGS-}; do
+    case $f in
+      -fsanitize*|-fno-sanitize*|-m*|-pthread) XFLAGS="$XFLAGS $f" ;;
+    esac
+  done
+  XLDFLAGS=${ADH_LDFLAGS-}
+  if [ -f "$top_builddir/src/.libs/libadhcoef.a" ]; then
+    LIBS="$top_builddir/src/.libs/libadhcoef.a -lmpfr -lgmp -lm"
+  else
+    LIBS="-L$top_builddir/src/.libs -ladhcoef -Wl,-rpath,$top_builddir/src/.libs -lmpfr -lgmp -lm"
+  fi
+}

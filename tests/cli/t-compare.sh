@@ -22,13 +22,7 @@ export LC_ALL
 . "$(dirname "$0")/clilib.sh"
 setup_program t-compare 60
 
-CC=${CC:-${ADH_CC:-cc}}
-XFLAGS=
-for f in ${ADH_CFLAGS-}; do
-  case $f in
-    -fsanitize*|-fno-sanitize*|-m*|-pthread) XFLAGS="$XFLAGS $f" ;;
-  esac
-done
+consumer_flags
 if ! $CC -std=c99 $XFLAGS -o "$T/csvd" "$top_srcdir/tests/cli/csv-double.c" -lm \
      >"$T/cc.err" 2>&1; then
   echo "FAIL t-compare.sh: cannot compile csv-double.c: $(head -n 3 "$T/cc.err")"

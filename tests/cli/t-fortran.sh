@@ -27,17 +27,11 @@ export LC_ALL
 setup_program t-fortran 120
 
 FC=${FC:-gfortran}
-CC=${CC:-${ADH_CC:-cc}}
 if ! command -v "$FC" >/dev/null 2>&1; then
   echo "skip t-fortran.sh: no Fortran compiler ($FC)"
   exit 77
 fi
-XFLAGS=
-for f in ${ADH_CFLAGS-}; do
-  case $f in
-    -fsanitize*|-fno-sanitize*|-m*|-pthread) XFLAGS="$XFLAGS $f" ;;
-  esac
-done
+consumer_flags
 SRC=$(cd "$top_srcdir/tests/cli" && pwd)
 
 # gen FILE ARGS...: a header or module with -o, which must succeed quietly.

@@ -98,15 +98,7 @@ gen ()
 # what the library's objects need at link time is kept (sanitizers, -m
 # options): warnings or optimizations there must not change -Werror here.
 
-CC=${CC:-${ADH_CC:-cc}}
-CXX=${CXX:-${ADH_CXX:-c++}}
-XFLAGS=
-for f in ${ADH_CFLAGS-}; do
-  case $f in
-    -fsanitize*|-fno-sanitize*|-m*|-pthread) XFLAGS="$XFLAGS $f" ;;
-  esac
-done
-XLDFLAGS=${ADH_LDFLAGS-}
+consumer_flags
 WARN="-Wall -Wextra -pedantic -Werror"
 INCS="-I$top_srcdir/include -I$top_srcdir/src -I$top_builddir"
 if [ -f "$top_builddir/src/.libs/libadhcoef.a" ]; then

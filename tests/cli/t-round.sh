@@ -19,18 +19,7 @@ export LC_ALL
 . "$(dirname "$0")/clilib.sh"
 setup_program t-round 120
 
-CC=${CC:-${ADH_CC:-cc}}
-XFLAGS=
-for f in ${ADH_CFLAGS-}; do
-  case $f in
-    -fsanitize*|-fno-sanitize*|-m*|-pthread) XFLAGS="$XFLAGS $f" ;;
-  esac
-done
-if [ -f "$top_builddir/src/.libs/libadhcoef.a" ]; then
-  LIBS="$top_builddir/src/.libs/libadhcoef.a -lmpfr -lgmp -lm"
-else
-  LIBS="-L$top_builddir/src/.libs -ladhcoef -Wl,-rpath,$top_builddir/src/.libs -lmpfr -lgmp -lm"
-fi
+consumer_flags
 
 # material NU N: the six headers and the consumer's verdict.
 material ()
