@@ -57,6 +57,11 @@ typedef struct
   int lang;             /* ADH_LANG_C or ADH_LANG_FORTRAN */
   mpfr_rnd_t rnd;       /* the rounding of the binary entries */
   int enclosure;        /* X_lo and X_hi tables */
+  /* If not NULL, called as the engine delivers rows: done of about
+     total rows (the writer runs the engine once per table); for a
+     progress display. */
+  void (*progress) (void *ctx, double done, double total);
+  void *progress_ctx;
 } adh_header_options;
 
 /* Where a table left its type's normal range (without `scaled`). */

@@ -22,12 +22,21 @@ static const struct
 #define NTYPES (sizeof type_names / sizeof type_names[0])
 
 static void
+show_progress (void *ctx, double done, double total)
+{
+  cli_progress *p = (cli_progress *) ctx;
+  p->total = total;
+  cli_progress_update (p, done);
+}
+
+static void
 header_usage (FILE *fp)
 {
   fputs ("Usage: adhcoef header (--nu X [--plane-stress] | --kappa K | --tau T)\n"
          "                      --nmax N --type TYPE [--type TYPE...] [--digits D]\n"
          "                      [--prefix P] [--scaled] [--lang c|fortran]\n"
          "                      [--round nearest|down|up|zero|away | --enclosure]\n"
+         "                      [--progress | --quiet]\n"
          "                      [-o FILE]\n"
          "\n"
          "Write a C header (or a Fortran 2008 module) with the tables gamma_n,\n"
@@ -57,8 +66,8 @@ header_usage (FILE *fp)
          "                value = m 2^e; without it such a request is refused\n"
          "                (C only)\n"
          "  --nmax N      0 <= N <= 1000000\n"
-         "  -o FILE       write FILE atomically instead of standard output\n",
-         fp);
+         "  -o FILE       write FILE atomically instead of standard output\n"
+         CLI_PROGRESS_HELP, fp);
 }
 
 static int
@@ -186,6 +195,7 @@ cli_header (int argc, char **argv)
     {"round", required_argument, NULL, 'r'},
     {"enclosure", no_argument, NULL, 'e'},
     {"output", required_argument, NULL, 'o'},
+    CLI_PROGRESS_OPTIONS,
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
@@ -199,7 +209,9 @@ cli_header (int argc, char **argv)
   cli_out out;
   long nmax, digits = 0;
   unsigned types = 0;
-  int ch, st, scaled = 0, enclosure = 0, fortran = 0;
+  int ch, st, scaled = 0, enclosure = 0, fortran = 0, r;
+  int pmode = CLI_PROGRESS_AUTO;
+  cli_progress prog;
   mpfr_rnd_t rnd = MPFR_RNDN;
   char *cmd;
 
@@ -222,6 +234,12 @@ cli_header (int argc, char **argv)
         break;
       case 'h': header_usage (stdout); return CLI_OK;
       default:
+        if ((r = cli_progress_option (&pmode, ch)) != 0)
+          {
+            if (r < 0)
+              return CLI_USAGE;
+            break;
+          }
         if (!cli_material_option (&flags, ch, optarg))
           return cli_option_error ("header", ch, argv);
       }
@@ -329,7 +347,14 @@ cli_header (int argc, char **argv)
   opt.prefix = prefix;
   opt.scaled = scaled;
   opt.command = cmd;
+  cli_progress_init (&prog, "header", "rows", 0, pmode, nmax >= 100000);
+  if (prog.on)
+    {
+      opt.progress = show_progress;
+      opt.progress_ctx = &prog;
+    }
   st = adh_header_write (out.fp, &m, nmax, &opt, &fail);
+  cli_progress_end (&prog);
   free (cmd);
   adh_material_clear (&m);
   if (st == ADH_OK && ferror (out.fp))

@@ -16,6 +16,7 @@
    Every write is checked: the first failure stops the passes and the
    call answers ADH_EIO. */
 #include <stdarg.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "impl.h"
@@ -293,6 +294,12 @@ emit_row (void *ctx, const adh_row *row)
 
   if (c->err)
     return ADH_EIO;
+  if (c->opt->progress)
+    {
+      c->rows_done++;
+      c->opt->progress (c->opt->progress_ctx,
+                        fmin (c->rows_done, c->rows_total), c->rows_total);
+    }
   if (c->q < 0)
     {
       if (row->n == 0 && (st = scan_scalars (c, row)) != ADH_OK)
@@ -826,6 +833,21 @@ adh_header_write (FILE *fp, const adh_material *m, long nmax,
   if (c.s == NULL || c.c == NULL || c.pow == NULL)
     st = ADH_ENOMEM;
 
+  /* The engine runs once for the ranges, then once per non-empty
+     table (a refined row is delivered again: the count is a guide). */
+  {
+    double passes = 1;
+    for (q = 0; q < Q_COUNT; q++)
+      {
+        if (table_length (q, nmax) == 0)
+          continue;
+        for (t = 0; t < T_COUNT; t++)
+          if (opt->types & (1u << t))
+            passes += t == T_DECIMAL ? 1
+              : c.nvar * (t == T_F128 && opt->lang != ADH_LANG_FORTRAN ? 2 : 1);
+      }
+    c.rows_total = passes * (double) (nmax + 1);
+  }
   /* Pass 0: ranges, and tau to 40 digits from row 0. */
   if (st == ADH_OK)
     st = adh_run (m, nmax, target, emit_row, &c);

@@ -35,6 +35,7 @@ struct emit_ctx
   int scaled;               /* this table in mantissa/exponent form */
   int bits;                 /* binary128 bit patterns instead of values */
   long count;               /* entries written */
+  double rows_done, rows_total;  /* for opt->progress */
   long len;                 /* entries of this table */
   long first_bad[Q_COUNT][4];  /* first index out of range, or -1 */
   mpfr_t x;

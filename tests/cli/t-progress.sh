@@ -75,5 +75,10 @@ grep -q 'adhcoef radius: 100000/100000 rows' "$T/r.err" || { echo "FAIL radius -
 "$ADH" radius --nu 3/10 --nmax 100000 -o "$T/r2.csv" 2>"$T/r2.err"
 [ -s "$T/r2.err" ] && { echo "FAIL radius shows progress in a file"; fail=1; }
 cmp -s "$T/r.csv" "$T/r2.csv" || { echo "FAIL radius output differs with --progress"; fail=1; }
+"$ADH" header --nu 3/10 --nmax 3000 --type double --progress -o "$T/h.h" 2>"$T/h.err"
+grep -q 'adhcoef header: [0-9]*/[0-9]* rows' "$T/h.err" || { echo "FAIL header --progress shows no progress"; fail=1; }
+"$ADH" header --nu 3/10 --nmax 3000 --type double -o "$T/h2.h" 2>"$T/h2.err"
+[ -s "$T/h2.err" ] && { echo "FAIL header shows progress in a file"; fail=1; }
+cmp -s "$T/h.h" "$T/h2.h" || { echo "FAIL the header differs with --progress"; fail=1; }
 [ "$fail" = 0 ] && echo "ok progress on a terminal only, erased, forced and silenced"
 exit $fail
