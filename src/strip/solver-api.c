@@ -2,16 +2,21 @@
    (adhcoef_strip.h): the choice of the two discretisations, their
    comparison, and the physical scale m a^2/(2R).
 
-   Degrees: the remainders, and with them phi (in sigma), the punch's
-   dependence on eps = c/h and w(c)/c, are analytic at distance about
-   2/eta from their intervals, scaled to [-1, 1] (|Im z| < 2, z = (x -
-   xi)/h); Chebyshev series then fall like rho^-n, rho = b + sqrt(b^2 + 1),
-   b = 2/eta, and n0 = 44/ln rho + 6 terms would reach about 1e-19.  At
-   a/h = 2 about 1.5 times that was measured to be needed (the punch's
-   dependence on eps has nearer singularities), so b = 1.2/eta is used.  Level L
-   multiplies the degrees by 1.25^L and divides the quadrature steps by
-   it, and alternates the kernels' Gauss-Legendre panels (20 nodes on 1/2
-   or 24 on 2/5), so that two consecutive levels share no node. */
+   Degrees and steps grow with eta = a/h: the remainders are analytic
+   in |Im z| < 2, so seen from the contact (z = eta (sigma - y)) their
+   singularities come nearer as eta grows, and phi (in sigma), the
+   punch's dependence on eps = c/h and w(c)/c need more terms, the
+   tanh-sinh rules smaller steps.  Measured at nu = 0, 1/3, 0.49, 1/2 and
+   a/h = 0.01 ... 2 against a discretisation with degree 64 and steps
+   0.05, 0.06: degree n0 = 10 + 13 a/h, steps 1/(8 + 2.5 a/h) in sigma and 1/(8 + a/h) in c
+   put level 0 within 1e-17 of it (1e-18 mostly), and level 1 closer
+   still, so the first comparison confirms 16 digits and the load costs
+   two solves (1.7 s at a/h = 2, 0.1 s at a/h = 0.1).  Larger degrees
+   than needed are not free: at a/h = 0.01 degree 64 loses 5e-17 to
+   rounding (phi's Chebyshev coefficients grow).  Level L multiplies the
+   degrees by 1.25^L and divides the quadrature steps by it, and
+   alternates the kernels' Gauss-Legendre panels (20 nodes on 1/2 or 24
+   on 2/5), so that two consecutive levels share no node. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,15 +51,12 @@ disc_level (sv_disc *d, int model, sv_real eta, int L)
   if (model == ADH_MODEL_HALFPLANE || eta == 0)
     n0 = 6;
   else
-    {
-      sv_real b = 1.2L / eta, rho = b + sqrtl (b * b + 1);
-      n0 = 44 / logl (rho) + 6;
-    }
+    n0 = 10 + 13 * eta;
   d->N = 2 * (int) ceill (n0 * f / 2);
   d->M = (int) ceill (n0 * f) + 2;
   d->J = (int) ceill (n0 * f) + 1;
-  d->hs = 1 / (8 * f);
-  d->hc = 1 / (8 * f);
+  d->hs = 1 / ((8 + 2.5L * eta) * f);
+  d->hc = 1 / ((8 + eta) * f);
   d->pw = (L % 2) ? 0.4L : 0.5L;
   d->pq = (L % 2) ? 24 : 20;
 }
