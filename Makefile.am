@@ -23,7 +23,7 @@ QUAD_SOURCES = src/quad/quad.c
 STRIP_SOURCES = src/strip/constants.c src/strip/radius.c src/strip/load.c \
   src/strip/strip.c src/strip/stress.c src/strip/order2.c \
   src/strip/solver.c src/strip/solver-punch.c src/strip/solver-kernel.c \
-  src/strip/solver-api.c src/strip/solver-impl.h
+  src/strip/solver-api.c src/strip/solver-stress.c src/strip/solver-impl.h
 # Every object goes into one convenience library; the installed library
 # is made of it and exports the public API alone (adh_*; internals are
 # _adh_*, and tests/cli/t-symbols.sh compares the exports with the
@@ -105,6 +105,8 @@ tests_audit_t_run_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/core/t-gamma0
 tests_core_t_gamma0_LDADD = $(TESTLIBS)
 tests_strip_t_solver_LDADD = $(TESTLIBS)
+check_PROGRAMS += tests/strip/t-solver-stress
+tests_strip_t_solver_stress_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
 EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \

@@ -382,6 +382,40 @@ int adh_solver_load (mpfr_t P2, int *digits_confirmed,
                      const adh_material *m, adh_model model, const mpq_t E,
                      const mpq_t h, const mpq_t R, const mpq_t a, int digits);
 
+/* The stresses by incremental superposition (solver-stress.c): the
+   contact stresses of the same problem, q = q_1 + i q_2 (q_2 > 0 in
+   compression; q_1 odd, q_2 even), as the superposed increments'
+   tractions: q(x) = int_|x|^a w(c) q_c(x) dc, q_c the stick flat punch's
+   traction on [-c, c] for unit load.  They vanish at x = +-a like
+   (a - |x|)^(1/2) with the oscillating factor (a - |x|)^(i tau/2).
+   The values are those of the finer of two discretisations (each a load
+   solve and a tanh-sinh rule in c, differing in every parameter);
+   *digits_confirmed (may be NULL) is the number of digits of max |q|
+   they agree on: max_i |q - q'| < 10^-(digits_confirmed + 1) max_i |q|. */
+
+/* Most digits asked of the stresses (double output). */
+#define ADH_SOLVER_STRESS_DIGITS_LIMIT 15
+
+/* Q(u_i) = q(a u_i)/(m a/R) at n >= 1 points -1 <= u_i <= 1, for eta =
+   a/h as adh_solver_G: q1[i] = Re, q2[i] = Im.  ADH_ERANGE for a point
+   outside [-1, 1] (or NaN), ADH_ELIMIT for digits outside
+   1..ADH_SOLVER_STRESS_DIGITS_LIMIT, n < 1 or eta beyond its limit,
+   ADH_EPREC when fewer than `digits` are confirmed after three
+   refinements (the values are set all the same), ADH_ENOMEM. */
+int adh_solver_stress_Q (double *q1, double *q2, int *digits_confirmed,
+                         const adh_material *m, adh_model model,
+                         const mpq_t eta, const double *u, long n,
+                         int digits);
+
+/* q(a u_i) itself, in the units of E, for the strip (E, h, R > 0) and
+   contact half-width a > 0: (m a/R) times adh_solver_stress_Q's values;
+   statuses as there, and ADH_ERANGE for E, h, R or a <= 0 or a material
+   given by a non-rational tau. */
+int adh_solver_stress (double *q1, double *q2, int *digits_confirmed,
+                       const adh_material *m, adh_model model, const mpq_t E,
+                       const mpq_t h, const mpq_t R, const mpq_t a,
+                       const double *u, long n, int digits);
+
 #ifdef __cplusplus
 }
 #endif

@@ -44,8 +44,8 @@ adh_model_parse (adh_model *model, const char *name)
   return ADH_EPARSE;
 }
 
-static void
-disc_level (sv_disc *d, int model, sv_real eta, int L)
+void
+sv_disc_level (sv_disc *d, int model, sv_real eta, int L)
 {
   sv_real f = powl (1.25L, L), n0;
   if (model == ADH_MODEL_HALFPLANE || eta == 0)
@@ -61,16 +61,37 @@ disc_level (sv_disc *d, int model, sv_real eta, int L)
   d->pq = (L % 2) ? 24 : 20;
 }
 
-/* significant digits on which a and b agree, as a tenth of a unit of the
-   last: |a - b| < 10^-(d + 1) |b| */
-static int
-agree (sv_real a, sv_real b)
+/* as a tenth of a unit of the last digit */
+int
+sv_agree (sv_real a, sv_real b)
 {
   sv_real r = fabsl (a - b) / fabsl (b);
   if (r == 0)
     return 19;
   int d = (int) floorl (-log10l (r)) - 1;
   return d < 0 ? 0 : (d > 19 ? 19 : d);
+}
+
+int
+sv_args (sv_mat *sm, sv_real *e, adh_model *model, const adh_material *m,
+         adh_model model_in, const mpq_t eta)
+{
+  int st;
+  if ((int) model_in < 0 || (int) model_in > ADH_MODEL_STRIP
+      || mpq_sgn (eta) < 0 || mpq_cmp_ui (eta, ADH_SOLVER_ETA_LIMIT, 1) > 0)
+    return ADH_ELIMIT;
+  if ((st = sv_mat_set (sm, m)) != ADH_OK)
+    return st;
+  {
+    /* eta to long double precision, not through a double */
+    mpfr_t t;
+    mpfr_init2 (t, 80);
+    mpfr_set_q (t, eta, MPFR_RNDN);
+    *e = mpfr_get_ld (t, MPFR_RNDN);
+    mpfr_clear (t);
+  }
+  *model = (*e == 0) ? ADH_MODEL_HALFPLANE : model_in;
+  return ADH_OK;
 }
 
 int
@@ -82,31 +103,19 @@ adh_solver_G (mpfr_t G, int *digits_confirmed, const adh_material *m,
   int st, conf = 0;
   sv_disc d;
 
-  if (digits < 1 || digits > ADH_SOLVER_DIGITS_LIMIT
-      || (int) model < 0 || (int) model > ADH_MODEL_STRIP
-      || mpq_sgn (eta) < 0 || mpq_cmp_ui (eta, ADH_SOLVER_ETA_LIMIT, 1) > 0)
+  if (digits < 1 || digits > ADH_SOLVER_DIGITS_LIMIT)
     return ADH_ELIMIT;
-  if ((st = sv_mat_set (&sm, m)) != ADH_OK)
+  if ((st = sv_args (&sm, &e, &model, m, model, eta)) != ADH_OK)
     return st;
-  {
-    /* eta to long double precision, not through a double */
-    mpfr_t t;
-    mpfr_init2 (t, 80);
-    mpfr_set_q (t, eta, MPFR_RNDN);
-    e = mpfr_get_ld (t, MPFR_RNDN);
-    mpfr_clear (t);
-  }
-  if (e == 0)
-    model = ADH_MODEL_HALFPLANE;
-  disc_level (&d, model, e, 0);
+  sv_disc_level (&d, model, e, 0);
   if ((st = sv_load_G (&g0, &sm, model, e, &d)) != ADH_OK)
     return st;
   for (int L = 1; L <= 3; L++)
     {
-      disc_level (&d, model, e, L);
+      sv_disc_level (&d, model, e, L);
       if ((st = sv_load_G (&g1, &sm, model, e, &d)) != ADH_OK)
         return st;
-      conf = agree (g0, g1);
+      conf = sv_agree (g0, g1);
       if (conf >= digits)
         break;
       g0 = g1;
@@ -118,8 +127,8 @@ adh_solver_G (mpfr_t G, int *digits_confirmed, const adh_material *m,
 }
 
 /* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress), as strip.c */
-static void
-nu_factor (mpq_t f, const adh_material *m)
+void
+sv_nu_factor (mpq_t f, const adh_material *m)
 {
   mpq_t nu, t;
   mpq_inits (nu, t, (mpq_ptr) 0);
@@ -165,7 +174,7 @@ adh_solver_load (mpfr_t P2, int *digits_confirmed, const adh_material *m,
   mpq_div (eta, a, h);
   st = adh_solver_G (G, digits_confirmed, m, model, eta, digits);
   /* P_2 = (pi E f a^2/(4 R)) G */
-  nu_factor (f, m);
+  sv_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_mul (f, f, a);
   mpq_mul (f, f, a);

@@ -98,8 +98,49 @@ void sv_punch_clear (sv_punch *p);
    Uses p's scratch (one thread per sv_punch). */
 sv_real sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc);
 
+/* One discretisation's solution (solver.c): the kernels, the punch
+   family and w(c) = (m/R) c sum_j W[j] T_j(2c - 1) (a = 1), kept for the
+   stresses (solver-stress.c). */
+typedef struct
+{
+  sv_kernel k;
+  sv_punch p;
+  int J;
+  sv_real *W;
+  sv_real G;             /* P_2/(m a^2/(2R)) */
+  sv_disc d;             /* the discretisation (the stresses' rules) */
+  sv_real gx[64], gw[64];   /* d.pq Gauss-Legendre nodes (stresses) */
+} sv_sol;
+
+/* ADH_OK, ADH_EPREC (singular system) or ADH_ENOMEM; s is cleared on
+   failure. */
+int sv_solve (sv_sol *s, const sv_mat *sm, int model, sv_real eta,
+              const sv_disc *d);
+void sv_sol_clear (sv_sol *s);
+
+/* phi's Chebyshev coefficients b[0..N] (b_n = i beta_n or beta_n) at
+   eps, interpolated (W a_0 alone for the half-plane). */
+void sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps);
+
 /* G = P_2/(m a^2/(2R)) for one discretisation. */
 int sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
                const sv_disc *d);
+
+/* The discretisation of level L (solver-api.c). */
+void sv_disc_level (sv_disc *d, int model, sv_real eta, int L);
+/* Significant digits on which a and b agree, |a - b| < 10^-(d + 1) |b|,
+   0 ... 19. */
+int sv_agree (sv_real a, sv_real b);
+/* eta to long double, and the material; ADH_ELIMIT/ADH_ERANGE as
+   adh_solver_G. */
+int sv_args (sv_mat *sm, sv_real *e, adh_model *model,
+             const adh_material *m, adh_model model_in, const mpq_t eta);
+
+/* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress): m = (pi/2) E f. */
+void sv_nu_factor (mpq_t f, const adh_material *m);
+
+/* Q(xi) = q(a xi)/(m a/R) for 0 <= xi <= 1 (solver-stress.c), by the
+   rules of s->d.  Uses s->p's scratch: one thread per sv_sol. */
+sv_cplx sv_traction (const sv_sol *s, sv_real xi);
 
 #endif

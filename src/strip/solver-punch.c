@@ -267,6 +267,42 @@ sv_punch_clear (sv_punch *p)
   p->beta = NULL;
 }
 
+void
+sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
+{
+  int N1 = p->N + 1;
+  sv_real den = 0;
+  int hit = -1;
+
+  if (p->M == 0)
+    {
+      /* the half-plane: W times a constant */
+      for (int n = 0; n < N1; n++)
+        b[n] = 0;
+      b[0] = p->a0;
+      return;
+    }
+  /* barycentric in eps */
+  for (int n = 0; n < N1; n++)
+    b[n] = 0;
+  for (int m = 0; m < p->M; m++)
+    {
+      sv_real d = eps - p->eps[m];
+      if (d == 0)
+        {
+          hit = m;
+          break;
+        }
+      sv_real f = p->bw[m] / d;
+      den += f;
+      for (int n = 0; n < N1; n++)
+        b[n] += f * p->beta[(size_t) m * N1 + n];
+    }
+  for (int n = 0; n < N1; n++)
+    b[n] = coef (n) * (hit >= 0 ? p->beta[(size_t) hit * N1 + n]
+                                : creall (b[n]) / den);
+}
+
 sv_real
 sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
 {
@@ -279,29 +315,7 @@ sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
 
   if (p->M == 0)
     return Khp;
-  /* phi at eps, barycentric */
-  {
-    sv_real den = 0;
-    int hit = -1;
-    for (int n = 0; n < N1; n++)
-      p->b[n] = 0;
-    for (int m = 0; m < p->M && hit < 0; m++)
-      {
-        sv_real d = eps - p->eps[m];
-        if (d == 0)
-          {
-            hit = m;
-            break;
-          }
-        sv_real f = p->bw[m] / d;
-        den += f;
-        for (int n = 0; n < N1; n++)
-          p->b[n] += f * p->beta[(size_t) m * N1 + n];
-      }
-    for (int n = 0; n < N1; n++)
-      p->b[n] = coef (n) * (hit >= 0 ? p->beta[(size_t) hit * N1 + n]
-                                     : p->b[n] / den);
-  }
+  sv_punch_phi (p->b, p, eps);
   for (int l = 0; l < p->A.n; l++)
     {
       const sv_real *T = p->A.Tn + (size_t) l * N1;

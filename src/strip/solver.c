@@ -20,6 +20,7 @@
    ones returned, and a request beyond them is refused. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include "solver-impl.h"
 
 #define SV_PI 3.14159265358979323846264338327950288L
@@ -32,27 +33,30 @@ cheb_int (int j)
 }
 
 int
-sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
-           const sv_disc *d)
+sv_solve (sv_sol *sol, const sv_mat *sm, int model, sv_real eta,
+          const sv_disc *d)
 {
-  sv_kernel k;
-  sv_punch p;
+  sv_kernel *k = &sol->k;
+  sv_punch *p = &sol->p;
   int J = d->J, st, nt = (int) ceill (4.3L / d->hc);
-  sv_real *A = NULL, *b = NULL, *T = NULL;
+  sv_real *A = NULL, *b = NULL;
 
-  if ((st = sv_kernel_init (&k, sm, model, eta, d)) != ADH_OK)
+  sol->W = NULL;
+  sol->J = J;
+  sol->d = *d;
+  sv_gauss_legendre (sol->gx, sol->gw, d->pq);
+  if ((st = sv_kernel_init (k, sm, model, eta, d)) != ADH_OK)
     return st;
-  if ((st = sv_punch_init (&p, sm, &k, eta, d)) != ADH_OK)
+  if ((st = sv_punch_init (p, sm, k, eta, d)) != ADH_OK)
     {
-      sv_kernel_clear (&k);
+      sv_kernel_clear (k);
       return st;
     }
-  A = malloc (sizeof (sv_real) * (size_t) J * (size_t) (J + 2));
+  A = malloc (sizeof (sv_real) * (size_t) J * (size_t) (J + 1));
   st = ADH_ENOMEM;
   if (A == NULL)
     goto done;
   b = A + (size_t) J * J;
-  T = b + J;
   for (int i = 0; i < J; i++)
     {
       sv_real x = (1 + cosl ((2 * i + 1) * SV_PI / (2 * J))) / 2;
@@ -68,7 +72,7 @@ sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
           sv_real f, s = 2 * c - 1, t0 = 1, t1 = s, t2;
           if (wc == 0 || c == 0 || xmc == 0)
             continue;
-          f = wc * c * sv_punch_kernel (&p, x, c, xmc);
+          f = wc * c * sv_punch_kernel (p, x, c, xmc);
           row[0] += f;
           if (J > 1)
             row[1] += f * s;
@@ -130,13 +134,41 @@ sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
         sv_real st1 = (j == 0) ? 0 : (cheb_int (j + 1) + cheb_int (j - 1)) / 2;
         g += b[j] * (st1 + cheb_int (j)) / 4;
       }
-    *G = 2 * g;
+    sol->G = 2 * g;
   }
-  (void) T;
+  /* b (the W_j) moves to the front of A's block, which sol keeps */
+  memmove (A, b, sizeof (sv_real) * (size_t) J);
+  sol->W = A;
+  A = NULL;
   st = ADH_OK;
 done:
   free (A);
-  sv_punch_clear (&p);
-  sv_kernel_clear (&k);
+  if (st != ADH_OK)
+    {
+      sv_punch_clear (p);
+      sv_kernel_clear (k);
+    }
   return st;
+}
+
+void
+sv_sol_clear (sv_sol *sol)
+{
+  free (sol->W);
+  sol->W = NULL;
+  sv_punch_clear (&sol->p);
+  sv_kernel_clear (&sol->k);
+}
+
+int
+sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
+           const sv_disc *d)
+{
+  sv_sol sol;
+  int st = sv_solve (&sol, sm, model, eta, d);
+  if (st != ADH_OK)
+    return st;
+  *G = sol.G;
+  sv_sol_clear (&sol);
+  return ADH_OK;
 }

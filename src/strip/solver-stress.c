@@ -1,0 +1,239 @@
+/* solver-stress.c -- the contact stresses of the superposition solver
+   (adhcoef_strip.h, "The stresses by incremental superposition").
+
+   The increment of half-width c carries the traction (1/c) W(x/c)
+   phi(x/c; c/h) per unit of dP_2 (solver-punch.c; int = i), and points
+   with |x| > c are not yet in contact, so with a = 1 and
+   w(c) = (m/R) c sum_j W_j T_j(2c - 1),
+       Q(xi) = q(xi)/(m/R) = int_|xi|^1 sum_j W_j T_j(2c - 1)
+                                      W(xi/c) phi(xi/c; c eta) dc,
+   where, with sigma = xi/c,
+       W(sigma) = c/sqrt((c - xi)(c + xi)) e^(i (tau/2) ln((c - xi)/(c + xi)))
+   is taken from c - xi, which the rules give without cancellation.  The
+   integrand has the increment's edge factor (c - xi)^(-1/2 + i tau/2) at
+   the lower end and is smooth at c = 1; a tanh-sinh rule absorbs the
+   end (sv_traction says how small xi is handled).  As xi -> 1 the range shrinks and Q vanishes like
+   (1 - xi)^(1/2 + i tau/2) w(1): the smooth punch's contact stresses
+   vanish at the edges.  q_1 is odd and q_2 even (P_1 = 0): Q(-xi) =
+   -conj Q(xi). */
+#include <math.h>
+#include <stdlib.h>
+#include "solver-impl.h"
+
+#define SV_PI 3.14159265358979323846264338327950288L
+
+/* The integrand at c, with c - xi given accurately; b is scratch. */
+static sv_cplx
+integrand (const sv_sol *s, sv_cplx *b, sv_real xi, sv_real c, sv_real cmx)
+{
+  const sv_punch *p = &s->p;
+  int N1 = p->N + 1;
+  sv_real x2 = 2 * c - 1, t0 = 1, t1 = x2, t2, wc, sig;
+  sv_cplx W, phi;
+
+  /* w(c)/c */
+  wc = s->W[0] + (s->J > 1 ? s->W[1] * x2 : 0);
+  for (int j = 2; j < s->J; j++)
+    {
+      t2 = 2 * x2 * t1 - t0;
+      t0 = t1;
+      t1 = t2;
+      wc += s->W[j] * t1;
+    }
+  {
+    sv_real cpx = c + xi, ph = p->sm->tau / 2 * logl (cmx / cpx);
+    W = c / sqrtl (cmx * cpx) * (cosl (ph) + I * sinl (ph));
+  }
+  sv_punch_phi (b, p, c * p->eta);
+  sig = xi / c;
+  phi = b[0];
+  t0 = 1;
+  t1 = sig;
+  if (N1 > 1)
+    phi += b[1] * sig;
+  for (int n = 2; n < N1; n++)
+    {
+      t2 = 2 * sig * t1 - t0;
+      t0 = t1;
+      t1 = t2;
+      phi += b[n] * t1;
+    }
+  return wc * W * phi;
+}
+
+/* tanh-sinh of step ht on [xi, hi], singular at xi */
+static sv_cplx
+rule_ts (const sv_sol *s, sv_real xi, sv_real hi, sv_real ht)
+{
+  int nt = (int) ceill (4.3L / ht);
+  sv_real L = hi - xi;
+  sv_cplx Q = 0;
+  for (int l = -nt; l <= nt; l++)
+    {
+      sv_real t = l * ht, u = SV_PI / 2 * sinhl (t), ch = coshl (u);
+      sv_real cmx = L / (1 + expl (-2 * u)), omc = L / (1 + expl (2 * u));
+      sv_real wt = ht * SV_PI / 2 * coshl (t) * L / (2 * ch * ch);
+      sv_real c = (u > 0) ? hi - omc : xi + cmx;
+      if (wt == 0 || cmx == 0 || omc == 0)
+        continue;
+      Q += wt * integrand (s, s->p.b, xi, c, cmx);
+    }
+  return Q;
+}
+
+/* With xi > 0 small the integrand changes on the scale xi near c = xi,
+   which one tanh-sinh rule on [xi, 1] does not resolve (at xi = 1e-4 it
+   loses 12 digits of the 19): [xi, 2 xi] gets the tanh-sinh rule for the
+   edge factor, and [2 xi, 1] panels [A, 2A] with Gauss-Legendre, the
+   nearest singularity (c = xi) then at least half a width before each
+   panel, where d.pq = 20 nodes converge like (2 + sqrt 3)^-40 = 1e-23. */
+sv_cplx
+sv_traction (const sv_sol *s, sv_real xi)
+{
+  sv_cplx Q;
+  sv_real A;
+
+  if (!(xi < 1))
+    return 0;
+  if (xi == 0 || xi >= 0.25L)
+    return rule_ts (s, xi, 1, s->d.hc);
+  Q = rule_ts (s, xi, 2 * xi, s->d.hc);
+  for (A = 2 * xi; A < 1; A *= 2)
+    {
+      sv_real B = (2 * A < 1) ? 2 * A : 1, hw = (B - A) / 2;
+      for (int i = 0; i < s->d.pq; i++)
+        {
+          sv_real c = A + hw * (1 + s->gx[i]);
+          /* c - xi = (A - xi) + (c - A), both exact enough */
+          Q += hw * s->gw[i] * integrand (s, s->p.b, xi, c,
+                                          (A - xi) + hw * (1 + s->gx[i]));
+        }
+    }
+  return Q;
+}
+
+/* Q at n points for one level; *qmax = max |Q|. */
+static void
+at_points (sv_cplx *Q, sv_real *qmax, const sv_sol *s, const double *u,
+           long n)
+{
+  *qmax = 0;
+  for (long i = 0; i < n; i++)
+    {
+      sv_cplx q = sv_traction (s, fabsl ((sv_real) u[i]));
+      /* q_1 is odd: 0 at the centre, not the rule's 1e-22 */
+      if (u[i] == 0)
+        q = cimagl (q) * I;
+      else if (u[i] < 0)
+        q = (0 - creall (q)) + cimagl (q) * I;   /* 0 - 0 is +0 */
+      Q[i] = q;
+      if (cabsl (q) > *qmax)
+        *qmax = cabsl (q);
+    }
+}
+
+int
+adh_solver_stress_Q (double *q1, double *q2, int *digits_confirmed,
+                     const adh_material *m, adh_model model, const mpq_t eta,
+                     const double *u, long n, int digits)
+{
+  sv_mat sm;
+  sv_real e, qmax = 0;
+  sv_disc d;
+  sv_sol s0, s1;
+  sv_cplx *buf, *Q0, *Q1, *t;
+  int st, conf = 0, L;
+
+  if (digits < 1 || digits > ADH_SOLVER_STRESS_DIGITS_LIMIT || n < 1)
+    return ADH_ELIMIT;
+  for (long i = 0; i < n; i++)
+    if (!(u[i] >= -1 && u[i] <= 1))
+      return ADH_ERANGE;
+  if ((st = sv_args (&sm, &e, &model, m, model, eta)) != ADH_OK)
+    return st;
+  buf = malloc (sizeof (sv_cplx) * 2 * (size_t) n);
+  if (buf == NULL)
+    return ADH_ENOMEM;
+  Q0 = buf;
+  Q1 = buf + n;
+  sv_disc_level (&d, model, e, 0);
+  if ((st = sv_solve (&s0, &sm, model, e, &d)) != ADH_OK)
+    {
+      free (buf);
+      return st;
+    }
+  at_points (Q0, &qmax, &s0, u, n);
+  for (L = 1; L <= 3; L++)
+    {
+      sv_real dmax = 0, r;
+      sv_disc_level (&d, model, e, L);
+      if ((st = sv_solve (&s1, &sm, model, e, &d)) != ADH_OK)
+        break;
+      at_points (Q1, &qmax, &s1, u, n);
+      for (long i = 0; i < n; i++)
+        if (cabsl (Q1[i] - Q0[i]) > dmax)
+          dmax = cabsl (Q1[i] - Q0[i]);
+      /* digits of max |Q| the two levels agree on, as sv_agree */
+      r = (qmax > 0) ? dmax / qmax : 0;
+      conf = (r == 0) ? 19 : (int) floorl (-log10l (r)) - 1;
+      conf = conf < 0 ? 0 : (conf > 19 ? 19 : conf);
+      sv_sol_clear (&s0);
+      s0 = s1;
+      t = Q0;
+      Q0 = Q1;
+      Q1 = t;
+      if (conf >= digits)
+        break;
+    }
+  sv_sol_clear (&s0);
+  if (st == ADH_OK)
+    {
+      /* Q0 is the finer level's now */
+      for (long i = 0; i < n; i++)
+        {
+          q1[i] = (double) creall (Q0[i]);
+          q2[i] = (double) cimagl (Q0[i]);
+        }
+      if (digits_confirmed != NULL)
+        *digits_confirmed = conf;
+      if (conf < digits)
+        st = ADH_EPREC;
+    }
+  free (buf);
+  return st;
+}
+
+int
+adh_solver_stress (double *q1, double *q2, int *digits_confirmed,
+                   const adh_material *m, adh_model model, const mpq_t E,
+                   const mpq_t h, const mpq_t R, const mpq_t a,
+                   const double *u, long n, int digits)
+{
+  mpq_t eta, f;
+  double scale;
+  int st;
+
+  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
+      || mpq_sgn (a) <= 0)
+    return ADH_ERANGE;
+  if (m->input == ADH_INPUT_TAU && !m->kappa_exact)
+    return ADH_ERANGE;   /* m needs nu (or kappa) */
+  mpq_inits (eta, f, (mpq_ptr) 0);
+  mpq_div (eta, a, h);
+  st = adh_solver_stress_Q (q1, q2, digits_confirmed, m, model, eta, u, n,
+                            digits);
+  /* m a/R = (pi/2) E f a/R, f as adh_solver_load */
+  sv_nu_factor (f, m);
+  mpq_mul (f, f, E);
+  mpq_mul (f, f, a);
+  mpq_div (f, f, R);
+  scale = (double) (SV_PI / 2 * (sv_real) mpq_get_d (f));
+  if (st == ADH_OK || st == ADH_EPREC)
+    for (long i = 0; i < n; i++)
+      {
+        q1[i] *= scale;
+        q2[i] *= scale;
+      }
+  mpq_clears (eta, f, (mpq_ptr) 0);
+  return st;
+}
