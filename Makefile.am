@@ -133,6 +133,13 @@ bench: src/adhcoef bench/plain
 	  $(SHELL) $(top_srcdir)/bench/run-bench.sh
 
 .PHONY: bench check-valgrind
+# The superposition solver's strip load (bench/run-bench.sh's last block).
+EXTRA_PROGRAMS += bench/solver
+bench_solver_SOURCES = bench/solver.c
+bench_solver_CPPFLAGS = -I$(top_srcdir)/include
+bench_solver_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
+CLEANFILES += bench/solver
+bench: bench/solver
 
 # C headers: the consumer test (tests/cli/t-header.sh compiles
 # tests/cli/header-consumer.c as C and C++ against generated headers, with the

@@ -12,7 +12,8 @@
 # Then adhcoef's peak RSS at D = 100, N = 1e4, 1e5, 1e6 (to /dev/null),
 # which should not grow with N, and the targets of the ratio adhcoef/plain:
 # (1000, 100) <= 1.5, (10000, 1000) <= 0.6, (1000, 10000) <= 0.9,
-# (1000000, 100) <= 0.6.
+# (1000000, 100) <= 0.6.  Last, bench/solver (the strip load by
+# superposition, a/h = 0.1, 1, 2, target 5 s), when built.
 #
 # Environment: top_builddir (default .) holds src/adhcoef and bench/plain;
 # top_srcdir (default: this script's folder's parent) holds bench/runstat.c,
@@ -193,4 +194,13 @@ for t in $targets; do
     printf "target: (%s, %s) ratio <= %s: %s (%s)\n", nd[1], nd[2], $2,
       ($3 + 0 <= $2 + 0) ? "PASS" : "MISS", $3 }'
 done
+# The strip's load by the superposition solver (bench/solver.c): one a,
+# 15 digits, a/h = 0.1, 1, 2, target 5 s each.
+echo
+solver=$top_builddir/bench/solver
+if [ -x "$solver" ]; then
+  "$solver" || echo "bench/solver failed"
+else
+  echo "bench/solver is not built (make bench/solver): strip load not timed"
+fi
 exit 0

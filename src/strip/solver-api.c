@@ -11,7 +11,7 @@
    0.05, 0.06: degree n0 = 10 + 13 a/h, steps 1/(8 + 2.5 a/h) in sigma and 1/(8 + a/h) in c
    put level 0 within 1e-17 of it (1e-18 mostly), and level 1 closer
    still, so the first comparison confirms 16 digits and the load costs
-   two solves (1.7 s at a/h = 2, 0.1 s at a/h = 0.1).  Larger degrees
+   two solves (about 2 s at a/h = 2, 0.1 s at a/h = 0.1).  Larger degrees
    than needed are not free: at a/h = 0.01 degree 64 loses 5e-17 to
    rounding (phi's Chebyshev coefficients grow).  Level L multiplies the
    degrees by 1.25^L and divides the quadrature steps by it, and
