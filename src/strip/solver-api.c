@@ -2,16 +2,21 @@
    (adhcoef_strip.h): the choice of the two discretisations, their
    comparison, and the physical scale m a^2/(2R).
 
-   Degrees: the remainders, and with them phi (in sigma), the punch's
-   dependence on eps = c/h and w(c)/c, are analytic at distance about
-   2/eta from their intervals, scaled to [-1, 1] (|Im z| < 2, z = (x -
-   xi)/h); Chebyshev series then fall like rho^-n, rho = b + sqrt(b^2 + 1),
-   b = 2/eta, and n0 = 44/ln rho + 6 terms would reach about 1e-19.  At
-   a/h = 2 about 1.5 times that was measured to be needed (the punch's
-   dependence on eps has nearer singularities), so b = 1.2/eta is used.  Level L
-   multiplies the degrees by 1.25^L and divides the quadrature steps by
-   it, and alternates the kernels' Gauss-Legendre panels (20 nodes on 1/2
-   or 24 on 2/5), so that two consecutive levels share no node. */
+   Degrees and steps grow with eta = a/h: the remainders are analytic
+   in |Im z| < 2, so seen from the contact (z = eta (sigma - y)) their
+   singularities come nearer as eta grows, and phi (in sigma), the
+   punch's dependence on eps = c/h and w(c)/c need more terms, the
+   tanh-sinh rules smaller steps.  Measured at nu = 0, 1/3, 0.49, 1/2 and
+   a/h = 0.01 ... 2 against a discretisation with degree 64 and steps
+   0.05, 0.06: degree n0 = 10 + 13 a/h, steps 1/(8 + 2.5 a/h) in sigma and 1/(8 + a/h) in c
+   put level 0 within 1e-17 of it (1e-18 mostly), and level 1 closer
+   still, so the first comparison confirms 16 digits and the load costs
+   two solves (about 2 s at a/h = 2, 0.1 s at a/h = 0.1).  Larger degrees
+   than needed are not free: at a/h = 0.01 degree 64 loses 5e-17 to
+   rounding (phi's Chebyshev coefficients grow).  Level L multiplies the
+   degrees by 1.25^L and divides the quadrature steps by it, and
+   alternates the kernels' Gauss-Legendre panels (20 nodes on 1/2 or 24
+   on 2/5), so that two consecutive levels share no node. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,36 +44,54 @@ adh_model_parse (adh_model *model, const char *name)
   return ADH_EPARSE;
 }
 
-static void
-disc_level (sv_disc *d, int model, sv_real eta, int L)
+void
+sv_disc_level (sv_disc *d, int model, sv_real eta, int L)
 {
   sv_real f = powl (1.25L, L), n0;
   if (model == ADH_MODEL_HALFPLANE || eta == 0)
     n0 = 6;
   else
-    {
-      sv_real b = 1.2L / eta, rho = b + sqrtl (b * b + 1);
-      n0 = 44 / logl (rho) + 6;
-    }
+    n0 = 10 + 13 * eta;
   d->N = 2 * (int) ceill (n0 * f / 2);
   d->M = (int) ceill (n0 * f) + 2;
   d->J = (int) ceill (n0 * f) + 1;
-  d->hs = 1 / (8 * f);
-  d->hc = 1 / (8 * f);
+  d->hs = 1 / ((8 + 2.5L * eta) * f);
+  d->hc = 1 / ((8 + eta) * f);
   d->pw = (L % 2) ? 0.4L : 0.5L;
   d->pq = (L % 2) ? 24 : 20;
 }
 
-/* significant digits on which a and b agree, as a tenth of a unit of the
-   last: |a - b| < 10^-(d + 1) |b| */
-static int
-agree (sv_real a, sv_real b)
+/* as a tenth of a unit of the last digit */
+int
+sv_agree (sv_real a, sv_real b)
 {
   sv_real r = fabsl (a - b) / fabsl (b);
   if (r == 0)
     return 19;
   int d = (int) floorl (-log10l (r)) - 1;
   return d < 0 ? 0 : (d > 19 ? 19 : d);
+}
+
+int
+sv_args (sv_mat *sm, sv_real *e, adh_model *model, const adh_material *m,
+         adh_model model_in, const mpq_t eta)
+{
+  int st;
+  if ((int) model_in < 0 || (int) model_in > ADH_MODEL_STRIP
+      || mpq_sgn (eta) < 0 || mpq_cmp_ui (eta, ADH_SOLVER_ETA_LIMIT, 1) > 0)
+    return ADH_ELIMIT;
+  if ((st = sv_mat_set (sm, m)) != ADH_OK)
+    return st;
+  {
+    /* eta to long double precision, not through a double */
+    mpfr_t t;
+    mpfr_init2 (t, 80);
+    mpfr_set_q (t, eta, MPFR_RNDN);
+    *e = mpfr_get_ld (t, MPFR_RNDN);
+    mpfr_clear (t);
+  }
+  *model = (*e == 0) ? ADH_MODEL_HALFPLANE : model_in;
+  return ADH_OK;
 }
 
 int
@@ -80,31 +103,19 @@ adh_solver_G (mpfr_t G, int *digits_confirmed, const adh_material *m,
   int st, conf = 0;
   sv_disc d;
 
-  if (digits < 1 || digits > ADH_SOLVER_DIGITS_LIMIT
-      || (int) model < 0 || (int) model > ADH_MODEL_STRIP
-      || mpq_sgn (eta) < 0 || mpq_cmp_ui (eta, ADH_SOLVER_ETA_LIMIT, 1) > 0)
+  if (digits < 1 || digits > ADH_SOLVER_DIGITS_LIMIT)
     return ADH_ELIMIT;
-  if ((st = sv_mat_set (&sm, m)) != ADH_OK)
+  if ((st = sv_args (&sm, &e, &model, m, model, eta)) != ADH_OK)
     return st;
-  {
-    /* eta to long double precision, not through a double */
-    mpfr_t t;
-    mpfr_init2 (t, 80);
-    mpfr_set_q (t, eta, MPFR_RNDN);
-    e = mpfr_get_ld (t, MPFR_RNDN);
-    mpfr_clear (t);
-  }
-  if (e == 0)
-    model = ADH_MODEL_HALFPLANE;
-  disc_level (&d, model, e, 0);
+  sv_disc_level (&d, model, e, 0);
   if ((st = sv_load_G (&g0, &sm, model, e, &d)) != ADH_OK)
     return st;
   for (int L = 1; L <= 3; L++)
     {
-      disc_level (&d, model, e, L);
+      sv_disc_level (&d, model, e, L);
       if ((st = sv_load_G (&g1, &sm, model, e, &d)) != ADH_OK)
         return st;
-      conf = agree (g0, g1);
+      conf = sv_agree (g0, g1);
       if (conf >= digits)
         break;
       g0 = g1;
@@ -116,8 +127,8 @@ adh_solver_G (mpfr_t G, int *digits_confirmed, const adh_material *m,
 }
 
 /* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress), as strip.c */
-static void
-nu_factor (mpq_t f, const adh_material *m)
+void
+sv_nu_factor (mpq_t f, const adh_material *m)
 {
   mpq_t nu, t;
   mpq_inits (nu, t, (mpq_ptr) 0);
@@ -163,7 +174,7 @@ adh_solver_load (mpfr_t P2, int *digits_confirmed, const adh_material *m,
   mpq_div (eta, a, h);
   st = adh_solver_G (G, digits_confirmed, m, model, eta, digits);
   /* P_2 = (pi E f a^2/(4 R)) G */
-  nu_factor (f, m);
+  sv_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_mul (f, f, a);
   mpq_mul (f, f, a);
