@@ -21,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "solver-impl.h"
+#include "strip/impl.h"
 
 static const char *const names[] = { "halfplane", "paper", "order2", "strip" };
 
@@ -45,7 +46,7 @@ adh_model_parse (adh_model *model, const char *name)
 }
 
 void
-sv_disc_level (sv_disc *d, int model, sv_real eta, int L)
+_adh_sv_disc_level (sv_disc *d, int model, sv_real eta, int L)
 {
   sv_real f = powl (1.25L, L), n0;
   if (model == ADH_MODEL_HALFPLANE || eta == 0)
@@ -63,7 +64,7 @@ sv_disc_level (sv_disc *d, int model, sv_real eta, int L)
 
 /* as a tenth of a unit of the last digit */
 int
-sv_agree (sv_real a, sv_real b)
+_adh_sv_agree (sv_real a, sv_real b)
 {
   sv_real r = fabsl (a - b) / fabsl (b);
   if (r == 0)
@@ -73,14 +74,14 @@ sv_agree (sv_real a, sv_real b)
 }
 
 int
-sv_args (sv_mat *sm, sv_real *e, adh_model *model, const adh_material *m,
+_adh_sv_args (sv_mat *sm, sv_real *e, adh_model *model, const adh_material *m,
          adh_model model_in, const mpq_t eta)
 {
   int st;
   if ((int) model_in < 0 || (int) model_in > ADH_MODEL_STRIP
       || mpq_sgn (eta) < 0 || mpq_cmp_ui (eta, ADH_SOLVER_ETA_LIMIT, 1) > 0)
     return ADH_ELIMIT;
-  if ((st = sv_mat_set (sm, m)) != ADH_OK)
+  if ((st = _adh_sv_mat_set (sm, m)) != ADH_OK)
     return st;
   {
     /* eta to long double precision, not through a double */
@@ -105,17 +106,17 @@ adh_solver_G (mpfr_t G, int *digits_confirmed, const adh_material *m,
 
   if (digits < 1 || digits > ADH_SOLVER_DIGITS_LIMIT)
     return ADH_ELIMIT;
-  if ((st = sv_args (&sm, &e, &model, m, model, eta)) != ADH_OK)
+  if ((st = _adh_sv_args (&sm, &e, &model, m, model, eta)) != ADH_OK)
     return st;
-  sv_disc_level (&d, model, e, 0);
-  if ((st = sv_load_G (&g0, &sm, model, e, &d)) != ADH_OK)
+  _adh_sv_disc_level (&d, model, e, 0);
+  if ((st = _adh_sv_load_G (&g0, &sm, model, e, &d)) != ADH_OK)
     return st;
   for (int L = 1; L <= 3; L++)
     {
-      sv_disc_level (&d, model, e, L);
-      if ((st = sv_load_G (&g1, &sm, model, e, &d)) != ADH_OK)
+      _adh_sv_disc_level (&d, model, e, L);
+      if ((st = _adh_sv_load_G (&g1, &sm, model, e, &d)) != ADH_OK)
         return st;
-      conf = sv_agree (g0, g1);
+      conf = _adh_sv_agree (g0, g1);
       if (conf >= digits)
         break;
       g0 = g1;
@@ -124,34 +125,6 @@ adh_solver_G (mpfr_t G, int *digits_confirmed, const adh_material *m,
   if (digits_confirmed != NULL)
     *digits_confirmed = conf;
   return conf >= digits ? ADH_OK : ADH_EPREC;
-}
-
-/* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress), as strip.c */
-void
-sv_nu_factor (mpq_t f, const adh_material *m)
-{
-  mpq_t nu, t;
-  mpq_inits (nu, t, (mpq_ptr) 0);
-  if (m->input == ADH_INPUT_NU)
-    mpq_set (nu, m->given);
-  else
-    {
-      /* nu = (3 - kappa)/4 */
-      mpq_set_ui (nu, 3, 1);
-      mpq_sub (nu, nu, m->kappa);
-      mpq_set_ui (t, 4, 1);
-      mpq_div (nu, nu, t);
-    }
-  if (m->input == ADH_INPUT_NU && m->plane == ADH_PLANE_STRESS)
-    mpq_set_ui (f, 1, 1);
-  else
-    {
-      mpq_mul (nu, nu, nu);
-      mpq_set_ui (f, 1, 1);
-      mpq_sub (f, f, nu);
-      mpq_inv (f, f);
-    }
-  mpq_clears (nu, t, (mpq_ptr) 0);
 }
 
 int
@@ -174,7 +147,7 @@ adh_solver_load (mpfr_t P2, int *digits_confirmed, const adh_material *m,
   mpq_div (eta, a, h);
   st = adh_solver_G (G, digits_confirmed, m, model, eta, digits);
   /* P_2 = (pi E f a^2/(4 R)) G */
-  sv_nu_factor (f, m);
+  _adh_strip_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_mul (f, f, a);
   mpq_mul (f, f, a);

@@ -49,18 +49,18 @@ typedef struct
   int pq;         /* Gauss-Legendre nodes per panel */
 } sv_disc;
 
-int sv_mat_set (sv_mat *sm, const adh_material *m);
+int _adh_sv_mat_set (sv_mat *sm, const adh_material *m);
 
 /* ADH_OK or ADH_ENOMEM. */
-int sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
+int _adh_sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
                     const sv_disc *d);
-void sv_kernel_clear (sv_kernel *k);
+void _adh_sv_kernel_clear (sv_kernel *k);
 /* r_1, r_2, rho at z (|z| <= zmax for the strip model). */
-void sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho,
+void _adh_sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho,
                      const sv_kernel *k, sv_real z);
 
 /* Gauss-Legendre nodes and weights on [-1, 1], n <= 64. */
-void sv_gauss_legendre (sv_real *x, sv_real *w, int n);
+void _adh_sv_gauss_legendre (sv_real *x, sv_real *w, int n);
 
 /* The family of stick flat punches on [-c, c], 0 < c <= a, with unit
    normal load (solver-punch.c): traction (1/c) W(x/c) phi(x/c), phi of
@@ -87,16 +87,16 @@ typedef struct
   sv_real *eps, *bw;     /* eps nodes, barycentric weights */
   sv_real *beta;         /* beta[m (N+1) + n]: the solution at eps_m */
   sv_cplx a0;            /* i/(2 delta_0): the half-plane traction's factor */
-  sv_cplx *b;            /* scratch of sv_punch_kernel: N + 1 */
+  sv_cplx *b;            /* scratch of _adh_sv_punch_kernel: N + 1 */
 } sv_punch;
 
-int sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
+int _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
                    sv_real eta, const sv_disc *d);
-void sv_punch_clear (sv_punch *p);
+void _adh_sv_punch_clear (sv_punch *p);
 /* m dv'/dP_2 at x from the increment of half-width c < x (a = 1), with
    xmc = x - c given accurately: the kernel of the Volterra equation.
    Uses p's scratch (one thread per sv_punch). */
-sv_real sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc);
+sv_real _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc);
 
 /* One discretisation's solution (solver.c): the kernels, the punch
    family and w(c) = (m/R) c sum_j W[j] T_j(2c - 1) (a = 1), kept for the
@@ -114,33 +114,30 @@ typedef struct
 
 /* ADH_OK, ADH_EPREC (singular system) or ADH_ENOMEM; s is cleared on
    failure. */
-int sv_solve (sv_sol *s, const sv_mat *sm, int model, sv_real eta,
+int _adh_sv_solve (sv_sol *s, const sv_mat *sm, int model, sv_real eta,
               const sv_disc *d);
-void sv_sol_clear (sv_sol *s);
+void _adh_sv_sol_clear (sv_sol *s);
 
 /* phi's Chebyshev coefficients b[0..N] (b_n = i beta_n or beta_n) at
    eps, interpolated (W a_0 alone for the half-plane). */
-void sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps);
+void _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps);
 
 /* G = P_2/(m a^2/(2R)) for one discretisation. */
-int sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
+int _adh_sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
                const sv_disc *d);
 
 /* The discretisation of level L (solver-api.c). */
-void sv_disc_level (sv_disc *d, int model, sv_real eta, int L);
+void _adh_sv_disc_level (sv_disc *d, int model, sv_real eta, int L);
 /* Significant digits on which a and b agree, |a - b| < 10^-(d + 1) |b|,
    0 ... 19. */
-int sv_agree (sv_real a, sv_real b);
+int _adh_sv_agree (sv_real a, sv_real b);
 /* eta to long double, and the material; ADH_ELIMIT/ADH_ERANGE as
    adh_solver_G. */
-int sv_args (sv_mat *sm, sv_real *e, adh_model *model,
+int _adh_sv_args (sv_mat *sm, sv_real *e, adh_model *model,
              const adh_material *m, adh_model model_in, const mpq_t eta);
-
-/* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress): m = (pi/2) E f. */
-void sv_nu_factor (mpq_t f, const adh_material *m);
 
 /* Q(xi) = q(a xi)/(m a/R) for 0 <= xi <= 1 (solver-stress.c), by the
    rules of s->d.  Uses s->p's scratch: one thread per sv_sol. */
-sv_cplx sv_traction (const sv_sol *s, sv_real xi);
+sv_cplx _adh_sv_traction (const sv_sol *s, sv_real xi);
 
 #endif

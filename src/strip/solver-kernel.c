@@ -23,7 +23,7 @@
 #define SV_SMAX 28.0L
 
 int
-sv_mat_set (sv_mat *sm, const adh_material *m)
+_adh_sv_mat_set (sv_mat *sm, const adh_material *m)
 {
   mpfr_t t, u, pi;
   mpq_t q;
@@ -82,7 +82,7 @@ sv_mat_set (sv_mat *sm, const adh_material *m)
 }
 
 void
-sv_gauss_legendre (sv_real *x, sv_real *w, int n)
+_adh_sv_gauss_legendre (sv_real *x, sv_real *w, int n)
 {
   const sv_real pi = 3.14159265358979323846264338327950288L;
   for (int i = 0; i < n; i++)
@@ -136,7 +136,7 @@ gfun (sv_real g[3], const sv_mat *sm, sv_real s)
 }
 
 int
-sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
+_adh_sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
                 const sv_disc *d)
 {
   const sv_real pi = 3.14159265358979323846264338327950288L;
@@ -151,7 +151,7 @@ sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
   if (s == NULL)
     return ADH_ENOMEM;
   g = s + ns;
-  sv_gauss_legendre (gx, gw, d->pq);
+  _adh_sv_gauss_legendre (gx, gw, d->pq);
   k->chi_c12 = k->b1 = k->b2 = 0;
   for (int p = 0; p < np; p++)
     for (int i = 0; i < d->pq; i++)
@@ -224,7 +224,7 @@ sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
 }
 
 void
-sv_kernel_clear (sv_kernel *k)
+_adh_sv_kernel_clear (sv_kernel *k)
 {
   if (k->c1 != NULL)
     free (k->c1 - 3 * k->nr);
@@ -232,7 +232,7 @@ sv_kernel_clear (sv_kernel *k)
 }
 
 void
-sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho, const sv_kernel *k,
+_adh_sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho, const sv_kernel *k,
                 sv_real z)
 {
   switch (k->model)

@@ -151,7 +151,7 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
       sv_real *re = A + (size_t) (2 * k - 1) * N1, *im = re + N1;
       /* the remainders at the nodes */
       for (int l = 0; l < ns; l++)
-        sv_kernel_eval (&r[3 * l], &r[3 * l + 1], &r[3 * l + 2], p->k,
+        _adh_sv_kernel_eval (&r[3 * l], &r[3 * l + 1], &r[3 * l + 2], p->k,
                         eps * (p->A.sig[l] - y));
       for (int n = 0; n < N1; n++)
         {
@@ -174,7 +174,7 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
 }
 
 int
-sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
+_adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
                sv_real eta, const sv_disc *d)
 {
   int N = d->N, N1 = N + 1, M = d->M, st;
@@ -250,12 +250,12 @@ done:
   free (r);
   free (D);
   if (st != ADH_OK)
-    sv_punch_clear (p);
+    _adh_sv_punch_clear (p);
   return st;
 }
 
 void
-sv_punch_clear (sv_punch *p)
+_adh_sv_punch_clear (sv_punch *p)
 {
   nodes_clear (&p->A);
   nodes_clear (&p->B);
@@ -268,7 +268,7 @@ sv_punch_clear (sv_punch *p)
 }
 
 void
-sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
+_adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
 {
   int N1 = p->N + 1;
   sv_real den = 0;
@@ -304,7 +304,7 @@ sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
 }
 
 sv_real
-sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
+_adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
 {
   const sv_mat *sm = p->sm;
   int N1 = p->N + 1;
@@ -315,7 +315,7 @@ sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
 
   if (p->M == 0)
     return Khp;
-  sv_punch_phi (p->b, p, eps);
+  _adh_sv_punch_phi (p->b, p, eps);
   for (int l = 0; l < p->A.n; l++)
     {
       const sv_real *T = p->A.Tn + (size_t) l * N1;
@@ -351,7 +351,7 @@ sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
     {
       sv_real r1, r2, rho;
       sv_cplx Q = p->A.E[l] * p->A.phi[l];
-      sv_kernel_eval (&r1, &r2, &rho, p->k, (c * p->A.sig[l] - x) * p->eta);
+      _adh_sv_kernel_eval (&r1, &r2, &rho, p->k, (c * p->A.sig[l] - x) * p->eta);
       Krem += -creall (Q) * rho + cimagl (Q) * r2;
     }
   return Khp + Ksc + Krem * p->eta;

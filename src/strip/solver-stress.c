@@ -12,13 +12,14 @@
    is taken from c - xi, which the rules give without cancellation.  The
    integrand has the increment's edge factor (c - xi)^(-1/2 + i tau/2) at
    the lower end and is smooth at c = 1; a tanh-sinh rule absorbs the
-   end (sv_traction says how small xi is handled).  As xi -> 1 the range shrinks and Q vanishes like
+   end (_adh_sv_traction says how small xi is handled).  As xi -> 1 the range shrinks and Q vanishes like
    (1 - xi)^(1/2 + i tau/2) w(1): the smooth punch's contact stresses
    vanish at the edges.  q_1 is odd and q_2 even (P_1 = 0): Q(-xi) =
    -conj Q(xi). */
 #include <math.h>
 #include <stdlib.h>
 #include "solver-impl.h"
+#include "strip/impl.h"
 
 #define SV_PI 3.14159265358979323846264338327950288L
 
@@ -44,7 +45,7 @@ integrand (const sv_sol *s, sv_cplx *b, sv_real xi, sv_real c, sv_real cmx)
     sv_real cpx = c + xi, ph = p->sm->tau / 2 * logl (cmx / cpx);
     W = c / sqrtl (cmx * cpx) * (cosl (ph) + I * sinl (ph));
   }
-  sv_punch_phi (b, p, c * p->eta);
+  _adh_sv_punch_phi (b, p, c * p->eta);
   sig = xi / c;
   phi = b[0];
   t0 = 1;
@@ -88,7 +89,7 @@ rule_ts (const sv_sol *s, sv_real xi, sv_real hi, sv_real ht)
    nearest singularity (c = xi) then at least half a width before each
    panel, where d.pq = 20 nodes converge like (2 + sqrt 3)^-40 = 1e-23. */
 sv_cplx
-sv_traction (const sv_sol *s, sv_real xi)
+_adh_sv_traction (const sv_sol *s, sv_real xi)
 {
   sv_cplx Q;
   sv_real A;
@@ -120,7 +121,7 @@ at_points (sv_cplx *Q, sv_real *qmax, const sv_sol *s, const double *u,
   *qmax = 0;
   for (long i = 0; i < n; i++)
     {
-      sv_cplx q = sv_traction (s, fabsl ((sv_real) u[i]));
+      sv_cplx q = _adh_sv_traction (s, fabsl ((sv_real) u[i]));
       /* q_1 is odd: 0 at the centre, not the rule's 1e-22 */
       if (u[i] == 0)
         q = cimagl (q) * I;
@@ -149,15 +150,15 @@ adh_solver_stress_Q (double *q1, double *q2, int *digits_confirmed,
   for (long i = 0; i < n; i++)
     if (!(u[i] >= -1 && u[i] <= 1))
       return ADH_ERANGE;
-  if ((st = sv_args (&sm, &e, &model, m, model, eta)) != ADH_OK)
+  if ((st = _adh_sv_args (&sm, &e, &model, m, model, eta)) != ADH_OK)
     return st;
   buf = malloc (sizeof (sv_cplx) * 2 * (size_t) n);
   if (buf == NULL)
     return ADH_ENOMEM;
   Q0 = buf;
   Q1 = buf + n;
-  sv_disc_level (&d, model, e, 0);
-  if ((st = sv_solve (&s0, &sm, model, e, &d)) != ADH_OK)
+  _adh_sv_disc_level (&d, model, e, 0);
+  if ((st = _adh_sv_solve (&s0, &sm, model, e, &d)) != ADH_OK)
     {
       free (buf);
       return st;
@@ -166,18 +167,18 @@ adh_solver_stress_Q (double *q1, double *q2, int *digits_confirmed,
   for (L = 1; L <= 3; L++)
     {
       sv_real dmax = 0, r;
-      sv_disc_level (&d, model, e, L);
-      if ((st = sv_solve (&s1, &sm, model, e, &d)) != ADH_OK)
+      _adh_sv_disc_level (&d, model, e, L);
+      if ((st = _adh_sv_solve (&s1, &sm, model, e, &d)) != ADH_OK)
         break;
       at_points (Q1, &qmax, &s1, u, n);
       for (long i = 0; i < n; i++)
         if (cabsl (Q1[i] - Q0[i]) > dmax)
           dmax = cabsl (Q1[i] - Q0[i]);
-      /* digits of max |Q| the two levels agree on, as sv_agree */
+      /* digits of max |Q| the two levels agree on, as _adh_sv_agree */
       r = (qmax > 0) ? dmax / qmax : 0;
       conf = (r == 0) ? 19 : (int) floorl (-log10l (r)) - 1;
       conf = conf < 0 ? 0 : (conf > 19 ? 19 : conf);
-      sv_sol_clear (&s0);
+      _adh_sv_sol_clear (&s0);
       s0 = s1;
       t = Q0;
       Q0 = Q1;
@@ -185,7 +186,7 @@ adh_solver_stress_Q (double *q1, double *q2, int *digits_confirmed,
       if (conf >= digits)
         break;
     }
-  sv_sol_clear (&s0);
+  _adh_sv_sol_clear (&s0);
   if (st == ADH_OK)
     {
       /* Q0 is the finer level's now */
@@ -223,7 +224,7 @@ adh_solver_stress (double *q1, double *q2, int *digits_confirmed,
   st = adh_solver_stress_Q (q1, q2, digits_confirmed, m, model, eta, u, n,
                             digits);
   /* m a/R = (pi/2) E f a/R, f as adh_solver_load */
-  sv_nu_factor (f, m);
+  _adh_strip_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_mul (f, f, a);
   mpq_div (f, f, R);

@@ -33,7 +33,7 @@ cheb_int (int j)
 }
 
 int
-sv_solve (sv_sol *sol, const sv_mat *sm, int model, sv_real eta,
+_adh_sv_solve (sv_sol *sol, const sv_mat *sm, int model, sv_real eta,
           const sv_disc *d)
 {
   sv_kernel *k = &sol->k;
@@ -44,12 +44,12 @@ sv_solve (sv_sol *sol, const sv_mat *sm, int model, sv_real eta,
   sol->W = NULL;
   sol->J = J;
   sol->d = *d;
-  sv_gauss_legendre (sol->gx, sol->gw, d->pq);
-  if ((st = sv_kernel_init (k, sm, model, eta, d)) != ADH_OK)
+  _adh_sv_gauss_legendre (sol->gx, sol->gw, d->pq);
+  if ((st = _adh_sv_kernel_init (k, sm, model, eta, d)) != ADH_OK)
     return st;
-  if ((st = sv_punch_init (p, sm, k, eta, d)) != ADH_OK)
+  if ((st = _adh_sv_punch_init (p, sm, k, eta, d)) != ADH_OK)
     {
-      sv_kernel_clear (k);
+      _adh_sv_kernel_clear (k);
       return st;
     }
   A = malloc (sizeof (sv_real) * (size_t) J * (size_t) (J + 1));
@@ -72,7 +72,7 @@ sv_solve (sv_sol *sol, const sv_mat *sm, int model, sv_real eta,
           sv_real f, s = 2 * c - 1, t0 = 1, t1 = s, t2;
           if (wc == 0 || c == 0 || xmc == 0)
             continue;
-          f = wc * c * sv_punch_kernel (p, x, c, xmc);
+          f = wc * c * _adh_sv_punch_kernel (p, x, c, xmc);
           row[0] += f;
           if (J > 1)
             row[1] += f * s;
@@ -145,30 +145,30 @@ done:
   free (A);
   if (st != ADH_OK)
     {
-      sv_punch_clear (p);
-      sv_kernel_clear (k);
+      _adh_sv_punch_clear (p);
+      _adh_sv_kernel_clear (k);
     }
   return st;
 }
 
 void
-sv_sol_clear (sv_sol *sol)
+_adh_sv_sol_clear (sv_sol *sol)
 {
   free (sol->W);
   sol->W = NULL;
-  sv_punch_clear (&sol->p);
-  sv_kernel_clear (&sol->k);
+  _adh_sv_punch_clear (&sol->p);
+  _adh_sv_kernel_clear (&sol->k);
 }
 
 int
-sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
+_adh_sv_load_G (sv_real *G, const sv_mat *sm, int model, sv_real eta,
            const sv_disc *d)
 {
   sv_sol sol;
-  int st = sv_solve (&sol, sm, model, eta, d);
+  int st = _adh_sv_solve (&sol, sm, model, eta, d);
   if (st != ADH_OK)
     return st;
   *G = sol.G;
-  sv_sol_clear (&sol);
+  _adh_sv_sol_clear (&sol);
   return ADH_OK;
 }

@@ -38,5 +38,17 @@ if [ -n "$missing" ]; then
   echo "$missing" | sed 's/^/  /'
   fail=1
 fi
+# and the static library defines nothing outside its namespace (adh_*,
+# internals _adh_*): a user's own sv_solve or kernel_init must not clash
+a=$top_builddir/src/.libs/libadhcoef.a
+if [ -f "$a" ]; then
+  stray=$(nm "$a" 2>/dev/null | awk '$2 ~ /^[TDRBCGSV]$/ {print $3}' \
+    | grep -v '^_\{0,1\}adh_' | sort -u)
+  if [ -n "$stray" ]; then
+    echo "FAIL global symbols outside adh_*/_adh_* in libadhcoef.a:"
+    echo "$stray" | sed 's/^/  /'
+    fail=1
+  fi
+fi
 [ "$fail" = 0 ] && echo "ok $(wc -l <"$T/exported") exported symbols, all declared"
 exit $fail
