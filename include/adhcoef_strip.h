@@ -316,6 +316,12 @@ typedef struct
   int status_o2;       /* order 2: the status of its series (P2_o2) */
 } adh_strip_point;
 
+/* f = 1/(1 - nu^2) in plane strain (nu = (3 - kappa)/4 for a kappa
+   given), 1 in plane stress, exactly: the modulus of the problem is
+   m = (pi E/2) f (strip.c).  A material given by tau has no nu: f = 1
+   is not meaningful there (the strip functions refuse it). */
+void adh_strip_nu_factor (mpq_t f, const adh_material *m);
+
 /* E, h, R > 0 (not checked here); nu or kappa given (rational kappa).
    Status of the chi c_12 quadrature (ADH_EPREC if its two evaluations
    disagree). */

@@ -16,7 +16,8 @@ stress_usage (FILE *fp)
 {
   fprintf (fp,
     "Usage: adhcoef stress (--nu X [--plane-stress] | --kappa K) --E E --h H --R R\n"
-    "                      --a A [--points M] [--closed-form K]\n"
+    "                      --a A [--points M] [--closed-form K] [--order 1|2]\n"
+    "                      [--model paper|order2|strip]\n"
     "                      [--format csv|json] [--plot FILE.svg] [-o FILE]\n"
     "\n"
     "The contact stresses under the punch of 'adhcoef load' at half-width a:\n"
@@ -33,10 +34,16 @@ stress_usage (FILE *fp)
     CLI_STRIP_USAGE
     "  --a A             the contact half-width, 0 < A < h\n"
     "  --points M        2 <= M <= %ld (default 101)\n"
+    "  --order N         1 (default): the model (1.4); 2: the O((a/h)^2) model\n"
+    "  --model M         paper (default), order2 (as --order 2), or strip: the\n"
+    "                    strip itself (exact kernels of (1.1), a/h <= %d), by\n"
+    "                    the series-free solver, the %d digits two of its\n"
+    "                    discretisations agree on\n"
     "  --format F        csv (default: lines x,q1,q2) or json\n"
     "  --plot FILE.svg   draw q_1 and q_2 against x\n"
     "  -o FILE           write FILE atomically instead of standard output\n",
-    STRESS_DIGITS, ADH_STRESS_TOL, STRESS_POINTS_LIMIT);
+    STRESS_DIGITS, ADH_STRESS_TOL, STRESS_POINTS_LIMIT, ADH_SOLVER_ETA_LIMIT,
+    STRESS_DIGITS);
 }
 
 typedef struct
@@ -44,6 +51,7 @@ typedef struct
   cli_strip s;
   const char *a, *plot, *out;
   long points, order;
+  int strip;               /* --model strip */
   int format;
   mpq_t qa;
 } stress_args;
@@ -85,9 +93,48 @@ typedef struct
   mpfr_t scale;          /* m a/R */
 } stress_table;
 
-/* Q at the M points. */
+/* The strip itself (--model strip): Q from the series-free solver, to
+   the digits two of its discretisations confirm (10, as printed); the
+   scale m a/R = pi E f a/(2R) from the exact inputs. */
 static int
-compute (stress_table *t, stress_args *g)
+compute_strip (stress_table *t, stress_args *g)
+{
+  mpq_t f, eta;
+  int s, conf = 0;
+
+  mpq_inits (f, eta, (mpq_ptr) 0);
+  for (long i = 0; i < g->points; i++)
+    t->u[i] = i == g->points - 1 ? 1 : -1 + 2.0 * i / (double) (g->points - 1);
+  mpq_div (eta, g->qa, g->s.qh);
+  s = adh_solver_stress_Q (t->Q1, t->Q2, &conf, &g->s.m, ADH_MODEL_STRIP,
+                           eta, t->u, g->points, STRESS_DIGITS);
+  adh_strip_nu_factor (f, &g->s.m);
+  mpq_mul (f, f, g->s.qE);
+  mpq_mul (f, f, g->qa);
+  mpq_div (f, f, g->s.qR);
+  mpq_div_2exp (f, f, 1);
+  mpfr_const_pi (t->scale, MPFR_RNDN);
+  mpfr_mul_q (t->scale, t->scale, f, MPFR_RNDN);
+  mpq_clears (f, eta, (mpq_ptr) 0);
+  if (s == ADH_EPREC)
+    {
+      cli_error ("stress --model strip: two discretisations agree on %d "
+                 "digits of the stresses, not %d", conf, STRESS_DIGITS);
+      return CLI_RUNTIME;
+    }
+  if (s != ADH_OK)
+    return cli_report_status (s, -1, "the strip's stresses");
+  if (!mpfr_regular_p (t->scale))
+    {
+      cli_error ("stress: the scale m a/R is out of MPFR's range");
+      return CLI_RUNTIME;
+    }
+  return CLI_OK;
+}
+
+/* Q at the M points, from the series of (1.4) or the O((a/h)^2) model. */
+static int
+compute_series (stress_table *t, stress_args *g)
 {
   adh_strip st;
   adh_strip_point pt;
@@ -147,6 +194,12 @@ out:
   adh_strip_point_clear (&pt);
   adh_strip_clear (&st);
   return s;
+}
+
+static int
+compute (stress_table *t, stress_args *g)
+{
+  return g->strip ? compute_strip (t, g) : compute_series (t, g);
 }
 
 /* x, q1, q2 of point i: a u, scale Q1, scale Q2, each to 64 bits (an
@@ -289,6 +342,7 @@ cli_stress (int argc, char **argv)
     {"a", required_argument, NULL, 'a'},
     {"points", required_argument, NULL, 'M'},
     {"order", required_argument, NULL, 'O'},
+    {"model", required_argument, NULL, 'm' + 256},
     {"format", required_argument, NULL, 'f'},
     {"plot", required_argument, NULL, 'p'},
     {"help", no_argument, NULL, '?' + 256},
@@ -326,6 +380,18 @@ cli_stress (int argc, char **argv)
         case 'f':
           st = cli_parse_format_table (&g.format, optarg, "stress");
           break;
+        case 'm' + 256:
+          if (strcmp (optarg, "order2") == 0)
+            g.order = 2;
+          else if (strcmp (optarg, "strip") == 0)
+            g.strip = 1;
+          else if (strcmp (optarg, "paper") != 0)
+            {
+              cli_error ("--model: '%s' is not paper, order2 or strip",
+                         cli_echo (optarg));
+              st = CLI_USAGE;
+            }
+          break;
         case '?' + 256:
           stress_usage (stdout);
           goto out;
@@ -345,7 +411,14 @@ cli_stress (int argc, char **argv)
   if (st == CLI_OK)
     st = cli_parse_positive (g.qa, "--a", g.a);
   if (st == CLI_OK)
-    st = cli_strip_check_eta (&g.s, g.qa, "--a", 0);
+    st = cli_strip_check_eta (&g.s, g.qa, "--a", g.strip);
+  if (st == CLI_OK && g.strip && (g.s.K > 0 || g.order == 2))
+    {
+      cli_error ("stress: --model strip: not with %s (the strip is one model, "
+                 "solved for the parabola)", g.s.K > 0 ? "--closed-form"
+                 : "--order 2");
+      st = CLI_USAGE;
+    }
   if (st == CLI_OK && cli_same_output (g.out, g.plot))
     {
       cli_error ("stress: -o and --plot name the same file");

@@ -42,7 +42,7 @@ halfplane_ball (adh_ball *P, const adh_material *m, const mpq_t E,
       adh_ball_set_fr_err (&d1, d, half);
       mpfr_clear (half);
       /* m/(2R) a^2 = pi E f a^2/(4 R) */
-      _adh_strip_nu_factor (f, m);
+      adh_strip_nu_factor (f, m);
       mpq_mul (f, f, E);
       mpq_mul (f, f, a);
       mpq_mul (f, f, a);

@@ -147,7 +147,7 @@ adh_solver_load (mpfr_t P2, int *digits_confirmed, const adh_material *m,
   mpq_div (eta, a, h);
   st = adh_solver_G (G, digits_confirmed, m, model, eta, digits);
   /* P_2 = (pi E f a^2/(4 R)) G */
-  _adh_strip_nu_factor (f, m);
+  adh_strip_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_mul (f, f, a);
   mpq_mul (f, f, a);

@@ -224,7 +224,7 @@ adh_solver_stress (double *q1, double *q2, int *digits_confirmed,
   st = adh_solver_stress_Q (q1, q2, digits_confirmed, m, model, eta, u, n,
                             digits);
   /* m a/R = (pi/2) E f a/R, f as adh_solver_load */
-  _adh_strip_nu_factor (f, m);
+  adh_strip_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_mul (f, f, a);
   mpq_div (f, f, R);

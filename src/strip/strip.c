@@ -19,7 +19,7 @@
 #include "strip/impl.h"
 
 void
-_adh_strip_nu_factor (mpq_t f, const adh_material *m)
+adh_strip_nu_factor (mpq_t f, const adh_material *m)
 {
   /* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress) */
   mpq_t nu;
@@ -113,7 +113,7 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   adh_ball_init (&st->b2x, st->prec);
   adh_ball_init (&pi, st->prec);
   /* m/(2R) = pi E f/(4 R) */
-  _adh_strip_nu_factor (f, m);
+  adh_strip_nu_factor (f, m);
   mpq_mul (f, f, E);
   mpq_div (f, f, R);
   mpq_div_2exp (f, f, 2);

@@ -125,6 +125,23 @@ p=$(awk -F, -v P="$P2" 'NR > 1 { x[NR] = $1; q1[NR] = $2; q2[NR] = $3; n = NR }
     if (!(s1 < 1e-12 && s1 > -1e-12)) print "int q1 = " s1 }' "$T/out")
 [ -n "$p" ] && bad "$p"
 verdict "stress at a/h = 1/4: int q_2 = P2, int q_1 = 0"
+# stress --model strip at a/h = 1 (beyond (1.4)): its integral is the
+# strip's own load from `load --model strip` (a separate computation: the
+# load solves the Volterra equation, the stresses integrate the
+# increments' tractions), q_1 integrates to 0, both vanish at the ends
+run load --nu 1/3 --E 2 --h 1 --R 3 --a 1 --model strip --digits 12
+P2=$(col "$T/out" P2)
+run stress --nu 1/3 --E 2 --h 1 --R 3 --a 1 --points 2001 --model strip
+expect_rc 0
+p=$(awk -F, -v P="$P2" 'NR > 1 { x[NR] = $1; q1[NR] = $2; q2[NR] = $3; n = NR }
+  END { for (i = 3; i <= n; i++) { h = x[i] - x[i-1]; s1 += h * (q1[i] + q1[i-1]) / 2; s2 += h * (q2[i] + q2[i-1]) / 2 }
+    if (!((s2 - P) / P < 2e-4 && (P - s2) / P < 2e-4)) print "int q2 = " s2 " vs P2 = " P
+    if (!(s1 < 1e-12 && s1 > -1e-12)) print "int q1 = " s1
+    if (q1[2] != 0 || q2[2] != 0 || q1[n] != 0 || q2[n] != 0) print "not zero at the ends" }' "$T/out")
+[ -n "$p" ] && bad "$p"
+verdict "stress --model strip at a/h = 1: int q_2 = the strip's P2, int q_1 = 0, zero at the ends"
+refuse 2 "stress --model strip with --order 2" "--order 2" -- stress --nu 1/3 --E 1 --h 4 --R 1 --a 1 --model strip --order 2
+refuse 2 "stress --model strip beyond a/h = 2" "beyond the strip solver" -- stress --nu 1/3 --E 1 --h 1 --R 1 --a 3 --model strip
 run stress --nu 0.49 --E 1 --h 4 --R 1 --a 1 --points 11 --order 2
 expect_rc 0
 verdict "stress --order 2 at nu = 0.49, a/h = 1/4"
