@@ -4,7 +4,7 @@
    the load factor 1/delta_1 from the engine (rigorous), and the kernel
    constants c_1, c_2, c_12, chi c_12, b_1, b_2, b_12, chi b_12 by
    quadrature (verified by two precisions and the error estimate; see
-   src/constants.h). */
+   include/adhcoef_strip.h). */
 #include <errno.h>
 #include <getopt.h>
 #include <stdlib.h>

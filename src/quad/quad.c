@@ -1,4 +1,4 @@
-/* quad.c -- double-exponential quadrature in MPFR; see quad.h.
+/* quad.c -- double-exponential quadrature in MPFR; see adhcoef_quad.h.
 
    Maps (t is the variable of the trapezoidal rule, of step h = 2^-shift):
    - half line: s = exp(t - e^-t), ds/dt = s (1 + e^-t).  For integrands

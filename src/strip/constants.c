@@ -1,4 +1,4 @@
-/* constants.c -- the constants of the strip's kernels; see constants.h.
+/* constants.c -- the constants of the strip's kernels; see adhcoef_strip.h.
 
    The integrands, written without cancellation.  Expanding the numerators
    of L_j - 1 (sh 2s - ch 2s = -e^-2s):
@@ -21,7 +21,7 @@
    kappa + 1 and kappa^2 - 1 are exact rationals (or expm1(pi tau) for a
    material given by tau), so kappa = 1 + 1e-200 loses nothing.
 
-   Each form (constants.h) integrates seven functions on shared nodes, at
+   Each form (adhcoef_strip.h) integrates seven functions on shared nodes, at
    one transcendental per node (expm1(2s) for s <= 1, exp(2s) beyond):
    - split form, on [0, 1] (tanh-sinh): L_1/s, L_2/s, L_1 s, L_2 s and the
      three moment integrands.  For s <= 1 everything comes from
@@ -34,15 +34,15 @@
      few terms of its series.  For L_2/s the difference 2 kappa sh(2s)/s
      - 4 cancels for small s when kappa is near 1, but its absolute error
      stays below a few ulps of 4 kappa, and divided by D >= (kappa + 1)^2
-     it is a few 2^-wp: the quadrature needs absolute accuracy (quad.h),
+     it is a few 2^-wp: the quadrature needs absolute accuracy (adhcoef_quad.h),
      so no further series or extra precision is needed.  All seven are
-     bounded by about 6 on [0, 1] (quad.h assumes 16).
+     bounded by about 6 on [0, 1] (adhcoef_quad.h assumes 16).
    - split form, on [1, oo) as int_0^oo f(1 + u) du (the half-line rule):
      (L_j - 1)/s, (L_j - 1) s and the moment integrands, from e^2s.  Each
      decays like kappa s^k e^-2s (k <= 4); with kappa <= e^(6 pi)
      (tau <= 6) it is below 16 e^-s for s >= 30, and the half-line rule
      cuts its range at s >= 40 even at the lowest precision, so the tails
-     are as quad.h assumes.  In between, for large kappa, |L_j - 1| ~ 1 up
+     are as adhcoef_quad.h assumes.  In between, for large kappa, |L_j - 1| ~ 1 up
      to s ~ ln(kappa)/2 (<= 9.5): (L_j - 1) s <= 9.5, and the moment
      integrands, up to (ln kappa/2)^k, are scaled by 2^-(k sc) with
      2^sc <= 1 + ln(kappa)/2, which keeps them near 1 (an exact power of
@@ -52,7 +52,7 @@
      = L_j/s - (1 - e^-s)/s, both terms bounded, and
      (1 - e^-s)/s = X/(s r (r + 1)), r = sqrt(e^2s); beyond, as on
      [1, oo) plus e^-s/s.  (L_j - 1 + e^-s)/s decays like e^-s/s, within
-     the 16 e^-s of quad.h.
+     the 16 e^-s of adhcoef_quad.h.
    Poles: D vanishes nowhere closer than about 0.7 to the real axis
    (pi/2 for large kappa), so both rules converge geometrically in 1/h. */
 #include <stdlib.h>

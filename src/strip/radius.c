@@ -32,7 +32,7 @@
    u = s + 2 k pi/tau, up to u = 60.  The maximum is sought on a grid over
    one period of s (2 pi/tau) and on a finer one for -16 <= s <= 16, then
    refined by golden sections.  Double precision: the callers use rho with
-   a margin of 25 % (strip.h), far beyond the 1e-9 or so reached here. */
+   a margin of 25 % (adhcoef_strip.h), far beyond the 1e-9 or so reached here. */
 #include <math.h>
 #include "adhcoef_strip.h"
 

@@ -3,7 +3,7 @@
    Scaled: x = a u, q(x) = (m a/R) Q(u), f~(x) = (m a/R) F(u) with
        F(u) = u + cK u^K + i (Psi(|u|) + x G/2),    x = mu a,
    from (2.4): g~' = g' = x/R (+ the modified punch's mu^(K-1) r_K x^K/R),
-   phi~' = psi + mu P_2/m and mu P_2 R/(m a) = x G/2; Psi as in strip.h.
+   phi~' = psi + mu P_2/m and mu P_2 R/(m a) = x G/2; Psi as in adhcoef_strip.h.
    With z(u) = sqrt(1 - u^2) e^(-i alpha(u)), alpha = (tau/2) ln((1+u)/(1-u)),
    the principal value of the fundamental solution is known:
        PV int_-1^1 dv/(z(v) (v - u)) = pi i chi / z(u)
