@@ -8,7 +8,8 @@
    row against the solver directly is the same code, so its checks are
    the limits: h -> oo gives the half-plane (through (1.4), which holds
    the strip's O(a/h) term, to O((a/h)^2)), and the O((a/h)^2) model is
-   within O((a/h)^3) of it. */
+   within O((a/h)^3) of it -- at nu = 1/2 (tau = 0) too, where the strip is
+   frictionless and that model is P_2 = m a^2/(2R)/(1 - b_2 a^2/h^2). */
 #include <math.h>
 #include <string.h>
 #include "tests.h"
@@ -148,5 +149,6 @@ main (void)
       check (nus[i], etas[j]);
   check_strip ("1/3");
   check_strip ("0");
+  check_strip ("1/2");   /* tau = 0: the frictionless strip */
   return test_exit ();
 }
