@@ -444,6 +444,16 @@ int adh_load_solve (adh_load_row *row, const adh_material *m, const mpq_t E,
 int adh_load_strip_row (adh_load_row *row, const adh_material *m,
                         const mpq_t E, const mpq_t h, const mpq_t R,
                         const mpq_t a, const adh_load_opts *opts);
+/* The inverse: the row of the strip at the a with P_2(a) = P, a to
+   opts->digits digits (<= ADH_SOLVER_DIGITS_LIMIT - 2), found by the
+   secant method on ln P_2 and shown by a bracket: the strip's load at
+   a -+ half a unit of a's last digit lies on either side of P, each to
+   the digits + 2 its solver confirms.  ADH_ERANGE: the root is beyond
+   a/h = ADH_SOLVER_ETA_LIMIT; ADH_EPREC: not bracketed; else as
+   adh_load_strip_row. */
+int adh_load_strip_solve (adh_load_row *row, const adh_material *m,
+                          const mpq_t E, const mpq_t h, const mpq_t R,
+                          const mpq_t P, const adh_load_opts *opts);
 
 /* ---------------------------------------------------------------- */
 /* Contact stresses (stress.c), in double complex arithmetic inside;

@@ -93,7 +93,9 @@ load_usage (FILE *fp)
     "                    where it does not answer) and paper_change =\n"
     "                    P2_paper/P2 - 1, the paper's error measured; with\n"
     "                    --order 2 also P2_order2 and order2_change against\n"
-    "                    the strip (not with --load or --closed-form)\n"
+    "                    the strip (not with --closed-form; with --load, a is\n"
+    "                    found by the secant method and shown by a bracket of\n"
+    "                    two loads, to at most 15 digits)\n"
     "  --order N         1 (default): the paper's model (1.4); 2: add the\n"
     "                    O((a/h)^2) model's columns (not with --closed-form)\n"
     "  --digits D        1 <= D <= %d (default 16)\n"
@@ -288,12 +290,18 @@ validate (load_args *g)
                  ADH_SOLVER_DIGITS_LIMIT, ADH_SOLVER_DIGITS_LIMIT);
       return CLI_USAGE;
     }
-  if (g->strip && (g->s.K > 0 || g->load))
+  if (g->strip && g->s.K > 0)
     {
-      cli_error ("load: --model strip: not with %s (%s)", g->load
-                 ? "--load" : "--closed-form", g->load ? "the inverse is "
-                 "solved for the paper's models only; tabulate --a instead"
-                 : "the strip is solved for the parabola");
+      cli_error ("load: --model strip: not with --closed-form (the strip is "
+                 "solved for the parabola)");
+      return CLI_USAGE;
+    }
+  if (g->strip && g->load && g->digits > ADH_SOLVER_DIGITS_LIMIT - 2)
+    {
+      cli_error ("load: --model strip --load: a is shown to at most %d "
+                 "digits (the solver's %d, less two for the bracket); use "
+                 "--digits %d or fewer", ADH_SOLVER_DIGITS_LIMIT - 2,
+                 ADH_SOLVER_DIGITS_LIMIT, ADH_SOLVER_DIGITS_LIMIT - 2);
       return CLI_USAGE;
     }
   if (g->order == 2 && g->s.K > 0)
@@ -342,6 +350,21 @@ refuse (int s, const adh_load_row *r, const load_args *g, const mpq_t a)
     }
   else
     snprintf (what, sizeof what, "--load %.40s", g->load);
+  if (g->strip && (s == ADH_EPREC || s == ADH_ELIMIT || s == ADH_ERANGE))
+    {
+      if (s == ADH_ERANGE && !a)
+        cli_error ("%s: the a this load needs is beyond a/h = %d, the strip "
+                   "solver's reach; use a smaller load or a thicker strip",
+                   what, ADH_SOLVER_ETA_LIMIT);
+      else if (!a)
+        cli_error ("%s: the solver's discretisations do not fix a to %d "
+                   "digits here; use fewer digits", what, g->digits);
+      else
+        cli_error ("%s: two discretisations of the strip agree on %d digits "
+                   "only, not %d; use --digits %d or fewer", what,
+                   r->digits_max, g->digits, r->digits_max);
+      return CLI_RUNTIME;
+    }
   if (s == ADH_ELIMIT && r->digits_max > 0)
     cli_error ("%s: %s fix only %d digits of the load of %s here (their "
                "terms are smallest there); use --digits %d or fewer, or a "
@@ -399,7 +422,10 @@ run (load_args *g)
   opts.digits = g->digits;
   opts.order = (int) g->order;
   opts.K = g->s.K;
-  if (g->strip)
+  if (g->strip && g->load)
+    s = adh_load_strip_solve (&rows[0], &g->s.m, g->s.qE, g->s.qh, g->s.qR,
+                              g->qP, &opts);
+  else if (g->strip)
     {
       s = ADH_OK;
       for (long i = 0; i < n && s == ADH_OK; i++)

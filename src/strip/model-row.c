@@ -12,6 +12,7 @@
    - their changes relative to the strip: from those digits, to three
      significant digits. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "strip/impl.h"
 
@@ -165,5 +166,153 @@ adh_load_strip_row (adh_load_row *row, const adh_material *m,
   adh_ball_clear (&hp);
   adh_ball_clear (&ratio);
   mpfr_clears (P2s, t, (mpfr_ptr) 0);
+  return st;
+}
+
+/* P2 of the strip at a (exact), to `digits` confirmed digits. */
+static int
+strip_P2 (mpfr_t P2, const adh_material *m, const mpq_t E, const mpq_t h,
+          const mpq_t R, const mpq_t a, int digits)
+{
+  int dc;
+  return adh_solver_load (P2, &dc, m, ADH_MODEL_STRIP, E, h, R, a, digits);
+}
+
+/* a as an exact rational from an MPFR number (exact: binary fraction). */
+static void
+q_from_fr (mpq_t q, const mpfr_t x)
+{
+  mpfr_get_q (q, x);
+}
+
+int
+adh_load_strip_solve (adh_load_row *row, const adh_material *m,
+                      const mpq_t E, const mpq_t h, const mpq_t R,
+                      const mpq_t P, const adh_load_opts *opts)
+{
+  const int D = opts->digits, Ds = D + 2;
+  mpfr_t a0, a1, a2, f0, f1, lnP, t;
+  mpq_t qa, qlo, qhi, eta;
+  char *buf = NULL;
+  int st = ADH_OK, k;
+
+  if (D < 1 || Ds > ADH_SOLVER_DIGITS_LIMIT || opts->K != 0)
+    return ADH_ELIMIT;
+  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
+      || mpq_sgn (P) <= 0)
+    return ADH_ERANGE;
+  mpfr_inits2 (128, a0, a1, a2, f0, f1, lnP, t, (mpfr_ptr) 0);
+  mpq_inits (qa, qlo, qhi, eta, (mpq_ptr) 0);
+  buf = malloc (ADH_STR_SIZE (D) + 16);
+  if (buf == NULL)
+    {
+      st = ADH_ENOMEM;
+      goto out;
+    }
+  mpfr_set_q (lnP, P, MPFR_RNDN);
+  mpfr_log (lnP, lnP, MPFR_RNDN);
+  /* start from the half-plane, P = m a^2/(2 R delta_1): the strip's load
+     is m a^2/(2R) G with G of order 1, so a ~ a_hp; then the secant on
+     ln P2(a) - ln P, which is nearly 2 ln a plus a slow function */
+  {
+    adh_ball hp;
+    mpq_t one;
+    adh_ball_init (&hp, 128);
+    mpq_init (one);
+    mpq_set_ui (one, 1, 1);
+    st = halfplane_ball (&hp, m, E, R, one, 128);   /* P2_hp at a = 1 */
+    if (st == ADH_OK)
+      {
+        mpfr_set_q (a0, P, MPFR_RNDN);
+        mpfr_div (a0, a0, hp.mid, MPFR_RNDN);
+        mpfr_sqrt (a0, a0, MPFR_RNDN);
+      }
+    adh_ball_clear (&hp);
+    mpq_clear (one);
+  }
+  for (k = 0; st == ADH_OK && k < 40; k++)
+    {
+      q_from_fr (qa, k == 0 ? a0 : a1);
+      mpq_div (eta, qa, h);
+      if (mpq_cmp_ui (eta, ADH_SOLVER_ETA_LIMIT, 1) > 0)
+        {
+          st = ADH_ERANGE;
+          break;
+        }
+      if ((st = strip_P2 (t, m, E, h, R, qa, Ds)) != ADH_OK)
+        break;
+      mpfr_log (t, t, MPFR_RNDN);
+      mpfr_sub (t, t, lnP, MPFR_RNDN);
+      if (k == 0)
+        {
+          /* the first step as if P2 went like a^2 */
+          mpfr_set (f0, t, MPFR_RNDN);
+          mpfr_div_2ui (t, t, 1, MPFR_RNDN);
+          mpfr_neg (t, t, MPFR_RNDN);
+          mpfr_exp (t, t, MPFR_RNDN);
+          mpfr_mul (a1, a0, t, MPFR_RNDN);
+          continue;
+        }
+      mpfr_set (f1, t, MPFR_RNDN);
+      /* converged when the step is below the digits asked by 10^-3 */
+      mpfr_sub (t, f1, f0, MPFR_RNDN);
+      if (mpfr_zero_p (t))
+        break;
+      mpfr_sub (a2, a1, a0, MPFR_RNDN);
+      mpfr_mul (a2, a2, f1, MPFR_RNDN);
+      mpfr_div (a2, a2, t, MPFR_RNDN);
+      mpfr_sub (a2, a1, a2, MPFR_RNDN);
+      mpfr_set (a0, a1, MPFR_RNDN);
+      mpfr_set (f0, f1, MPFR_RNDN);
+      mpfr_sub (t, a2, a1, MPFR_RNDN);
+      mpfr_div (t, t, a1, MPFR_RNDN);
+      mpfr_set (a1, a2, MPFR_RNDN);
+      mpfr_abs (t, t, MPFR_RNDN);
+      if (mpfr_cmp_ui_2exp (t, 1, (mpfr_exp_t) (-(D + 3) * 3.33)) < 0)
+        break;
+      if (k == 39)
+        st = ADH_EPREC;
+    }
+  if (st != ADH_OK)
+    goto out;
+  /* a to D digits, and the proof by bracket: P2 at a -+ half a unit of
+     its last digit must lie on either side of P, each to the solver's
+     confirmed D + 2 digits (the difference of the two is about 2 10^-D
+     relative, far above those digits' uncertainty) */
+  mpfr_sprintf (buf, "%.*Re", D - 1, a1);
+  {
+    /* a_D exactly, and half a unit of its last digit, 5 10^(e - D) */
+    char half[40];
+    long e = strtol (strchr (buf, 'e') + 1, NULL, 10);
+    snprintf (half, sizeof half, "5e%ld", e - D);
+    if (adh_parse_rational (qa, buf) != ADH_OK
+        || adh_parse_rational (qlo, half) != ADH_OK)
+      {
+        st = ADH_EPREC;
+        goto out;
+      }
+    mpq_add (qhi, qa, qlo);
+    mpq_sub (qlo, qa, qlo);
+  }
+  if (mpq_sgn (qlo) <= 0)
+    {
+      st = ADH_ERANGE;
+      goto out;
+    }
+  if ((st = strip_P2 (t, m, E, h, R, qlo, Ds)) != ADH_OK)
+    goto out;
+  if (mpfr_cmp_q (t, P) >= 0)
+    st = ADH_EPREC;
+  if (st == ADH_OK && (st = strip_P2 (t, m, E, h, R, qhi, Ds)) == ADH_OK
+      && mpfr_cmp_q (t, P) <= 0)
+    st = ADH_EPREC;
+  if (st == ADH_OK)
+    st = adh_load_strip_row (row, m, E, h, R, qa, opts);
+  if (st == ADH_OK)
+    strcpy (row->a, buf);
+out:
+  free (buf);
+  mpfr_clears (a0, a1, a2, f0, f1, lnP, t, (mpfr_ptr) 0);
+  mpq_clears (qa, qlo, qhi, eta, (mpq_ptr) 0);
   return st;
 }

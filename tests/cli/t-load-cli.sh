@@ -385,7 +385,14 @@ verdict "load --model strip at a/h = 1.5, where (1.4) does not apply"
 refuse 2 "(1.4) at a/h = 1.5 names --model strip" "model strip" -- load --nu 1/3 --E 1 --h 1 --R 1 --a 3/2
 refuse 2 "--model strip beyond a/h = 2" "a/h = 2.5 > 2" -- load --nu 1/3 --E 1 --h 2 --R 1 --a 5 --model strip
 refuse 2 "--model strip with 18 digits" "at most 17" -- load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --digits 18
-refuse 2 "--model strip with --load" "--load" -- load --nu 1/3 --E 1 --h 10 --R 1 --load 1 --model strip
+# the inverse on the strip: the load of a = 1 at h = 10 (computed above)
+# gives back a = 1 to 12 digits; and a/h = 1.02 is reached too
+run load --nu 1/3 --E 1 --h 10 --R 1 --load 9.27840511952e-1 --model strip --digits 10
+expect_rc 0
+[ "$(col "$T/out" a)" = "1.000000000e+00" ] || bad "a = $(col "$T/out" a) for the load of a = 1"
+verdict "load --model strip --load: the strip's inverse gives a back"
+refuse 2 "--model strip --load with 16 digits" "at most 15" -- load --nu 1/3 --E 1 --h 10 --R 1 --load 1 --model strip --digits 16
+refuse 1 "--model strip --load beyond a/h = 2" "beyond a/h = 2" -- load --nu 1/3 --E 1 --h 1 --R 1 --load 100 --model strip --digits 6
 refuse 2 "--model bad" "not paper, order2 or strip" -- load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model exact
 run load --nu 0 --E 1 --h 2 --R 100 --a 1 --order 2 --digits 10
 expect_rc 0
