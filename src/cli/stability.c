@@ -364,17 +364,52 @@ have_gnuplot (void)
   return 0;
 }
 
+/* A new empty temporary file in path's directory, with a short name
+   (".adhXXXXXX": a long path must not overflow NAME_MAX) registered for
+   removal on signals in *slot; NULL (errno set) on failure. */
+static char *
+tmp_beside (const char *path, int *slot)
+{
+  const char *slash = strrchr (path, '/');
+  size_t dir = slash ? (size_t) (slash - path) + 1 : 0;
+  char *t = (char *) malloc (dir + 16);
+  int fd;
+  *slot = -1;
+  if (t == NULL)
+    return NULL;
+  memcpy (t, path, dir);
+  strcpy (t + dir, ".adhXXXXXX");
+  fd = mkstemp (t);
+  if (fd < 0)
+    {
+      free (t);
+      return NULL;
+    }
+  close (fd);
+  *slot = cli_tmp_register (t);
+  return t;
+}
+
 /* Draw the study with gnuplot into path, atomically. */
 static int
 draw (stab_ctx *c, const char *data, const char *path)
 {
-  char *tmp = (char *) malloc (strlen (path) + 16), *script;
-  size_t len = 4096 + 256 * (size_t) c->nruns + 4 * strlen (data);
+  int slot;
+  char *tmp = tmp_beside (path, &slot), *script;
+  size_t len = 4096 + 256 * (size_t) c->nruns + 4 * strlen (data)
+    + 2 * strlen (path);
   FILE *gp;
   int st;
 
   script = (char *) malloc (len);
-  sprintf (tmp, "%s.tmp.%ld", path, (long) getpid ());
+  if (tmp == NULL || script == NULL)
+    {
+      cli_error ("--plot: cannot make a temporary file beside '%s': %s",
+                 path, strerror (errno));
+      free (tmp);
+      free (script);
+      return CLI_RUNTIME;
+    }
   snprintf (script, len,
             "set terminal svg size 900,900 dynamic noenhanced\n"
             "set output '%s'\nset multiplot layout 2,1\nset logscale x\n"
@@ -406,6 +441,7 @@ draw (stab_ctx *c, const char *data, const char *path)
       cli_error ("--plot: gnuplot could not write '%s'", path);
       unlink (tmp);
     }
+  cli_tmp_forget (slot);
   free (tmp);
   free (script);
   return st ? CLI_RUNTIME : CLI_OK;
@@ -455,6 +491,7 @@ cli_stability (int argc, char **argv)
   adh_material m;
   cli_out out;
   char *datafile = NULL;
+  int data_slot = -1;
   mpfr_prec_t ref_bits = 0;
   int ch, st, rc = CLI_OK;
 
@@ -514,6 +551,11 @@ cli_stability (int argc, char **argv)
         return CLI_USAGE;
       }
   }
+  if (cli_same_output (out_path, plot_path))
+    {
+      cli_error ("stability: -o and --plot name the same file");
+      return CLI_USAGE;
+    }
   if (plot_path && !have_gnuplot ())
     {
       cli_error ("--plot needs gnuplot, which is not installed (Debian: "
@@ -561,12 +603,8 @@ cli_stability (int argc, char **argv)
   if (rc == CLI_OK && plot_path)
     {
       /* gnuplot's data beside the plot, removed when it is drawn */
-      int fd;
-      datafile = (char *) malloc (strlen (plot_path) + 16);
-      strcpy (datafile, plot_path);
-      strcat (datafile, ".dat.XXXXXX");
-      fd = mkstemp (datafile);
-      c->plot = fd >= 0 ? fdopen (fd, "w") : NULL;
+      datafile = tmp_beside (plot_path, &data_slot);
+      c->plot = datafile ? fopen (datafile, "w") : NULL;
       if (c->plot == NULL)
         {
           cli_error ("--plot: cannot make a temporary file: %s",
@@ -588,6 +626,7 @@ cli_stability (int argc, char **argv)
     }
   else if (datafile && *datafile)
     unlink (datafile);
+  cli_tmp_forget (data_slot);
   free (datafile);
   if (out_path && c->csv)
     {
