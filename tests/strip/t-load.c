@@ -440,6 +440,7 @@ check_order2 (void)
   adh_ball_set_q (&in.inv_R, t);
   adh_ball_set (&in.mu, &f.st.mu);
   in.rho = f.st.rho;
+  in.tol_bits = 0;    /* the cut at the working precision */
   st = adh_order2_new (&o, &f.m, &in, BITS, 1.0);
   if (st != ADH_OK || adh_order2_load (&P, NULL, o, f.a, 0) != ADH_OK
       || !overlap (&P, &f.pt.P2) || !tight (&P, BITS - 8))
