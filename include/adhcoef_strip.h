@@ -579,6 +579,26 @@ int adh_solver_stress (double *q1, double *q2, int *digits_confirmed,
                        const mpq_t h, const mpq_t R, const mpq_t a,
                        const double *u, long n, int digits);
 
+/* The contact stresses at n points u_i of [-1, 1] (stress-table.c), as
+   `adhcoef stress` prints them: q(a u_i) = scale (Q1[i] + i Q2[i]), q_1
+   the shear, q_2 the pressure (> 0 in compression), scale = m a/R in
+   MPFR (initialised by the caller) and Q in double, for the model
+   ADH_MODEL_PAPER ((1.4); K > 0: the closed form of the modified punch),
+   ADH_MODEL_ORDER2 or ADH_MODEL_STRIP (the strip itself, a/h <=
+   ADH_SOLVER_ETA_LIMIT).  Q has ADH_STRESS_DIGITS digits that two
+   quadrature levels (series) or two discretisations (strip) agree on:
+   an estimate confirmed by agreement; *digits_confirmed (may be NULL)
+   the solver's count.  ADH_ERANGE: bad inputs or a point outside
+   [-1, 1]; ADH_ELIMIT: the series cannot fix the load to the 13 digits
+   the stresses need (the refusal of adh_load_table, or the solver's
+   limits); ADH_EPREC: the levels disagree; ADH_EOVERFLOW: the scale left
+   MPFR's range. */
+#define ADH_STRESS_DIGITS 10
+int adh_stress_table (mpfr_t scale, double *Q1, double *Q2,
+                      int *digits_confirmed, const double *u, long n,
+                      const adh_material *m, const mpq_t E, const mpq_t h,
+                      const mpq_t R, const mpq_t a, adh_model model, long K);
+
 #ifdef __cplusplus
 }
 #endif

@@ -9,7 +9,7 @@
 #include "adhcoef_strip.h"
 
 #define STRESS_POINTS_LIMIT 100001L
-#define STRESS_DIGITS 10
+#define STRESS_DIGITS ADH_STRESS_DIGITS
 
 static void
 stress_usage (FILE *fp)
@@ -56,32 +56,6 @@ typedef struct
   mpq_t qa;
 } stress_args;
 
-/* The load point at a (20 digits are plenty for double stresses). */
-static int
-load_point (adh_strip *st, adh_strip_point *pt, stress_args *g)
-{
-  int s = adh_strip_init (st, &g->s.m, g->s.qE, g->s.qh, g->s.qR,
-                          adh_target_bits_for_digits (20), g->s.K);
-  adh_strip_point_init (pt, st->prec);
-  st->order = (int) g->order;
-  if (s != ADH_OK)
-    return cli_report_status (s, -1, "chi c_12");
-  s = adh_strip_load (pt, st, g->qa, ADH_LOAD_FORM_217);
-  /* the stresses are doubles: the series must fix G to 1e-13 */
-  if (s == ADH_ELIMIT
-      || (s == ADH_OK && pt->trunc.limited && pt->trunc.log_err > -13 * log (10.0)))
-    {
-      cli_error ("--a %s: the series (2.19) does not fix the load of (1.4) to "
-                 "the 13 digits the stresses need at a/h = %.4g for this "
-                 "material (its terms turn up first); use a thicker strip or "
-                 "--closed-form K", g->a, mpq_get_d (g->qa) / mpq_get_d (g->s.qh));
-      return CLI_RUNTIME;
-    }
-  if (s != ADH_OK)
-    return cli_report_status (s, -1, "the load");
-  return CLI_OK;
-}
-
 /* The stresses are homogeneous: q(a u) = (m a/R) Q(u) with Q a function
    of the material and a/h alone.  Q comes from the double quadrature;
    the scale m a/R and x = a u are formed in MPFR from the exact inputs,
@@ -93,113 +67,40 @@ typedef struct
   mpfr_t scale;          /* m a/R */
 } stress_table;
 
-/* The strip itself (--model strip): Q from the series-free solver, to
-   the digits two of its discretisations confirm (10, as printed); the
-   scale m a/R = pi E f a/(2R) from the exact inputs. */
-static int
-compute_strip (stress_table *t, stress_args *g)
-{
-  mpq_t f, eta;
-  int s, conf = 0;
-
-  mpq_inits (f, eta, (mpq_ptr) 0);
-  for (long i = 0; i < g->points; i++)
-    t->u[i] = i == g->points - 1 ? 1 : -1 + 2.0 * i / (double) (g->points - 1);
-  mpq_div (eta, g->qa, g->s.qh);
-  s = adh_solver_stress_Q (t->Q1, t->Q2, &conf, &g->s.m, ADH_MODEL_STRIP,
-                           eta, t->u, g->points, STRESS_DIGITS);
-  adh_strip_nu_factor (f, &g->s.m);
-  mpq_mul (f, f, g->s.qE);
-  mpq_mul (f, f, g->qa);
-  mpq_div (f, f, g->s.qR);
-  mpq_div_2exp (f, f, 1);
-  mpfr_const_pi (t->scale, MPFR_RNDN);
-  mpfr_mul_q (t->scale, t->scale, f, MPFR_RNDN);
-  mpq_clears (f, eta, (mpq_ptr) 0);
-  if (s == ADH_EPREC)
-    {
-      cli_error ("stress --model strip: two discretisations agree on %d "
-                 "digits of the stresses, not %d", conf, STRESS_DIGITS);
-      return CLI_RUNTIME;
-    }
-  if (s != ADH_OK)
-    return cli_report_status (s, -1, "the strip's stresses");
-  if (!mpfr_regular_p (t->scale))
-    {
-      cli_error ("stress: the scale m a/R is out of MPFR's range");
-      return CLI_RUNTIME;
-    }
-  return CLI_OK;
-}
-
-/* Q at the M points, from the series of (1.4) or the O((a/h)^2) model. */
-static int
-compute_series (stress_table *t, stress_args *g)
-{
-  adh_strip st;
-  adh_strip_point pt;
-  adh_stress str;
-  double qmax = 0, dmax = 0;
-  int s;
-
-  if ((s = load_point (&st, &pt, g)) != CLI_OK)
-    goto out;
-  if (g->order == 2)
-    {
-      double M1;
-      s = adh_stress_init_order2 (&str, &st, g->qa, pt.terms_o2 + 2, &M1);
-    }
-  else
-    s = adh_stress_init (&str, &st, &pt);
-  if (s != ADH_OK)
-    {
-      cli_error ("out of memory");
-      s = CLI_RUNTIME;
-      goto out;
-    }
-  /* m a/R = 2 (m/(2R)) a */
-  mpfr_mul_q (t->scale, st.mfac.mid, g->qa, MPFR_RNDN);
-  mpfr_mul_2ui (t->scale, t->scale, 1, MPFR_RNDN);
-  for (long i = 0; i < g->points; i++)
-    {
-      /* u = -1 + 2i/(M-1), with the ends exact */
-      double u = i == g->points - 1 ? 1 : -1 + 2.0 * i / (double) (g->points - 1);
-      double complex Q, Qc;
-      adh_stress_Q ((double *) &Q, (double *) &Qc, &str, u);
-      t->u[i] = u;
-      t->Q1[i] = creal (Q);
-      t->Q2[i] = cimag (Q);
-      qmax = fmax (qmax, cabs (Q));
-      dmax = fmax (dmax, cabs (Q - Qc));
-    }
-  adh_stress_clear (&str);
-  /* below the quadrature's absolute accuracy a value is printed as 0
-     (q_1 at x = 0 is 0 by symmetry, not 1e-19) */
-  for (long i = 0; i < g->points; i++)
-    {
-      if (fabs (t->Q1[i]) < 1e-12 * qmax)
-        t->Q1[i] = 0;
-      if (fabs (t->Q2[i]) < 1e-12 * qmax)
-        t->Q2[i] = 0;
-    }
-  s = CLI_OK;
-  if (!(dmax <= ADH_STRESS_TOL * qmax) || !isfinite (qmax)
-      || !mpfr_regular_p (t->scale))
-    {
-      cli_error ("stress: the quadrature did not settle (two levels differ by "
-                 "%.1e of max |q|)", dmax / qmax);
-      s = CLI_RUNTIME;
-    }
-out:
-  adh_strip_point_clear (&pt);
-  adh_strip_clear (&st);
-  return s;
-}
-
+/* Q at the M points and the scale (adh_stress_table); the messages of
+   its refusals in the user's terms. */
 static int
 compute (stress_table *t, stress_args *g)
 {
-  return g->strip ? compute_strip (t, g) : compute_series (t, g);
+  adh_model model = g->strip ? ADH_MODEL_STRIP
+    : g->order == 2 ? ADH_MODEL_ORDER2 : ADH_MODEL_PAPER;
+  int s, conf = 0;
+
+  for (long i = 0; i < g->points; i++)
+    t->u[i] = i == g->points - 1 ? 1 : -1 + 2.0 * i / (double) (g->points - 1);
+  s = adh_stress_table (t->scale, t->Q1, t->Q2, &conf, t->u, g->points,
+                        &g->s.m, g->s.qE, g->s.qh, g->s.qR, g->qa, model,
+                        g->s.K);
+  if (s == ADH_OK)
+    return CLI_OK;
+  if (s == ADH_ELIMIT && !g->strip)
+    cli_error ("--a %s: the series of %s does not fix the load to the 13 "
+               "digits the stresses need at a/h = %.4g for this material "
+               "(its terms turn up first); use a thicker strip, --closed-form "
+               "K or --model strip", cli_echo (g->a), g->order == 2
+               ? "the O((a/h)^2) model" : "(1.4)",
+               mpq_get_d (g->qa) / mpq_get_d (g->s.qh));
+  else if (s == ADH_EPREC && g->strip)
+    cli_error ("stress --model strip: two discretisations agree on %d "
+               "digits of the stresses, not %d", conf, STRESS_DIGITS);
+  else if (s == ADH_EPREC)
+    cli_error ("stress: the quadrature did not settle (its two finest levels "
+               "differ by more than %.0e of max |q|)", ADH_STRESS_TOL);
+  else if (s == ADH_EOVERFLOW)
+    cli_error ("stress: the scale m a/R is out of MPFR's range");
+  else
+    return cli_report_status (s, -1, "the stresses");
+  return CLI_RUNTIME;
 }
 
 /* x, q1, q2 of point i: a u, scale Q1, scale Q2, each to 64 bits (an
