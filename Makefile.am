@@ -24,7 +24,8 @@ STRIP_SOURCES = src/strip/impl.h src/strip/constants.c src/strip/radius.c src/st
   src/strip/strip.c src/strip/stress.c src/strip/order2.c \
   src/strip/solver.c src/strip/solver-punch.c src/strip/solver-kernel.c \
   src/strip/solver-api.c src/strip/solver-stress.c src/strip/solver-impl.h \
-  src/strip/row.c src/strip/model-row.c src/strip/stress-table.c
+  src/strip/row.c src/strip/model-row.c src/strip/stress-table.c \
+  src/strip/row-get.c
 # Every object goes into one convenience library; the installed library
 # is made of it and exports the public API alone (adh_*; internals are
 # _adh_*, and tests/cli/t-symbols.sh compares the exports with the

@@ -409,6 +409,19 @@ typedef struct
 
 void adh_load_row_init (adh_load_row *r, int digits);
 void adh_load_row_clear (adh_load_row *r);
+/* A row on the heap (NULL if out of memory), for bindings that cannot
+   know sizeof (adh_load_row); adh_load_row_free accepts NULL. */
+adh_load_row *adh_load_row_new (int digits);
+void adh_load_row_free (adh_load_row *r);
+/* Column `column` of the row as `adhcoef load` prints it ("a", "eta",
+   "mu_a", "P2", "P2_halfplane", "ratio", "terms", "model_error",
+   "punch_deviation", "P2_order2", "order2_change", "K", "method",
+   "P2_paper", "paper_change"; "" where the row has none), NULL for an
+   unknown name; the counts are written into buf (ADH_LOAD_CELL_SIZE
+   bytes).  Valid while the row is. */
+#define ADH_LOAD_CELL_SIZE 32
+const char *adh_load_row_get (const adh_load_row *r, const char *column,
+                              char *buf);
 
 /* rows[i] at a[i], i < n, sharing one strip and one Ziv loop (each row
    initialised with opts->digits).  Every row is computed before the

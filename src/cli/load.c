@@ -169,30 +169,13 @@ a_value (mpq_t a, const load_args *g, long i)
 static const char *
 cell (char *buf, const adh_load_row *r, int j)
 {
-  switch (j)
-    {
-    case 0: return r->a;
-    case 1: return r->eta;
-    case 2: return r->mu_a;
-    case 3: return r->P2;
-    case 4: return r->P2_halfplane;
-    case 5: return r->ratio;
-    case 6: sprintf (buf, "%ld", r->terms); return buf;
-    case 7: return r->model_error;
-    case 8: return r->punch_deviation;
-    case 9: return r->P2_order2;
-    case 10: return r->order2_change;
-    case 11: sprintf (buf, "%ld", r->K); return buf;
-    case 12: return r->method;
-    case 13: return r->P2_paper;
-    default: return r->paper_change;
-    }
+  return adh_load_row_get (r, col_name[j], buf);
 }
 
 static void
 write_csv (FILE *fp, const adh_load_row *rows, long n, const load_args *g)
 {
-  char buf[32];
+  char buf[ADH_LOAD_CELL_SIZE];
   for (int j = 0; j < g->ncol; j++)
     fprintf (fp, "%s%s", j ? "," : "", col_name[g->col[j]]);
   fputc ('\n', fp);
@@ -208,7 +191,7 @@ write_csv (FILE *fp, const adh_load_row *rows, long n, const load_args *g)
 static void
 write_json (FILE *fp, const adh_load_row *rows, long n, const load_args *g)
 {
-  char buf[32];
+  char buf[ADH_LOAD_CELL_SIZE];
   fputs ("{\n  \"material\": \"", fp);
   cli_material_describe (fp, &g->s.m);
   fprintf (fp, "\",\n  \"E\": \"%s\", \"h\": \"%s\", \"R\": \"%s\",\n"
