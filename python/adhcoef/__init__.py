@@ -20,7 +20,8 @@ import fractions
 from . import _lib
 from ._lib import lib
 
-__all__ = ["values", "value", "constants", "version", "AdhcoefError"]
+__all__ = ["values", "value", "constants", "load", "stress", "version",
+           "AdhcoefError"]
 
 QUANTITIES = {"gamma": 0, "delta": 1, "A0": 2, "r": 3, "Aplus": 4}
 ROUNDING = {"N": 0, "Z": 1, "U": 2, "D": 3, "A": 4}
@@ -241,3 +242,141 @@ def constants(nu=None, kappa=None, tau=None, plane="strain", digits=20):
         out[name] = (_decimal(qbufs[i])
                      if lib.adh_const_defined(m.p, i) else None)
     return out
+
+
+class _Rationals:
+    """Exact mpq_t values for the library, parsed by it (decimals and
+    fractions alike)."""
+
+    def __init__(self, **named):
+        self.q = {}
+        for name, v in named.items():
+            q = _lib.Mpq()
+            _lib.mpq_init(ctypes.byref(q))
+            self.q[name] = q
+            st = lib.adh_parse_rational(ctypes.byref(q), _exact(v, name))
+            if st != _lib.ADH_OK:
+                _raise(st, "%s = %s" % (name, v))
+
+    def __getitem__(self, name):
+        return ctypes.byref(self.q[name])
+
+    def __del__(self):
+        for q in self.q.values():
+            _lib.mpq_clear(ctypes.byref(q))
+        self.q = {}
+
+
+_LOAD_COLUMNS = ["a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "terms",
+                 "model_error", "punch_deviation", "P2_order2",
+                 "order2_change", "K", "method", "P2_paper", "paper_change"]
+
+
+def _positive(q, name):
+    if fractions.Fraction(_exact(q, name).decode()) <= 0:
+        raise ValueError("adhcoef: %s must be positive" % name)
+
+
+def load(nu=None, kappa=None, plane="strain", E=None, h=None, R=None,
+         a=None, P=None, digits=16, order=1, model="paper", closed_form=0):
+    """The load of `adhcoef load` at one contact half-width a (or, with P,
+    the a of that load): a dict of the CLI's columns, each a
+    decimal.Decimal of `digits` correct digits (terms and K ints, method a
+    str, None where the CLI prints nothing).  model: "paper" ((1.4), the
+    series confirmed by the closed form), "order2" (adds the O((a/h)^2)
+    model's P2_order2), or "strip" (the exact kernels, by the series-free
+    solver: digits <= 17, with P2_paper and paper_change beside)."""
+    if model not in ("paper", "order2", "strip"):
+        raise ValueError("adhcoef: model must be paper, order2 or strip")
+    if (a is None) == (P is None):
+        raise ValueError("adhcoef: give exactly one of a and P")
+    for v, name in ((E, "E"), (h, "h"), (R, "R")):
+        if v is None:
+            raise ValueError("adhcoef: %s is required" % name)
+        _positive(v, name)
+    m = _Material(nu, kappa, None, plane)
+    x = a if a is not None else P
+    _positive(x, "a" if a is not None else "P")
+    qs = _Rationals(E=E, h=h, R=R, x=x)
+    opts = _lib.LoadOpts(_count(digits, "digits", 1),
+                         2 if model == "order2" or order == 2 else 1,
+                         _count(closed_form, "closed_form", 0))
+    row = lib.adh_load_row_new(opts.digits)
+    if not row:
+        raise MemoryError("adhcoef: out of memory")
+    try:
+        f = {(False, False): lib.adh_load_eval, (False, True): lib.adh_load_solve,
+             (True, False): lib.adh_load_strip_row,
+             (True, True): lib.adh_load_strip_solve}[(model == "strip",
+                                                       P is not None)]
+        st = f(row, m.p, qs["E"], qs["h"], qs["R"], qs["x"], ctypes.byref(opts))
+        if st != _lib.ADH_OK:
+            _raise(st, "load at %s = %s" % ("a" if a is not None else "P", x))
+        out = {}
+        buf = ctypes.create_string_buffer(32)
+        for c in _LOAD_COLUMNS:
+            v = lib.adh_load_row_get(row, c.encode(), buf)
+            v = v.decode() if v is not None else ""
+            if v == "":
+                out[c] = None
+            elif c in ("terms", "K"):
+                out[c] = int(v)
+            elif c == "method":
+                out[c] = v
+            else:
+                out[c] = decimal.Decimal(v)
+        if model == "strip":
+            for c in ("mu_a", "terms", "K", "model_error", "punch_deviation"):
+                out.pop(c, None)
+        return out
+    finally:
+        lib.adh_load_row_free(row)
+
+
+MODELS = {"paper": 1, "order2": 2, "strip": 3}   # adh_model (adhcoef_strip.h)
+
+
+def stress(nu=None, kappa=None, plane="strain", E=None, h=None, R=None,
+           a=None, points=101, model="paper", closed_form=0):
+    """The contact stresses of `adhcoef stress`: a list of dicts x, q1
+    (shear), q2 (pressure, > 0 in compression) at `points` equally spaced
+    x in [-a, a], each a decimal.Decimal of 10 significant digits in the
+    units of E (two quadrature levels or two discretisations agree on
+    them: an estimate confirmed by agreement)."""
+    if model not in MODELS:
+        raise ValueError("adhcoef: model must be paper, order2 or strip")
+    for v, name in ((E, "E"), (h, "h"), (R, "R"), (a, "a")):
+        if v is None:
+            raise ValueError("adhcoef: %s is required" % name)
+        _positive(v, name)
+    n = _count(points, "points", 2)
+    m = _Material(nu, kappa, None, plane)
+    qs = _Rationals(E=E, h=h, R=R, a=a)
+    u = (ctypes.c_double * n)(*[1.0 if i == n - 1 else -1 + 2.0 * i / (n - 1)
+                                for i in range(n)])
+    Q1 = (ctypes.c_double * n)()
+    Q2 = (ctypes.c_double * n)()
+    scale = _lib.Mpfr()
+    _lib.mpfr.mpfr_init2(ctypes.byref(scale), 128)
+    try:
+        conf = ctypes.c_int(0)
+        st = lib.adh_stress_table(ctypes.byref(scale), Q1, Q2,
+                                  ctypes.byref(conf), u, n, m.p, qs["E"],
+                                  qs["h"], qs["R"], qs["a"], MODELS[model],
+                                  _count(closed_form, "closed_form", 0))
+        if st != _lib.ADH_OK:
+            _raise(st, "stress at a = %s" % a)
+        man, ex = _mantissa_exponent(scale)
+    finally:
+        _lib.mpfr.mpfr_clear(ctypes.byref(scale))
+    sc = fractions.Fraction(man) * fractions.Fraction(2) ** ex
+    af = fractions.Fraction(_exact(a, "a").decode())
+    ctx = decimal.Context(prec=10, rounding=decimal.ROUND_HALF_EVEN)
+
+    def dec(f):
+        return ctx.divide(decimal.Decimal(f.numerator),
+                          decimal.Decimal(f.denominator)) if f else decimal.Decimal(0)
+
+    return [{"x": dec(af * fractions.Fraction(u[i])),
+             "q1": dec(sc * fractions.Fraction(Q1[i])),
+             "q2": dec(sc * fractions.Fraction(Q2[i]))} for i in range(n)]

@@ -107,6 +107,42 @@ _sig(lib.adh_const_engine_str, ctypes.c_int, ctypes.POINTER(ctypes.c_char_p),
 _sig(lib.adh_const_kappa_chi_str, ctypes.c_int, ctypes.c_char_p,
      ctypes.c_char_p, _P, ctypes.c_int)
 
+class Mpq(ctypes.Structure):
+    """__mpq_struct (gmp.h): two __mpz_struct {int alloc, size; limbs *}."""
+    _fields_ = [("num_alloc", ctypes.c_int), ("num_size", ctypes.c_int),
+                ("num_d", ctypes.c_void_p), ("den_alloc", ctypes.c_int),
+                ("den_size", ctypes.c_int), ("den_d", ctypes.c_void_p)]
+
+
+class LoadOpts(ctypes.Structure):
+    _fields_ = [("digits", ctypes.c_int), ("order", ctypes.c_int),
+                ("K", ctypes.c_long)]
+
+
+gmp = ctypes.CDLL(ctypes.util.find_library("gmp") or "libgmp.so.10")
+_sig(gmp.__gmpq_init, None, ctypes.POINTER(Mpq))
+_sig(gmp.__gmpq_clear, None, ctypes.POINTER(Mpq))
+_Q = ctypes.POINTER(Mpq)
+mpq_init = gmp.__gmpq_init       # names that a class body would mangle
+mpq_clear = gmp.__gmpq_clear
+_sig(lib.adh_parse_rational, ctypes.c_int, _Q, ctypes.c_char_p)
+_sig(lib.adh_load_row_new, _P, ctypes.c_int)
+_sig(lib.adh_load_row_free, None, _P)
+_sig(lib.adh_load_row_get, ctypes.c_char_p, _P, ctypes.c_char_p,
+     ctypes.c_char_p)
+_sig(lib.adh_load_eval, ctypes.c_int, _P, _P, _Q, _Q, _Q, _Q,
+     ctypes.POINTER(LoadOpts))
+_sig(lib.adh_load_solve, ctypes.c_int, _P, _P, _Q, _Q, _Q, _Q,
+     ctypes.POINTER(LoadOpts))
+_sig(lib.adh_load_strip_row, ctypes.c_int, _P, _P, _Q, _Q, _Q, _Q,
+     ctypes.POINTER(LoadOpts))
+_sig(lib.adh_load_strip_solve, ctypes.c_int, _P, _P, _Q, _Q, _Q, _Q,
+     ctypes.POINTER(LoadOpts))
+_DP = ctypes.POINTER(ctypes.c_double)
+_sig(lib.adh_stress_table, ctypes.c_int, ctypes.POINTER(Mpfr), _DP, _DP,
+     ctypes.POINTER(ctypes.c_int), _DP, ctypes.c_long, _P, _Q, _Q, _Q, _Q,
+     ctypes.c_int, ctypes.c_long)
+
 _sig(mpfr.mpfr_init2, None, ctypes.POINTER(Mpfr), ctypes.c_long)
 _sig(mpfr.mpfr_clear, None, ctypes.POINTER(Mpfr))
 _sig(mpfr.mpfr_get_str, ctypes.c_void_p, ctypes.c_char_p,

@@ -172,7 +172,55 @@ def test_errors():
             fail("expected %s (%s), got no error" % (exc.__name__, text))
 
 
-for t in (test_values, test_exact, test_value, test_constants, test_errors):
+def test_load_stress():
+    # docs/math.md's table (nu = 1/3, E = R = a = 1, h = 10), values of
+    # independent solutions: (1.4) 0.920496, O((a/h)^2) 0.927942,
+    # half-plane 0.927234
+    r = adhcoef.load(nu="1/3", E=1, h=10, R=1, a=1, order=2, digits=12)
+    for k, want in (("P2", "0.920496"), ("P2_order2", "0.927942"),
+                    ("P2_halfplane", "0.927234")):
+        if abs(r[k] - decimal.Decimal(want)) > decimal.Decimal("6e-7"):
+            fail("load: %s = %s, the independent value %s" % (k, r[k], want))
+    if not isinstance(r["terms"], int) or "closed_form" not in r["method"]:
+        fail("load: terms %r, method %r" % (r["terms"], r["method"]))
+    # the inverse gives a back
+    back = adhcoef.load(nu="1/3", E=1, h=10, R=1, P=str(r["P2"]), digits=10)
+    if abs(back["a"] - 1) > decimal.Decimal("2e-10"):
+        fail("load: the inverse of P2(a = 1) gives a = %s" % back["a"])
+    s = adhcoef.load(nu="1/3", E=1, h=10, R=1, a=1, model="strip", digits=12)
+    if not (abs(s["P2_paper"] - r["P2"]) == 0 and s["paper_change"] < 0
+            and abs(s["P2"] / r["P2_order2"] - 1) < decimal.Decimal("2e-4")):
+        fail("load model strip: %s" % s)
+    # int q2 = P2 (trapezoid over 2001 points, the edges' square roots
+    # cost it about 1e-4), int q1 = 0
+    q = adhcoef.stress(nu="1/3", E=1, h=4, R=1, a=1, points=2001)
+    P2 = adhcoef.load(nu="1/3", E=1, h=4, R=1, a=1, digits=10)["P2"]
+    s1 = s2 = decimal.Decimal(0)
+    for i in range(1, len(q)):
+        dx = q[i]["x"] - q[i - 1]["x"]
+        s1 += dx * (q[i]["q1"] + q[i - 1]["q1"]) / 2
+        s2 += dx * (q[i]["q2"] + q[i - 1]["q2"]) / 2
+    if abs(s2 / P2 - 1) > decimal.Decimal("2e-4") or abs(s1) > decimal.Decimal("1e-12"):
+        fail("stress: int q2 = %s against P2 = %s, int q1 = %s" % (s2, P2, s1))
+    if q[0]["q2"] != 0 or q[-1]["q1"] != 0:
+        fail("stress: not zero at the ends")
+    for f, exc in ((lambda: adhcoef.load(nu="1/3", E=1.0, h=10, R=1, a=1), TypeError),
+                   (lambda: adhcoef.load(nu="1/3", h=10, R=1, a=1), ValueError),
+                   (lambda: adhcoef.load(nu="1/3", E=1, h=10, R=1, a=1, model="exact"), ValueError),
+                   (lambda: adhcoef.load(nu="1/3", E=1, h=1, R=1, a=2), ValueError),
+                   (lambda: adhcoef.stress(nu="1/3", E=1, h=10, R=1, a=-1), ValueError)):
+        try:
+            f()
+        except exc:
+            pass
+        except Exception as e:
+            fail("expected %s, got %r" % (exc.__name__, e))
+        else:
+            fail("expected %s, got no error" % exc.__name__)
+
+
+for t in (test_values, test_exact, test_value, test_constants, test_errors,
+          test_load_stress):
     t()
 print("%s: %d failure(s)" % ("FAIL" if failures else "ok", failures))
 sys.exit(1 if failures else 0)
