@@ -554,6 +554,7 @@ cli_stability (int argc, char **argv)
   if (cli_same_output (out_path, plot_path))
     {
       cli_error ("stability: -o and --plot name the same file");
+      free (c);
       return CLI_USAGE;
     }
   if (plot_path && !have_gnuplot ())
