@@ -205,3 +205,14 @@ test_ball_contains (const adh_ball *b, const mpfr_t x, const mpfr_t slack)
   mpfr_clears (d, r, NULL);
   return ok;
 }
+
+void
+test_ball_nudge (adh_ball *b, double f)
+{
+  mpfr_t r;
+  mpfr_init2 (r, 64);
+  adh_ball_get_rad (r, b);
+  mpfr_mul_d (r, r, f, MPFR_RNDN);
+  mpfr_add (b->mid, b->mid, r, MPFR_RNDN);
+  mpfr_clear (r);
+}

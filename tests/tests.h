@@ -55,4 +55,8 @@ int test_close_rel (const mpfr_t a, const mpfr_t b, mpfr_prec_t bits);
 /* Does the ball contain x, allowing extra absolute slack (>= 0)? */
 int test_ball_contains (const adh_ball *b, const mpfr_t x, const mpfr_t slack);
 
+/* Move b's midpoint by f times its radius, the radius kept: f > 1 puts
+   the exact value outside the ball (to corrupt a table on purpose). */
+void test_ball_nudge (adh_ball *b, double f);
+
 #endif

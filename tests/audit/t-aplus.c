@@ -23,17 +23,6 @@ audit (const adh_audit_table *t)
 }
 
 static void
-nudge (adh_ball *b, double f)
-{
-  mpfr_t r;
-  mpfr_init2 (r, 64);
-  adh_ball_get_rad (r, b);
-  mpfr_mul_d (r, r, f, MPFR_RNDN);
-  mpfr_add (b->mid, b->mid, r, MPFR_RNDN);
-  mpfr_clear (r);
-}
-
-static void
 corrupted (test_table *tt, const char *nu)
 {
   adh_audit_table t;
@@ -44,13 +33,13 @@ corrupted (test_table *tt, const char *nu)
   test_table_audit (&t, tt);
   adh_ball_init (&keep, mpfr_get_prec (tt->Aplus[k].mid));
   adh_ball_set (&keep, &tt->Aplus[k]);
-  nudge (&tt->Aplus[k], 16);
+  test_ball_nudge (&tt->Aplus[k], 16);
   c = audit (&t);
   if (c.fails != 1 || c.where != k || !(c.worst_ratio > 1))
     test_fail ("nu = %s: A_%ld^+ moved by 16 radii: %ld fails, worst %.3g "
                "at %ld", nu, k, c.fails, c.worst, c.where);
   adh_ball_set (&tt->Aplus[k], &keep);
-  nudge (&tt->Aplus[k], 1);
+  test_ball_nudge (&tt->Aplus[k], 1);
   tt->Aplus[k].rad *= 2;
   c = audit (&t);
   if (c.fails != 0)

@@ -29,17 +29,6 @@ audit (const adh_audit_table *t)
 
 /* Move b's midpoint by f times its radius (f may be fractional). */
 static void
-nudge (adh_ball *b, double f)
-{
-  mpfr_t r;
-  mpfr_init2 (r, 64);
-  adh_ball_get_rad (r, b);
-  mpfr_mul_d (r, r, f, MPFR_RNDN);
-  mpfr_add (b->mid, b->mid, r, MPFR_RNDN);
-  mpfr_clear (r);
-}
-
-static void
 corrupted (test_table *tt, const char *nu)
 {
   adh_audit_table t;
@@ -51,7 +40,7 @@ corrupted (test_table *tt, const char *nu)
   adh_ball_init (&keep, mpfr_get_prec (tt->delta[k].mid));
   adh_ball_set (&keep, &tt->delta[k]);
 
-  nudge (&tt->delta[k], 32);
+  test_ball_nudge (&tt->delta[k], 32);
   c = audit (&t);
   /* delta_k enters the cases k-1 and k */
   if (c.fails < 1 || c.fails > 2 || (c.where != k && c.where != k - 1))
@@ -59,7 +48,7 @@ corrupted (test_table *tt, const char *nu)
                "%.3g at %ld", nu, k, c.fails, c.worst, c.where);
   adh_ball_set (&tt->delta[k], &keep);
 
-  nudge (&tt->delta[k], 1);
+  test_ball_nudge (&tt->delta[k], 1);
   tt->delta[k].rad *= 2;
   c = audit (&t);
   if (c.fails != 0)
@@ -69,7 +58,7 @@ corrupted (test_table *tt, const char *nu)
   adh_ball_clear (&keep);
 
   /* radii too small for the midpoints (last: nothing is restored) */
-  nudge (&tt->delta[k], 1);
+  test_ball_nudge (&tt->delta[k], 1);
   for (long j = k - 1; j <= k + 1; j++)
     tt->gamma[j].rad_exp -= 20, tt->delta[j].rad_exp -= 20;
   c = audit (&t);
