@@ -316,12 +316,6 @@ typedef struct
   int status_o2;       /* order 2: the status of its series (P2_o2) */
 } adh_strip_point;
 
-/* f = 1/(1 - nu^2) in plane strain (nu = (3 - kappa)/4 for a kappa
-   given), 1 in plane stress, exactly: the modulus of the problem is
-   m = (pi E/2) f (strip.c).  A material given by tau has no nu: f = 1
-   is not meaningful there (the strip functions refuse it). */
-void adh_strip_nu_factor (mpq_t f, const adh_material *m);
-
 /* E, h, R > 0 (not checked here); nu or kappa given (rational kappa).
    Status of the chi c_12 quadrature (ADH_EPREC if its two evaluations
    disagree). */
@@ -422,6 +416,10 @@ void adh_load_row_free (adh_load_row *r);
 #define ADH_LOAD_CELL_SIZE 32
 const char *adh_load_row_get (const adh_load_row *r, const char *column,
                               char *buf);
+/* The names of the columns above, j < ADH_LOAD_NCOLUMNS, in that order
+   (NULL for another j). */
+#define ADH_LOAD_NCOLUMNS 15
+const char *adh_load_column_name (int j);
 
 /* rows[i] at a[i], i < n, sharing one strip and one Ziv loop (each row
    initialised with opts->digits).  Every row is computed before the

@@ -267,9 +267,17 @@ class _Rationals:
         self.q = {}
 
 
-_LOAD_COLUMNS = ["a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "terms",
-                 "model_error", "punch_deviation", "P2_order2",
-                 "order2_change", "K", "method", "P2_paper", "paper_change"]
+def _load_columns():
+    names, j = [], 0
+    while True:
+        name = lib.adh_load_column_name(j)
+        if name is None:
+            return names
+        names.append(name.decode())
+        j += 1
+
+
+_LOAD_COLUMNS = _load_columns()
 
 
 def _positive(q, name):

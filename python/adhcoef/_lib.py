@@ -130,6 +130,7 @@ _sig(lib.adh_load_row_new, _P, ctypes.c_int)
 _sig(lib.adh_load_row_free, None, _P)
 _sig(lib.adh_load_row_get, ctypes.c_char_p, _P, ctypes.c_char_p,
      ctypes.c_char_p)
+_sig(lib.adh_load_column_name, ctypes.c_char_p, ctypes.c_int)
 _sig(lib.adh_load_eval, ctypes.c_int, _P, _P, _Q, _Q, _Q, _Q,
      ctypes.POINTER(LoadOpts))
 _sig(lib.adh_load_solve, ctypes.c_int, _P, _P, _Q, _Q, _Q, _Q,

@@ -16,13 +16,7 @@
    digits, the cost growing like D^2): 2e6 bounds both to minutes and tens
    of MB and keeps the default 16 digits up to COUNT = 100000. */
 #define LOAD_COST_LIMIT 2000000.0
-#define NCOL 15
-
-static const char *col_name[NCOL] = {
-  "a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "terms", "model_error",
-  "punch_deviation", "P2_order2", "order2_change", "K", "method",
-  "P2_paper", "paper_change"
-};
+#define NCOL ADH_LOAD_NCOLUMNS
 
 typedef struct
 {
@@ -169,7 +163,7 @@ a_value (mpq_t a, const load_args *g, long i)
 static const char *
 cell (char *buf, const adh_load_row *r, int j)
 {
-  return adh_load_row_get (r, col_name[j], buf);
+  return adh_load_row_get (r, adh_load_column_name (j), buf);
 }
 
 static void
@@ -177,7 +171,7 @@ write_csv (FILE *fp, const adh_load_row *rows, long n, const load_args *g)
 {
   char buf[ADH_LOAD_CELL_SIZE];
   for (int j = 0; j < g->ncol; j++)
-    fprintf (fp, "%s%s", j ? "," : "", col_name[g->col[j]]);
+    fprintf (fp, "%s%s", j ? "," : "", adh_load_column_name (g->col[j]));
   fputc ('\n', fp);
   for (long i = 0; i < n; i++)
     for (int j = 0; j < g->ncol; j++)
@@ -211,9 +205,9 @@ write_json (FILE *fp, const adh_load_row *rows, long n, const load_args *g)
           const char *v = cell (buf, &rows[i], c);
           /* counts as JSON numbers (as `values` writes n), values as strings */
           if (c == 6 || c == 11)
-            fprintf (fp, "%s\"%s\": %s", j ? ", " : "", col_name[c], v);
+            fprintf (fp, "%s\"%s\": %s", j ? ", " : "", adh_load_column_name (c), v);
           else
-            fprintf (fp, "%s\"%s\": \"%s\"", j ? ", " : "", col_name[c], v);
+            fprintf (fp, "%s\"%s\": \"%s\"", j ? ", " : "", adh_load_column_name (c), v);
         }
       fprintf (fp, "}%s\n", i + 1 < n ? "," : "");
     }

@@ -1,6 +1,6 @@
 /* stress.c -- adhcoef stress: the contact stresses q_1(x), q_2(x) under
-   the punch, from (2.6) with (2.4) (src/stress.c). */
-#include <complex.h>
+   the punch (adh_stress_table, src/strip/stress-table.c): parsing and
+   printing. */
 #include <getopt.h>
 #include <math.h>
 #include <stdlib.h>
@@ -130,8 +130,8 @@ write_table (FILE *fp, const stress_table *t, const stress_args *g)
       cli_material_describe (fp, &g->s.m);
       fprintf (fp, "\",\n  \"E\": \"%s\", \"h\": \"%s\", \"R\": \"%s\", "
                "\"a\": \"%s\",\n  \"model\": \"%s\",\n  \"rows\": [\n",
-               g->s.E, g->s.h, g->s.R, g->a,
-               g->order == 2 ? "O((a/h)^2)" : "(1.4)");
+               g->s.E, g->s.h, g->s.R, g->a, g->strip ? "strip (1.1)"
+               : g->order == 2 ? "O((a/h)^2)" : "(1.4)");
     }
   else
     fputs ("x,q1,q2\n", fp);

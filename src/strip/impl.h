@@ -14,4 +14,11 @@ int _adh_const_accept (adh_ball *b, const mpfr_t v1, const mpfr_t e1,
    it was prepared for may need more before its terms turn up). */
 int _adh_strip_grow (adh_strip *st);
 
+/* q with m/(2R) = pi q exactly: q = E f/(4R), m = (pi E/2) f the
+   modulus of the problem, f = 1/(1 - nu^2) in plane strain (nu = (3 -
+   kappa)/4 for a kappa given), 1 in plane stress (strip.c).  ADH_ERANGE
+   for a material given by a tau other than 0, which fixes no nu. */
+int _adh_strip_mfac_q (mpq_t q, const adh_material *m, const mpq_t E,
+                       const mpq_t R);
+
 #endif /* ADH_STRIP_IMPL_H */

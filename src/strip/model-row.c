@@ -42,16 +42,14 @@ halfplane_ball (adh_ball *P, const adh_material *m, const mpq_t E,
         mpfr_set_zero (half, 1);
       adh_ball_set_fr_err (&d1, d, half);
       mpfr_clear (half);
-      /* m/(2R) a^2 = pi E f a^2/(4 R) */
-      adh_strip_nu_factor (f, m);
-      mpq_mul (f, f, E);
+      /* m/(2R) a^2 = pi q a^2 */
+      st = _adh_strip_mfac_q (f, m, E, R);
       mpq_mul (f, f, a);
       mpq_mul (f, f, a);
-      mpq_div (f, f, R);
-      mpq_div_2exp (f, f, 2);
       adh_ball_const_pi (&pi);
       adh_ball_mul_q (&pi, &pi, f);
-      st = adh_ball_div (P, &pi, &d1);
+      if (st == ADH_OK)
+        st = adh_ball_div (P, &pi, &d1);
     }
   adh_ball_clear (&pi);
   adh_ball_clear (&d1);
@@ -92,9 +90,8 @@ adh_load_strip_row (adh_load_row *row, const adh_material *m,
 {
   mpfr_prec_t prec;
   mpfr_t P2s, t;
-  adh_ball hp, ratio;
+  adh_ball hp;
   adh_load_row beside;
-  adh_load_opts bo;
   mpq_t eta;
   int st, dc = 0, ok;
 
@@ -107,7 +104,6 @@ adh_load_strip_row (adh_load_row *row, const adh_material *m,
   prec = adh_target_bits_for_digits (opts->digits) + 32;
   mpfr_inits2 (prec, P2s, t, (mpfr_ptr) 0);
   adh_ball_init (&hp, prec);
-  adh_ball_init (&ratio, prec);
   mpq_init (eta);
   mpq_div (eta, a, h);
   st = adh_solver_load (P2s, &dc, m, ADH_MODEL_STRIP, E, h, R, a,
@@ -125,9 +121,8 @@ adh_load_strip_row (adh_load_row *row, const adh_material *m,
       digits_str (row->eta, t, opts->digits);
       row->eta_d = mpq_get_d (eta);
       digits_str (row->P2, P2s, opts->digits);
-      /* error bound: the ball's radius (rigorous); refine once if it
-         cannot round at this precision, which the 32 guard bits make
-         rare */
+      /* error bound: the ball's radius (rigorous); 32 guard bits make
+         an undecided rounding rare, and it is reported, not retried */
       if (adh_ball_get_str (row->P2_halfplane, &hp, opts->digits) != ADH_OK)
         st = ADH_EPREC;
       mpfr_div (t, P2s, hp.mid, MPFR_RNDN);
@@ -141,9 +136,8 @@ adh_load_strip_row (adh_load_row *row, const adh_material *m,
   if (st == ADH_OK)
     {
       /* the paper's models beside, where they answer */
-      bo = *opts;
       adh_load_row_init (&beside, opts->digits);
-      ok = adh_load_eval (&beside, m, E, h, R, a, &bo) == ADH_OK;
+      ok = adh_load_eval (&beside, m, E, h, R, a, opts) == ADH_OK;
       row->model_error[0] = row->P2_paper[0] = row->paper_change[0] = '\0';
       row->P2_order2[0] = row->order2_change[0] = '\0';
       if (ok)
@@ -164,7 +158,6 @@ adh_load_strip_row (adh_load_row *row, const adh_material *m,
     }
   mpq_clear (eta);
   adh_ball_clear (&hp);
-  adh_ball_clear (&ratio);
   mpfr_clears (P2s, t, (mpfr_ptr) 0);
   return st;
 }
@@ -176,13 +169,6 @@ strip_P2 (mpfr_t P2, const adh_material *m, const mpq_t E, const mpq_t h,
 {
   int dc;
   return adh_solver_load (P2, &dc, m, ADH_MODEL_STRIP, E, h, R, a, digits);
-}
-
-/* a as an exact rational from an MPFR number (exact: binary fraction). */
-static void
-q_from_fr (mpq_t q, const mpfr_t x)
-{
-  mpfr_get_q (q, x);
 }
 
 int
@@ -232,7 +218,7 @@ adh_load_strip_solve (adh_load_row *row, const adh_material *m,
   }
   for (k = 0; st == ADH_OK && k < 40; k++)
     {
-      q_from_fr (qa, k == 0 ? a0 : a1);
+      mpfr_get_q (qa, k == 0 ? a0 : a1);   /* exact: a binary fraction */
       mpq_div (eta, qa, h);
       if (mpq_cmp_ui (eta, ADH_SOLVER_ETA_LIMIT, 1) > 0)
         {

@@ -23,16 +23,23 @@ adh_load_row_free (adh_load_row *r)
   free (r);
 }
 
+static const char *const names[ADH_LOAD_NCOLUMNS] = {
+  "a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "terms",
+  "model_error", "punch_deviation", "P2_order2", "order2_change", "K",
+  "method", "P2_paper", "paper_change"
+};
+
+const char *
+adh_load_column_name (int j)
+{
+  return j >= 0 && j < ADH_LOAD_NCOLUMNS ? names[j] : NULL;
+}
+
 const char *
 adh_load_row_get (const adh_load_row *r, const char *column, char *buf)
 {
-  static const char *const names[] = {
-    "a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "terms",
-    "model_error", "punch_deviation", "P2_order2", "order2_change", "K",
-    "method", "P2_paper", "paper_change"
-  };
-  size_t i;
-  for (i = 0; i < sizeof names / sizeof *names; i++)
+  int i;
+  for (i = 0; i < ADH_LOAD_NCOLUMNS; i++)
     if (strcmp (column, names[i]) == 0)
       break;
   switch (i)

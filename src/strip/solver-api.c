@@ -146,13 +146,10 @@ adh_solver_load (mpfr_t P2, int *digits_confirmed, const adh_material *m,
   mpfr_inits2 (p, G, pi, (mpfr_ptr) 0);
   mpq_div (eta, a, h);
   st = adh_solver_G (G, digits_confirmed, m, model, eta, digits);
-  /* P_2 = (pi E f a^2/(4 R)) G */
-  adh_strip_nu_factor (f, m);
-  mpq_mul (f, f, E);
+  /* P_2 = (m/(2R)) a^2 G = pi q a^2 G */
+  (void) _adh_strip_mfac_q (f, m, E, R);   /* the material checked above */
   mpq_mul (f, f, a);
   mpq_mul (f, f, a);
-  mpq_div (f, f, R);
-  mpq_div_2exp (f, f, 2);
   mpfr_const_pi (pi, MPFR_RNDN);
   mpfr_mul_q (pi, pi, f, MPFR_RNDN);
   mpfr_mul (P2, pi, G, MPFR_RNDN);

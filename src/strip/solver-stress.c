@@ -223,12 +223,10 @@ adh_solver_stress (double *q1, double *q2, int *digits_confirmed,
   mpq_div (eta, a, h);
   st = adh_solver_stress_Q (q1, q2, digits_confirmed, m, model, eta, u, n,
                             digits);
-  /* m a/R = (pi/2) E f a/R, f as adh_solver_load */
-  adh_strip_nu_factor (f, m);
-  mpq_mul (f, f, E);
+  /* m a/R = 2 (m/(2R)) a = 2 pi q a */
+  (void) _adh_strip_mfac_q (f, m, E, R);   /* the material checked above */
   mpq_mul (f, f, a);
-  mpq_div (f, f, R);
-  scale = (double) (SV_PI / 2 * (sv_real) mpq_get_d (f));
+  scale = (double) (2 * SV_PI * (sv_real) mpq_get_d (f));
   if (st == ADH_OK || st == ADH_EPREC)
     for (long i = 0; i < n; i++)
       {

@@ -10,21 +10,22 @@
 #include <stdlib.h>
 #include "strip/impl.h"
 
-/* The scale m a/R = pi E f a/(2R), f = adh_strip_nu_factor. */
-static void
+/* The scale m a/R = 2 (m/(2R)) a = 2 pi q a; ADH_ERANGE for a material
+   that fixes no nu. */
+static int
 scale_of (mpfr_t scale, const adh_material *m, const mpq_t E, const mpq_t R,
           const mpq_t a)
 {
-  mpq_t f;
-  mpq_init (f);
-  adh_strip_nu_factor (f, m);
-  mpq_mul (f, f, E);
-  mpq_mul (f, f, a);
-  mpq_div (f, f, R);
-  mpq_div_2exp (f, f, 1);
+  mpq_t q;
+  int st;
+  mpq_init (q);
+  st = _adh_strip_mfac_q (q, m, E, R);
+  mpq_mul (q, q, a);
+  mpq_mul_2exp (q, q, 1);
   mpfr_const_pi (scale, MPFR_RNDN);
-  mpfr_mul_q (scale, scale, f, MPFR_RNDN);
-  mpq_clear (f);
+  mpfr_mul_q (scale, scale, q, MPFR_RNDN);
+  mpq_clear (q);
+  return st;
 }
 
 /* (1.4) or the O((a/h)^2) model by the series and the double
@@ -117,7 +118,8 @@ adh_stress_table (mpfr_t scale, double *Q1, double *Q2, int *digits_confirmed,
     return ADH_ERANGE;
   if (digits_confirmed != NULL)
     *digits_confirmed = conf;
-  scale_of (scale, m, E, R, a);
+  if (scale_of (scale, m, E, R, a) != ADH_OK)
+    return ADH_ERANGE;
   if (s == ADH_OK && !mpfr_regular_p (scale))
     s = ADH_EOVERFLOW;
   return s;

@@ -18,8 +18,8 @@
 #include <stdlib.h>
 #include "strip/impl.h"
 
-void
-adh_strip_nu_factor (mpq_t f, const adh_material *m)
+static void
+nu_factor (mpq_t f, const adh_material *m)
 {
   /* f = 1/(1 - nu^2) (plane strain) or 1 (plane stress) */
   mpq_t nu;
@@ -44,6 +44,19 @@ adh_strip_nu_factor (mpq_t f, const adh_material *m)
       mpq_inv (f, f);
     }
   mpq_clear (nu);
+}
+
+int
+_adh_strip_mfac_q (mpq_t q, const adh_material *m, const mpq_t E,
+                   const mpq_t R)
+{
+  if (m->input == ADH_INPUT_TAU && !m->kappa_exact)
+    return ADH_ERANGE;
+  nu_factor (q, m);
+  mpq_mul (q, q, E);
+  mpq_div (q, q, R);
+  mpq_div_2exp (q, q, 2);
+  return ADH_OK;
 }
 
 /* chi c_12, b_1, b_2 at precision prec as balls, checked as above. */
@@ -112,11 +125,8 @@ adh_strip_init (adh_strip *st, const adh_material *m, const mpq_t E,
   adh_ball_init (&st->b1x, st->prec);
   adh_ball_init (&st->b2x, st->prec);
   adh_ball_init (&pi, st->prec);
-  /* m/(2R) = pi E f/(4 R) */
-  adh_strip_nu_factor (f, m);
-  mpq_mul (f, f, E);
-  mpq_div (f, f, R);
-  mpq_div_2exp (f, f, 2);
+  /* m/(2R) = pi f; a material given by tau is the caller's to refuse */
+  (void) _adh_strip_mfac_q (f, m, E, R);
   adh_ball_const_pi (&pi);
   adh_ball_mul_q (&st->mfac, &pi, f);
   adh_ball_clear (&pi);
