@@ -34,14 +34,6 @@ struct adh_engine
 };
 
 static void
-ball_init (adh_ball *b, mpfr_prec_t p)
-{
-  mpfr_init2 (b->mid, p);
-  b->rad = 0.0;
-  b->rad_exp = 0;
-}
-
-static void
 ball_set_abs (adh_ball *b, const mpfr_t v, double e, mpfr_prec_t p)
 {
   mpfr_set (b->mid, v, MPFR_RNDN);
@@ -102,14 +94,14 @@ state_setup (adh_engine *e, mpfr_prec_t p)
       e->e_num[i] = 0.0;
     }
   mpfr_inits2 (p, e->delta1, e->w, e->A, e->F, e->tmp, NULL);
-  ball_init (&e->tau, p);
-  ball_init (&e->delta0, p);
-  ball_init (&e->gamma0, p);
-  ball_init (&e->row.gamma, p);
-  ball_init (&e->row.delta, p);
-  ball_init (&e->row.A0, p);
-  ball_init (&e->row.r, p);
-  ball_init (&e->row.Aplus, p);
+  adh_ball_init (&e->tau, p);
+  adh_ball_init (&e->delta0, p);
+  adh_ball_init (&e->gamma0, p);
+  adh_ball_init (&e->row.gamma, p);
+  adh_ball_init (&e->row.delta, p);
+  adh_ball_init (&e->row.A0, p);
+  adh_ball_init (&e->row.r, p);
+  adh_ball_init (&e->row.Aplus, p);
   e->row.tau = &e->tau;
   e->row.delta0 = &e->delta0;
   e->row.gamma0 = &e->gamma0;
