@@ -14,6 +14,7 @@ pkgconfig_DATA = adhcoef.pc
 # One folder per module (core, emit, quad, strip); impl.h is private.
 CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
   src/core/material.c src/core/bounds.c src/core/gamma0.c \
+  src/core/gamma0-terms.c src/core/gamma0-blocks.c \
   src/core/scalars.c src/core/chain.c src/core/coef.c src/core/engine.c \
   src/core/round.c src/core/decimal.c src/core/run.c src/core/ball.c \
   src/core/ziv.c src/core/value.c
@@ -105,8 +106,9 @@ tests_audit_t_aplus_LDADD = $(TESTLIBS)
 tests_audit_t_quadrature_LDADD = $(TESTLIBS)
 tests_audit_t_residual_LDADD = $(TESTLIBS)
 tests_audit_t_run_LDADD = $(TESTLIBS)
-check_PROGRAMS += tests/core/t-gamma0
+check_PROGRAMS += tests/core/t-gamma0 tests/core/t-gamma0-blocks
 tests_core_t_gamma0_LDADD = $(TESTLIBS)
+tests_core_t_gamma0_blocks_LDADD = $(TESTLIBS)
 tests_strip_t_solver_LDADD = $(TESTLIBS)
 tests_strip_t_load_solver_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-solver-stress

@@ -225,10 +225,11 @@ typedef struct adh_engine adh_engine;
    correct bits per value (it chooses its working precision from that and
    nmax).  ADH_ELIMIT for nmax or target_bits beyond the limits.
    Cost: the constructor evaluates gamma_0 at the working precision (an
-   accelerated alternating series, about 1.31 full-precision divisions
-   per digit): measured 0.8 s at 10^4 digits, 13 s at 3 10^4, so minutes
-   (about 5) at ADH_DIGITS_LIMIT; the rows after it cost O(precision)
-   each. */
+   accelerated alternating series of about 1.31 terms per digit, summed
+   by blocks above 3000 bits: a few products by small integers per term
+   and three full-precision operations per block): measured 0.22 s at
+   10^4 digits, 2.4 s at 3 10^4, 34 s at ADH_DIGITS_LIMIT (`make bench`);
+   the rows after it cost O(precision) each. */
 int adh_engine_new (adh_engine **e, const adh_material *m, long nmax,
                     mpfr_prec_t target_bits);
 void adh_engine_free (adh_engine *e);

@@ -74,8 +74,24 @@ double _adh_rel_to_abs (const mpfr_t v, double e_rel);
 
 /* gamma_0 by the Cohen-Rodriguez Villegas-Zagier acceleration of
    2 tau sum (-1)^k/((2k+1)^2 + tau^2); rop at precision p, error bound
-   returned in absolute units of 2^-p, tau taken as exact. */
+   returned in absolute units of 2^-p, tau taken as exact (gamma0.c).
+   The dispatcher picks the block size m by the precision: the sum one
+   term at a time (gamma0-terms.c) or m terms at a time (gamma0-blocks.c,
+   m >= 1), which gives the same value within the bounds. */
 double _adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau);
+double _adh_gamma0_cvz_terms (mpfr_t rop, const mpfr_t tau);
+double _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m);
+/* Block size for precision p, 0 for one term at a time; blocks from
+   ADH_GAMMA0_BLOCKS_FROM bits. */
+#define ADH_GAMMA0_BLOCKS_FROM 3000
+unsigned long _adh_gamma0_cvz_block (mpfr_prec_t p);
+/* What the two share: the number of terms n, the working precision, d =
+   T_n(3), and the last steps with the truncation bound. */
+unsigned long _adh_gamma0_cvz_length (mpfr_prec_t p);
+mpfr_prec_t _adh_gamma0_cvz_prec (mpfr_prec_t p, unsigned long n);
+void _adh_gamma0_cvz_d (mpz_t d, unsigned long n);
+double _adh_gamma0_cvz_finish (mpfr_t rop, mpfr_t s, mpfr_t bound,
+                               const mpz_t d, const mpfr_t tau);
 
 /* The scalars of a run at precision p, with absolute bounds. */
 typedef struct

@@ -1,0 +1,338 @@
+/* gamma0-blocks.c -- the CVZ sum of gamma0.c, m terms at a time.
+
+   One term at a time costs a division at the working precision w per
+   term, n ~ p/2.54 of them: at 10^5 digits that is minutes.  gamma_0 is
+   not holonomic in tau (it has a pole at every tau = +-i(2k+1)) and tau
+   is transcendental, so neither binary splitting nor bit-burst applies;
+   what does is rectangular splitting (Smith; Johansson, "Evaluating
+   parametric holonomic sequences using rectangular splitting", 2014):
+   move the work from products of two w-bit numbers to products of a
+   w-bit number by small integers.
+
+   Blocks.  T = tau^2, q_k = (2k+1)^2, and the CVZ integers obey
+   c_k = b_k - c_{k-1}, b_{k+1} = rho_k b_k, rho_k = 2(k+n)(k-n)/((2k+1)(k+1)).
+   On a block B = [k0, k0 + len) they are therefore
+     c_k = alpha_k c_{k0-1} + sigma_k b_{k0},   alpha_k = (-1)^(k-k0+1),
+     sigma_{k0} = 1,  sigma_k = pi_k - sigma_{k-1},  pi_k = prod_{k0<=l<k} rho_l,
+   and, with Lambda = prod_{k0<=l<k0+len-1} (2l+1)(l+1) clearing the
+   denominators of sigma,
+     sum_B c_k / (T + q_k) = (Lambda c_{k0-1} U(T) + b_{k0} V(T)) / (Lambda D(T)),
+     D = prod_B (T + q_k),  U = D sum_B alpha_k/(T + q_k),
+     V = D sum_B Lambda sigma_k/(T + q_k):
+   polynomials of degree <= len in T with integer coefficients of about
+   36, 36 and 110 bits per degree (for n near 10^5).  Their values are dot
+   products of those integers with T^0..T^m, computed once; a block then
+   costs 3(m + 1) products of a w-bit number by a small integer, two
+   products of w-bit numbers and one division, and the exact steps of b
+   and c to the next block.
+
+   Error.  u = 2^-w, g_j = j u/(1 - j u).  T~ = fl(tau^2) and the powers
+   T~^j (j - 1 products) are within g_(2j-1) of tau^(2j) relatively; the
+   powers are turned into integers with a common exponent, so the dot
+   products are exact and P~ = sum p_j T~^j is within g_(2m) |P|(T) of
+   P(T), |P| the polynomial of the |p_j|.  The numerator N = Lambda c U +
+   b V is then within g_(2m) A, A = Lambda |c| |U|(T) + |b| |V|(T) >= |N|,
+   rounding it to w bits keeps it within g_(2m+1) A; Lambda D~ (positive
+   coefficients) rounded is within g_(2m+1) relatively; the quotient adds
+   u.  So the block's value is off by at most
+     [u |N| + g |N| + g (1 + u) A] / (Lambda D (1 - g)) <= (4m + 4) u A/(Lambda D)
+   with g = g_(2m+1) (and g < 2^-40); each addition to the sum adds half
+   an ulp.  A/(Lambda D) is bounded above at 64 bits from T rounded up
+   and down: |U| and |V| grow with T >= 0 and D, with positive
+   coefficients, too. */
+#include <stdlib.h>
+#include "impl.h"
+
+typedef struct
+{
+  unsigned long n, m;           /* CVZ length, block length */
+  mpz_t *D, *U, *V;             /* m + 2 coefficients each */
+  mpz_t lam, lpi, lsig, num, den, t;
+  long alpha;                   /* alpha of the block's last term */
+} block;
+
+static void
+block_init (block *B, unsigned long n, unsigned long m)
+{
+  unsigned long j;
+
+  B->n = n;
+  B->m = m;
+  B->D = malloc ((m + 2) * sizeof (mpz_t));
+  B->U = malloc ((m + 2) * sizeof (mpz_t));
+  B->V = malloc ((m + 2) * sizeof (mpz_t));
+  if (B->D == NULL || B->U == NULL || B->V == NULL)
+    abort ();
+  for (j = 0; j < m + 2; j++)
+    mpz_inits (B->D[j], B->U[j], B->V[j], NULL);
+  mpz_inits (B->lam, B->lpi, B->lsig, B->num, B->den, B->t, NULL);
+}
+
+static void
+block_clear (block *B)
+{
+  unsigned long j;
+
+  for (j = 0; j < B->m + 2; j++)
+    mpz_clears (B->D[j], B->U[j], B->V[j], NULL);
+  free (B->D);
+  free (B->U);
+  free (B->V);
+  mpz_clears (B->lam, B->lpi, B->lsig, B->num, B->den, B->t, NULL);
+}
+
+/* P <- P (T + r^2) for P of degree deg (P[deg + 1] receives the top). */
+static void
+poly_mul_linear (mpz_t *P, unsigned long deg, unsigned long r)
+{
+  unsigned long j;
+
+  mpz_set (P[deg + 1], P[deg]);
+  for (j = deg; j > 0; j--)
+    {
+      mpz_mul_ui (P[j], P[j], r);
+      mpz_mul_ui (P[j], P[j], r);
+      mpz_add (P[j], P[j], P[j - 1]);
+    }
+  mpz_mul_ui (P[0], P[0], r);
+  mpz_mul_ui (P[0], P[0], r);
+}
+
+/* x <- x rho_k = 2 x (k + n)(k - n) / ((2k + 1)(k + 1)), exactly when the
+   quotient is an integer. */
+static void
+mul_rho (mpz_t x, unsigned long k, unsigned long n)
+{
+  mpz_mul_ui (x, x, 2 * (k + n));
+  mpz_mul_ui (x, x, n - k);
+  mpz_neg (x, x);
+  mpz_divexact_ui (x, x, 2 * k + 1);
+  mpz_divexact_ui (x, x, k + 1);
+}
+
+/* D, U, V, Lambda and the step of b for the block [k0, k0 + len). */
+static void
+block_build (block *B, unsigned long k0, unsigned long len)
+{
+  unsigned long i, j, k;
+
+  mpz_set_ui (B->lam, 1);
+  for (k = k0; k + 1 < k0 + len; k++)
+    {
+      mpz_mul_ui (B->lam, B->lam, 2 * k + 1);
+      mpz_mul_ui (B->lam, B->lam, k + 1);
+    }
+  mpz_set_ui (B->num, 1);
+  mpz_set_ui (B->den, 1);
+  mpz_set (B->lpi, B->lam);
+  mpz_set (B->lsig, B->lam);
+  mpz_set_ui (B->D[0], 1);
+  B->alpha = -1;
+  for (i = 0; i < len; i++)
+    {
+      k = k0 + i;
+      /* U <- U (T + q_k) + alpha D, V <- V (T + q_k) + Lambda sigma_k D,
+         D <- D (T + q_k); U and V have degree i - 1 before. */
+      if (i > 0)
+        {
+          poly_mul_linear (B->U, i - 1, 2 * k + 1);
+          poly_mul_linear (B->V, i - 1, 2 * k + 1);
+        }
+      else
+        {
+          mpz_set_ui (B->U[0], 0);
+          mpz_set_ui (B->V[0], 0);
+        }
+      for (j = 0; j <= i; j++)
+        {
+          if (B->alpha < 0)
+            mpz_sub (B->U[j], B->U[j], B->D[j]);
+          else
+            mpz_add (B->U[j], B->U[j], B->D[j]);
+          mpz_addmul (B->V[j], B->lsig, B->D[j]);
+        }
+      poly_mul_linear (B->D, i, 2 * k + 1);
+
+      mpz_mul_ui (B->num, B->num, 2 * (k + B->n));
+      mpz_mul_ui (B->num, B->num, B->n - k);
+      mpz_neg (B->num, B->num);
+      mpz_mul_ui (B->den, B->den, 2 * k + 1);
+      mpz_mul_ui (B->den, B->den, k + 1);
+      if (i + 1 < len)
+        {
+          /* Lambda pi_{k+1}: Lambda pi_k holds den_k, so this is exact. */
+          mul_rho (B->lpi, k, B->n);
+          mpz_sub (B->lsig, B->lpi, B->lsig);
+          B->alpha = -B->alpha;
+        }
+    }
+}
+
+/* sum_j P[j] Y[j] for P of degree deg, exactly. */
+static void
+dot (mpz_t acc, const mpz_t *P, unsigned long deg, const mpz_t *Y)
+{
+  unsigned long j;
+
+  mpz_set_ui (acc, 0);
+  for (j = 0; j <= deg; j++)
+    mpz_addmul (acc, P[j], Y[j]);
+}
+
+/* An upper (rnd = MPFR_RNDU) or lower (MPFR_RNDD) bound of
+   sum |P[j]| x^j at the precision of r, for x >= 0, by Horner. */
+static void
+poly_abs_bound (mpfr_t r, const mpz_t *P, unsigned long deg, const mpfr_t x,
+                mpfr_rnd_t rnd)
+{
+  mpfr_t cf;
+  unsigned long j = deg + 1;
+
+  mpfr_init2 (cf, mpfr_get_prec (r));
+  mpfr_set_ui (r, 0, rnd);
+  while (j-- > 0)
+    {
+      mpfr_mul (r, r, x, rnd);
+      mpfr_set_z (cf, P[j], rnd == MPFR_RNDU ? MPFR_RNDA : MPFR_RNDZ);
+      mpfr_abs (cf, cf, rnd);
+      mpfr_add (r, r, cf, rnd);
+    }
+  mpfr_clear (cf);
+}
+
+/* T^0..T^m as integers Y[j] with a common exponent (T~^j = Y[j] 2^E). */
+static void
+powers (mpz_t *Y, const mpfr_t T, unsigned long m, mpfr_prec_t w)
+{
+  mpfr_t x;
+  mpfr_exp_t *ex, emin;
+  unsigned long j;
+
+  if (mpfr_zero_p (T))
+    {
+      mpz_set_ui (Y[0], 1);
+      for (j = 1; j <= m; j++)
+        mpz_set_ui (Y[j], 0);
+      return;
+    }
+  ex = malloc ((m + 1) * sizeof *ex);
+  if (ex == NULL)
+    abort ();
+  mpfr_init2 (x, w);
+  mpfr_set_ui (x, 1, MPFR_RNDN);
+  for (j = 0; j <= m; j++)
+    {
+      ex[j] = mpfr_get_z_2exp (Y[j], x);
+      mpfr_mul (x, x, T, MPFR_RNDN);
+    }
+  emin = ex[0];
+  for (j = 1; j <= m; j++)
+    if (ex[j] < emin)
+      emin = ex[j];
+  for (j = 0; j <= m; j++)
+    mpz_mul_2exp (Y[j], Y[j], (mp_bitcnt_t) (ex[j] - emin));
+  mpfr_clear (x);
+  free (ex);
+}
+
+double
+_adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m)
+{
+  mpfr_prec_t p = mpfr_get_prec (rop);
+  unsigned long n = _adh_gamma0_cvz_length (p), k0, j;
+  mpfr_prec_t w = _adh_gamma0_cvz_prec (p, n);
+  block B;
+  mpz_t *Y, d, b, c, aU, aV, aD;
+  mpfr_t T, fn, fd, v, s, bound, tup, tlo, hu, hv, hd, hc, hb, hl;
+  double e;
+
+  if (m < 1)
+    m = 1;
+  if (m > n)
+    m = n;
+  block_init (&B, n, m);
+  Y = malloc ((m + 1) * sizeof (mpz_t));
+  if (Y == NULL)
+    abort ();
+  for (j = 0; j <= m; j++)
+    mpz_init (Y[j]);
+  mpz_inits (d, b, c, aU, aV, aD, NULL);
+  mpfr_inits2 (w, T, fn, fd, v, s, NULL);
+  mpfr_inits2 (64, bound, tup, tlo, hu, hv, hd, hc, hb, hl, NULL);
+  _adh_gamma0_cvz_d (d, n);
+
+  mpfr_sqr (T, tau, MPFR_RNDN);
+  powers (Y, T, m, w);
+  /* T lies within T~ (1 +- 2^-w), w >= 64. */
+  mpfr_set (tup, T, MPFR_RNDU);
+  mpfr_mul_d (tup, tup, 1.0 + 0x1p-60, MPFR_RNDU);
+  mpfr_set (tlo, T, MPFR_RNDD);
+  mpfr_mul_d (tlo, tlo, 1.0 - 0x1p-60, MPFR_RNDD);
+
+  mpz_set_si (b, -1);
+  mpz_neg (c, d);               /* c_{-1} */
+  mpfr_set_ui (s, 0, MPFR_RNDN);
+  mpfr_set_ui (bound, 0, MPFR_RNDU);
+  for (k0 = 0; k0 < n; k0 += m)
+    {
+      unsigned long len = n - k0 < m ? n - k0 : m;
+
+      block_build (&B, k0, len);
+      dot (aU, B.U, len - 1, Y);
+      dot (aV, B.V, len - 1, Y);
+      dot (aD, B.D, len, Y);
+
+      /* The block's value (Lambda c U + b V)/(Lambda D). */
+      mpz_mul (aU, aU, B.lam);
+      mpz_mul (aU, aU, c);
+      mpz_addmul (aU, b, aV);
+      mpz_mul (aD, aD, B.lam);
+      mpfr_set_z (fn, aU, MPFR_RNDN);
+      mpfr_set_z (fd, aD, MPFR_RNDN);
+      mpfr_div (v, fn, fd, MPFR_RNDN);
+      mpfr_add (s, s, v, MPFR_RNDN);
+
+      /* bound += (4m + 4) 2^-w A/(Lambda D) + ulp(s)/2, rounded up. */
+      poly_abs_bound (hu, B.U, len - 1, tup, MPFR_RNDU);
+      poly_abs_bound (hv, B.V, len - 1, tup, MPFR_RNDU);
+      poly_abs_bound (hd, B.D, len, tlo, MPFR_RNDD);
+      mpfr_set_z (hc, c, MPFR_RNDA);
+      mpfr_abs (hc, hc, MPFR_RNDU);
+      mpfr_set_z (hb, b, MPFR_RNDA);
+      mpfr_abs (hb, hb, MPFR_RNDU);
+      mpfr_set_z (hl, B.lam, MPFR_RNDD);
+      mpfr_mul (hu, hu, hc, MPFR_RNDU);
+      mpfr_mul (hv, hv, hb, MPFR_RNDU);
+      mpfr_div (hv, hv, hl, MPFR_RNDU);
+      mpfr_add (hu, hu, hv, MPFR_RNDU);
+      mpfr_div (hu, hu, hd, MPFR_RNDU);
+      mpfr_mul_ui (hu, hu, 4 * m + 4, MPFR_RNDU);
+      mpfr_div_2ui (hu, hu, w, MPFR_RNDU);
+      mpfr_add (bound, bound, hu, MPFR_RNDU);
+      if (!mpfr_zero_p (s))
+        {
+          mpfr_set_ui_2exp (hu, 1, mpfr_get_exp (s) - w - 1, MPFR_RNDU);
+          mpfr_add (bound, bound, hu, MPFR_RNDU);
+        }
+
+      /* c_{k0+len-1} = alpha c_{k0-1} + sigma b_{k0}, then b_{k0+len}. */
+      mpz_mul (B.t, b, B.lsig);
+      mpz_divexact (B.t, B.t, B.lam);
+      if (B.alpha < 0)
+        mpz_sub (c, B.t, c);
+      else
+        mpz_add (c, B.t, c);
+      mpz_mul (b, b, B.num);
+      mpz_divexact (b, b, B.den);
+    }
+
+  e = _adh_gamma0_cvz_finish (rop, s, bound, d, tau);
+  block_clear (&B);
+  for (j = 0; j <= m; j++)
+    mpz_clear (Y[j]);
+  free (Y);
+  mpz_clears (d, b, c, aU, aV, aD, NULL);
+  mpfr_clears (T, fn, fd, v, s, bound, tup, tlo, hu, hv, hd, hc, hb, hl,
+               NULL);
+  return e;
+}

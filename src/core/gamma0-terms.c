@@ -1,0 +1,64 @@
+/* gamma0-terms.c -- the CVZ sum of gamma0.c one term at a time.
+
+   Rounding.  With working precision w, q + tau^2 is within 2.01 2^-w of
+   the truth relatively and c_k / (q + tau^2) (with c_k rounded to w bits)
+   within 4.02 2^-w; each partial sum adds half an ulp.  Both are
+   accumulated in a rounded-up bound. */
+#include <stdlib.h>
+#include "impl.h"
+
+double
+_adh_gamma0_cvz_terms (mpfr_t rop, const mpfr_t tau)
+{
+  mpfr_prec_t p = mpfr_get_prec (rop);
+  unsigned long n = _adh_gamma0_cvz_length (p), k;
+  mpfr_prec_t w = _adh_gamma0_cvz_prec (p, n);
+  mpz_t d, b, c;
+  mpfr_t tau2, a, cf, term, s, bound, tmp;
+  double e;
+
+  mpz_inits (d, b, c, NULL);
+  mpfr_inits2 (w, tau2, a, cf, term, s, NULL);
+  mpfr_inits2 (32, bound, tmp, NULL);
+  _adh_gamma0_cvz_d (d, n);
+
+  mpfr_sqr (tau2, tau, MPFR_RNDN);
+  mpz_set_si (b, -1);
+  mpz_neg (c, d);
+  mpfr_set_ui (s, 0, MPFR_RNDN);
+  mpfr_set_ui (bound, 0, MPFR_RNDU);
+  for (k = 0; k < n; k++)
+    {
+      unsigned long q = 2 * k + 1, r;
+      mpz_sub (c, b, c);
+      mpfr_add_ui (a, tau2, q * q, MPFR_RNDN);
+      /* One division rather than a reciprocal and a product (a third
+         less time): c_k rounded to w bits (exact while it fits) adds at
+         most 2^-w relatively, so the quotient is within 4.02 2^-w. */
+      mpfr_set_z (cf, c, MPFR_RNDN);
+      mpfr_div (term, cf, a, MPFR_RNDN);
+      mpfr_add (s, s, term, MPFR_RNDN);
+      /* bound += 4.02 |term| 2^-w + ulp(s)/2, rounded up. */
+      mpfr_abs (tmp, term, MPFR_RNDU);
+      mpfr_mul_d (tmp, tmp, 4.02, MPFR_RNDU);
+      mpfr_div_2ui (tmp, tmp, w, MPFR_RNDU);
+      mpfr_add (bound, bound, tmp, MPFR_RNDU);
+      if (!mpfr_zero_p (s))
+        {
+          mpfr_set_ui_2exp (tmp, 1, mpfr_get_exp (s) - w - 1, MPFR_RNDU);
+          mpfr_add (bound, bound, tmp, MPFR_RNDU);
+        }
+      /* b <- b (k + n)(k - n) / ((k + 1/2)(k + 1)), exactly. */
+      mpz_mul_si (b, b, (long) (k + n));
+      mpz_mul_si (b, b, (long) k - (long) n);
+      mpz_mul_2exp (b, b, 1);
+      r = mpz_tdiv_q_ui (b, b, (2 * k + 1) * (k + 1));
+      if (r != 0)
+        abort ();  /* the coefficients of T_n(1 - 2x) are integers */
+    }
+
+  e = _adh_gamma0_cvz_finish (rop, s, bound, d, tau);
+  mpz_clears (d, b, c, NULL);
+  mpfr_clears (tau2, a, cf, term, s, bound, tmp, NULL);
+  return e;
+}

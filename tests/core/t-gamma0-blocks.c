@@ -1,0 +1,96 @@
+/* t-gamma0-blocks.c -- the two summations of the CVZ sum for gamma_0.
+
+   gamma0-blocks.c forms the sum m terms at a time from exact polynomials
+   in tau^2 and a recurrence for the weights taken block by block;
+   gamma0-terms.c takes one term at a time, with the weights stepped one
+   by one.  Only the number of terms and the last steps are shared, so
+   their agreement checks the block algebra (the polynomials, the weight
+   steps across a block boundary, the last, shorter block) and its error
+   bound: for every tau, precision and block size (1, small, odd, larger
+   than the whole sum) the two balls must overlap and the block ball
+   must be narrow (below 2 units of 2^-p), and the dispatcher's choice
+   must be one of them.  Whether the shared truncation is right is
+   t-gamma0's business (against the digamma reference, and at 8000 digits
+   against mpmath). */
+#include "tests.h"
+#include "core/impl.h"
+
+static void
+check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p)
+{
+  static const unsigned long ms[] = { 1, 2, 3, 7, 16, 41, 1000000 };
+  mpfr_t a, b, diff, lim;
+  double ea, eb;
+
+  mpfr_inits2 (p, a, b, NULL);
+  mpfr_inits2 (64, diff, lim, NULL);
+  ea = _adh_gamma0_cvz_terms (a, tau);
+  for (size_t i = 0; i < sizeof ms / sizeof ms[0]; i++)
+    {
+      /* One block of all the terms costs O(n^3): small p only. */
+      if (ms[i] > 41 && p > 1200)
+        continue;
+      eb = _adh_gamma0_cvz_blocks (b, tau, ms[i]);
+      /* |a - b| 2^p <= ea + eb: the balls overlap. */
+      mpfr_sub (diff, a, b, MPFR_RNDA);
+      mpfr_abs (diff, diff, MPFR_RNDU);
+      mpfr_mul_2ui (diff, diff, p, MPFR_RNDU);
+      mpfr_set_d (lim, ea + eb, MPFR_RNDD);
+      if (mpfr_cmp (diff, lim) > 0)
+        mpfr_printf ("FAIL tau = %s, p = %ld, m = %lu: blocks %.30Re "
+                     "(bound %g) vs terms %.30Re (bound %g)\n", tau_s,
+                     (long) p, ms[i], b, eb, a, ea), test_fail ("(above)");
+      if (!(eb < 2.0))
+        test_fail ("tau = %s, p = %ld, m = %lu: block bound %g units",
+                   tau_s, (long) p, ms[i], eb);
+    }
+  mpfr_clears (a, b, diff, lim, NULL);
+}
+
+int
+main (void)
+{
+  static const char *taus[] = { "0", "1/1000000000000000000000000000000",
+                                "1/3", "6", "nu=3/10" };
+  static const mpfr_prec_t bits[] = { 64, 300, 1200, 5000, 20000 };
+  mpfr_t tau;
+
+  mpfr_init2 (tau, 20100);
+  for (size_t i = 0; i < sizeof taus / sizeof taus[0]; i++)
+    {
+      if (taus[i][0] == 'n')
+        {
+          /* tau = ln(3 - 4 nu)/pi for nu = 3/10: transcendental. */
+          mpfr_t pi;
+          mpfr_init2 (pi, 20100);
+          mpfr_set_ui (tau, 9, MPFR_RNDN);
+          mpfr_div_ui (tau, tau, 5, MPFR_RNDN);
+          mpfr_log (tau, tau, MPFR_RNDN);
+          mpfr_const_pi (pi, MPFR_RNDN);
+          mpfr_div (tau, tau, pi, MPFR_RNDN);
+          mpfr_clear (pi);
+        }
+      else
+        {
+          mpq_t q;
+          mpq_init (q);
+          mpq_set_str (q, taus[i], 10);
+          mpq_canonicalize (q);
+          mpfr_set_q (tau, q, MPFR_RNDN);
+          mpq_clear (q);
+        }
+      for (size_t j = 0; j < sizeof bits / sizeof bits[0]; j++)
+        if (bits[j] < 20000 || i >= 3)
+          check (taus[i], tau, bits[j]);
+    }
+  mpfr_clear (tau);
+
+  if (_adh_gamma0_cvz_block (ADH_GAMMA0_BLOCKS_FROM - 1) != 0
+      || _adh_gamma0_cvz_block (ADH_GAMMA0_BLOCKS_FROM) == 0)
+    test_fail ("the dispatcher does not switch at %d bits",
+               ADH_GAMMA0_BLOCKS_FROM);
+  printf ("gamma0 blocks: %d taus x %d precisions x 7 block sizes against "
+          "the term-by-term sum\n", (int) (sizeof taus / sizeof taus[0]),
+          (int) (sizeof bits / sizeof bits[0]));
+  return test_exit ();
+}
