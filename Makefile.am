@@ -151,6 +151,13 @@ bench_solver_CPPFLAGS = -I$(top_srcdir)/include
 bench_solver_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
 CLEANFILES += bench/solver
 bench: bench/solver
+# gamma_0 at 10^3..10^5 digits, one term at a time and by blocks.
+EXTRA_PROGRAMS += bench/gamma0
+bench_gamma0_SOURCES = bench/gamma0.c
+bench_gamma0_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src
+bench_gamma0_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
+CLEANFILES += bench/gamma0
+bench: bench/gamma0
 
 # C headers: the consumer test (tests/cli/t-header.sh compiles
 # tests/cli/header-consumer.c as C and C++ against generated headers, with the

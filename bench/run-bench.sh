@@ -12,8 +12,9 @@
 # Then adhcoef's peak RSS at D = 100, N = 1e4, 1e5, 1e6 (to /dev/null),
 # which should not grow with N, and the targets of the ratio adhcoef/plain:
 # (1000, 100) <= 1.5, (10000, 1000) <= 0.6, (1000, 10000) <= 0.9,
-# (1000000, 100) <= 0.6.  Last, bench/solver (the strip load by
-# superposition, a/h = 0.1, 1, 2, target 5 s), when built.
+# (1000000, 100) <= 0.6.  Then bench/solver (the strip load by
+# superposition, a/h = 0.1, 1, 2, target 5 s) and bench/gamma0 (gamma_0
+# to 10^5 digits, term by term against blocks), when built.
 #
 # Environment: top_builddir (default .) holds src/adhcoef and bench/plain;
 # top_srcdir (default: this script's folder's parent) holds bench/runstat.c,
@@ -22,8 +23,8 @@
 #
 # Exit status 0 unless a program failed (a MISS or differing outputs are
 # information, not failures).  The output has no timestamps or host names,
-# so it can be pasted into a note as it is.  About a minute on a 2-core
-# machine.
+# so it can be pasted into a note as it is.  About two minutes on a
+# 2-core machine.
 
 LC_ALL=C
 export LC_ALL
@@ -212,5 +213,15 @@ if [ -x "$solver" ]; then
   "$solver" || echo "bench/solver failed"
 else
   echo "bench/solver is not built (make bench/solver): strip load not timed"
+fi
+
+# gamma_0 at 10^3..10^5 digits, one term at a time and by blocks
+# (bench/gamma0.c; about a minute, most of it the 10^5 digits).
+echo
+g0=$top_builddir/bench/gamma0
+if [ -x "$g0" ]; then
+  "$g0" || echo "bench/gamma0 failed"
+else
+  echo "bench/gamma0 is not built (make bench/gamma0): gamma_0 not timed"
 fi
 exit 0
