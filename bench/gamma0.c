@@ -52,14 +52,12 @@ main (int argc, char **argv)
     {
       long dg = digits[i];
       mpfr_prec_t p = (mpfr_prec_t) (dg * 3.3219280948873623) + 1;
-      unsigned long m = _adh_gamma0_cvz_block (p);
+      unsigned long m;
       int runs = dg <= 3000 ? 5 : dg <= 10000 ? 3 : 1;
       double ta = -1.0, tb, ea = 0.0, eb;
 
       if (dg > dmax)
         break;
-      if (m == 0)
-        m = _adh_gamma0_cvz_block (ADH_GAMMA0_BLOCKS_FROM);
       mpfr_inits2 (p + 64, tau, pi, NULL);
       mpfr_inits2 (p, a, b, NULL);
       mpfr_init2 (diff, 64);
@@ -68,6 +66,9 @@ main (int argc, char **argv)
       mpfr_log (tau, tau, MPFR_RNDN);
       mpfr_const_pi (pi, MPFR_RNDN);
       mpfr_div (tau, tau, pi, MPFR_RNDN);
+      m = _adh_gamma0_cvz_block (p, tau);
+      if (m == 0)
+        m = _adh_gamma0_cvz_block (ADH_GAMMA0_BLOCKS_FROM, tau);
       if (dg <= 30000)
         ta = best (a, tau, 0, runs, &ea);
       tb = best (b, tau, m, runs, &eb);

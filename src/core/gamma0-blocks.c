@@ -36,10 +36,17 @@
    coefficients) rounded is within g_(2m+1) relatively; the quotient adds
    u.  So the block's value is off by at most
      [u |N| + g |N| + g (1 + u) A] / (Lambda D (1 - g)) <= (4m + 4) u A/(Lambda D)
-   with g = g_(2m+1) (and g < 2^-40); each addition to the sum adds half
-   an ulp.  A/(Lambda D) is bounded above at 64 bits from T rounded up
-   and down: |U| and |V| grow with T >= 0 and D, with positive
-   coefficients, too. */
+   with g = g_(2m+1): with x = (2m+1) u the left side is (4m+3) u
+   A/(Lambda D (1 - x)) and the inequality asks (8m+8) x <= 1, which
+   2^w >= 2^(p+12) n > 16 n^2 >= (8m+8)(2m+1) gives (m <= n < 2^(p+8)).
+   Each addition to the sum adds half an ulp.  A/(Lambda D) is bounded
+   above at 64 bits from bounds of T above and below (T~ (1 +- 2^(1-w))):
+   |U| and |V| grow with T >= 0 and D, with positive coefficients, too.
+
+   Cost.  The powers share one exponent, so Y[0] carries m |log2 T| more
+   bits than w: the dispatcher shortens the blocks for a tiny tau.  (A tau
+   whose square underflows MPFR's exponent range is taken as 0: the terms
+   lost are below 2^emin relatively.) */
 #include <stdlib.h>
 #include "impl.h"
 
@@ -263,11 +270,13 @@ _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m)
 
   mpfr_sqr (T, tau, MPFR_RNDN);
   powers (Y, T, m, w);
-  /* T lies within T~ (1 +- 2^-w), w >= 64. */
+  /* T = tau^2 lies within T~ (1 +- 2^(1-w)). */
   mpfr_set (tup, T, MPFR_RNDU);
-  mpfr_mul_d (tup, tup, 1.0 + 0x1p-60, MPFR_RNDU);
+  mpfr_mul_2si (hu, tup, 1 - (long) w, MPFR_RNDU);
+  mpfr_add (tup, tup, hu, MPFR_RNDU);
   mpfr_set (tlo, T, MPFR_RNDD);
-  mpfr_mul_d (tlo, tlo, 1.0 - 0x1p-60, MPFR_RNDD);
+  mpfr_mul_2si (hu, tlo, 1 - (long) w, MPFR_RNDU);
+  mpfr_sub (tlo, tlo, hu, MPFR_RNDD);
 
   mpz_set_si (b, -1);
   mpz_neg (c, d);               /* c_{-1} */

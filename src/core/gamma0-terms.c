@@ -4,7 +4,6 @@
    the truth relatively and c_k / (q + tau^2) (with c_k rounded to w bits)
    within 4.02 2^-w; each partial sum adds half an ulp.  Both are
    accumulated in a rounded-up bound. */
-#include <stdlib.h>
 #include "impl.h"
 
 double
@@ -13,11 +12,11 @@ _adh_gamma0_cvz_terms (mpfr_t rop, const mpfr_t tau)
   mpfr_prec_t p = mpfr_get_prec (rop);
   unsigned long n = _adh_gamma0_cvz_length (p), k;
   mpfr_prec_t w = _adh_gamma0_cvz_prec (p, n);
-  mpz_t d, b, c;
+  mpz_t d, b, c, q;
   mpfr_t tau2, a, cf, term, s, bound, tmp;
   double e;
 
-  mpz_inits (d, b, c, NULL);
+  mpz_inits (d, b, c, q, NULL);
   mpfr_inits2 (w, tau2, a, cf, term, s, NULL);
   mpfr_inits2 (32, bound, tmp, NULL);
   _adh_gamma0_cvz_d (d, n);
@@ -29,9 +28,12 @@ _adh_gamma0_cvz_terms (mpfr_t rop, const mpfr_t tau)
   mpfr_set_ui (bound, 0, MPFR_RNDU);
   for (k = 0; k < n; k++)
     {
-      unsigned long q = 2 * k + 1, r;
       mpz_sub (c, b, c);
-      mpfr_add_ui (a, tau2, q * q, MPFR_RNDN);
+      /* (2k+1)^2 and (2k+1)(k+1) in GMP: they pass a 32-bit unsigned
+         long from k = 32768. */
+      mpz_set_ui (q, 2 * k + 1);
+      mpz_mul_ui (q, q, 2 * k + 1);
+      mpfr_add_z (a, tau2, q, MPFR_RNDN);
       /* One division rather than a reciprocal and a product (a third
          less time): c_k rounded to w bits (exact while it fits) adds at
          most 2^-w relatively, so the quotient is within 4.02 2^-w. */
@@ -52,13 +54,14 @@ _adh_gamma0_cvz_terms (mpfr_t rop, const mpfr_t tau)
       mpz_mul_si (b, b, (long) (k + n));
       mpz_mul_si (b, b, (long) k - (long) n);
       mpz_mul_2exp (b, b, 1);
-      r = mpz_tdiv_q_ui (b, b, (2 * k + 1) * (k + 1));
-      if (r != 0)
-        abort ();  /* the coefficients of T_n(1 - 2x) are integers */
+      /* Exact: the coefficients of T_n(1 - 2x) are integers, so (2k+1)
+         divides, and then (k+1) the quotient. */
+      mpz_divexact_ui (b, b, 2 * k + 1);
+      mpz_divexact_ui (b, b, k + 1);
     }
 
   e = _adh_gamma0_cvz_finish (rop, s, bound, d, tau);
-  mpz_clears (d, b, c, NULL);
+  mpz_clears (d, b, c, q, NULL);
   mpfr_clears (tau2, a, cf, term, s, bound, tmp, NULL);
   return e;
 }

@@ -92,19 +92,34 @@ _adh_gamma0_cvz_finish (mpfr_t rop, mpfr_t s, mpfr_t bound, const mpz_t d,
    integers; above, a block of m terms costs O(m) such products (whose
    size grows with m) against two full products and a division, and
    m ~ sqrt(p)/16 + 4 balances them on the machines measured (bench/gamma0:
-   16 at 10^4 digits, 40 at 10^5). */
+   16 at 10^4 digits, 40 at 10^5).  A tiny tau makes the powers of tau^2
+   in a block span m |log2 tau^2| bits more than the precision
+   (gamma0-blocks.c): m is cut to keep that below p/2, and below 4 terms
+   a block is not worth it. */
 unsigned long
-_adh_gamma0_cvz_block (mpfr_prec_t p)
+_adh_gamma0_cvz_block (mpfr_prec_t p, const mpfr_t tau)
 {
+  unsigned long m;
+
   if (p < ADH_GAMMA0_BLOCKS_FROM)
     return 0;
-  return (unsigned long) (sqrt ((double) p) / 16.0) + 4;
+  m = (unsigned long) (sqrt ((double) p) / 16.0) + 4;
+  if (!mpfr_zero_p (tau) && mpfr_get_exp (tau) < 0)
+    {
+      /* |log2 tau^2| < 2 (1 - EXP(tau)). */
+      double span = 2.0 * (1.0 - (double) mpfr_get_exp (tau));
+      if ((double) m * span > (double) p / 2)
+        m = (unsigned long) ((double) p / (2 * span));
+      if (m < 4)
+        m = 0;
+    }
+  return m;
 }
 
 double
 _adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
 {
-  unsigned long m = _adh_gamma0_cvz_block (mpfr_get_prec (rop));
+  unsigned long m = _adh_gamma0_cvz_block (mpfr_get_prec (rop), tau);
 
   return m == 0 ? _adh_gamma0_cvz_terms (rop, tau)
     : _adh_gamma0_cvz_blocks (rop, tau, m);

@@ -81,10 +81,10 @@ double _adh_rel_to_abs (const mpfr_t v, double e_rel);
 double _adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau);
 double _adh_gamma0_cvz_terms (mpfr_t rop, const mpfr_t tau);
 double _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m);
-/* Block size for precision p, 0 for one term at a time; blocks from
-   ADH_GAMMA0_BLOCKS_FROM bits. */
+/* Block size for precision p and this tau, 0 for one term at a time;
+   blocks from ADH_GAMMA0_BLOCKS_FROM bits. */
 #define ADH_GAMMA0_BLOCKS_FROM 3000
-unsigned long _adh_gamma0_cvz_block (mpfr_prec_t p);
+unsigned long _adh_gamma0_cvz_block (mpfr_prec_t p, const mpfr_t tau);
 /* What the two share: the number of terms n, the working precision, d =
    T_n(3), and the last steps with the truncation bound. */
 unsigned long _adh_gamma0_cvz_length (mpfr_prec_t p);

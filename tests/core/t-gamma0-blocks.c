@@ -83,12 +83,28 @@ main (void)
         if (bits[j] < 20000 || i >= 3)
           check (taus[i], tau, bits[j]);
     }
-  mpfr_clear (tau);
 
-  if (_adh_gamma0_cvz_block (ADH_GAMMA0_BLOCKS_FROM - 1) != 0
-      || _adh_gamma0_cvz_block (ADH_GAMMA0_BLOCKS_FROM) == 0)
+  /* The dispatcher: blocks from ADH_GAMMA0_BLOCKS_FROM bits, shorter ones
+     for a tiny tau (the powers of tau^2 in a block span m |log2 tau^2|
+     bits), none when they would be too short. */
+  mpfr_set_ui (tau, 1, MPFR_RNDN);
+  if (_adh_gamma0_cvz_block (ADH_GAMMA0_BLOCKS_FROM - 1, tau) != 0
+      || _adh_gamma0_cvz_block (ADH_GAMMA0_BLOCKS_FROM, tau) == 0)
     test_fail ("the dispatcher does not switch at %d bits",
                ADH_GAMMA0_BLOCKS_FROM);
+  for (long ex = 1; ex <= 100000; ex *= 10)
+    {
+      unsigned long m;
+      mpfr_set_ui_2exp (tau, 1, -ex, MPFR_RNDN);
+      m = _adh_gamma0_cvz_block (20000, tau);
+      if ((double) m * 2.0 * (double) ex > 10000.0
+          || (m != 0 && m < 4) || (ex == 1 && m == 0))
+        test_fail ("tau = 2^-%ld, 20000 bits: block size %lu", ex, m);
+    }
+  /* And the blocks stay right for a tiny tau (slow but correct). */
+  mpfr_set_ui_2exp (tau, 1, -300, MPFR_RNDN);
+  check ("2^-300", tau, 1200);
+  mpfr_clear (tau);
   printf ("gamma0 blocks: %d taus x %d precisions x 7 block sizes against "
           "the term-by-term sum\n", (int) (sizeof taus / sizeof taus[0]),
           (int) (sizeof bits / sizeof bits[0]));
