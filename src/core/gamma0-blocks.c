@@ -20,7 +20,8 @@
      D = prod_B (T + q_k),  U = D sum_B alpha_k/(T + q_k),
      V = D sum_B Lambda sigma_k/(T + q_k):
    polynomials of degree <= len in T with integer coefficients of about
-   36, 36 and 110 bits per degree (for n near 10^5).  Their values are dot
+   36, 36 and 110 bits per degree (for n near 10^5; V and Lambda are then
+   divided by their common factor, which changes nothing above).  Their values are dot
    products of those integers with T^0..T^m, computed once; a block then
    costs 3(m + 1) products of a w-bit number by a small integer, two
    products of w-bit numbers and one division, and the exact steps of b
@@ -55,6 +56,7 @@ typedef struct
   unsigned long n, m;           /* CVZ length, block length */
   mpz_t *D, *U, *V;             /* m + 2 coefficients each */
   mpz_t lam, lpi, lsig, num, den, t;
+  mpz_t lamv;                   /* Lambda / g, V / g: g = gcd(V, Lambda) */
   long alpha;                   /* alpha of the block's last term */
 } block;
 
@@ -72,7 +74,7 @@ block_init (block *B, unsigned long n, unsigned long m)
     abort ();
   for (j = 0; j < m + 2; j++)
     mpz_inits (B->D[j], B->U[j], B->V[j], NULL);
-  mpz_inits (B->lam, B->lpi, B->lsig, B->num, B->den, B->t, NULL);
+  mpz_inits (B->lam, B->lpi, B->lsig, B->num, B->den, B->t, B->lamv, NULL);
 }
 
 static void
@@ -85,7 +87,7 @@ block_clear (block *B)
   free (B->D);
   free (B->U);
   free (B->V);
-  mpz_clears (B->lam, B->lpi, B->lsig, B->num, B->den, B->t, NULL);
+  mpz_clears (B->lam, B->lpi, B->lsig, B->num, B->den, B->t, B->lamv, NULL);
 }
 
 /* P <- P (T + r^2) for P of degree deg (P[deg + 1] receives the top). */
@@ -173,6 +175,16 @@ block_build (block *B, unsigned long k0, unsigned long len)
           B->alpha = -B->alpha;
         }
     }
+
+  /* V and Lambda share about a sixth of V's bits (the products of
+     consecutive integers in sigma's numerators and denominators): drop
+     them, (Lambda c U + b V)/(Lambda D) being unchanged by it. */
+  mpz_set (B->t, B->lam);
+  for (j = 0; j < len && mpz_cmp_ui (B->t, 1) != 0; j++)
+    mpz_gcd (B->t, B->t, B->V[j]);
+  mpz_divexact (B->lamv, B->lam, B->t);
+  for (j = 0; j < len; j++)
+    mpz_divexact (B->V[j], B->V[j], B->t);
 }
 
 /* sum_j P[j] Y[j] for P of degree deg, exactly. */
@@ -292,10 +304,10 @@ _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m)
       dot (aD, B.D, len, Y);
 
       /* The block's value (Lambda c U + b V)/(Lambda D). */
-      mpz_mul (aU, aU, B.lam);
+      mpz_mul (aU, aU, B.lamv);
       mpz_mul (aU, aU, c);
       mpz_addmul (aU, b, aV);
-      mpz_mul (aD, aD, B.lam);
+      mpz_mul (aD, aD, B.lamv);
       mpfr_set_z (fn, aU, MPFR_RNDN);
       mpfr_set_z (fd, aD, MPFR_RNDN);
       mpfr_div (v, fn, fd, MPFR_RNDN);
@@ -309,7 +321,7 @@ _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m)
       mpfr_abs (hc, hc, MPFR_RNDU);
       mpfr_set_z (hb, b, MPFR_RNDA);
       mpfr_abs (hb, hb, MPFR_RNDU);
-      mpfr_set_z (hl, B.lam, MPFR_RNDD);
+      mpfr_set_z (hl, B.lamv, MPFR_RNDD);
       mpfr_mul (hu, hu, hc, MPFR_RNDU);
       mpfr_mul (hv, hv, hb, MPFR_RNDU);
       mpfr_div (hv, hv, hl, MPFR_RNDU);
