@@ -127,6 +127,8 @@ EXTRA_DIST = bootstrap README.md .ci/run bench/run-bench.sh bench/runstat.c \
   docs/convergence.svg \
   data/README.md \
   data/make-data.sh $(DATA_SHIPPED)
+# t-gamma0's 8010 digits by mpmath, and the script that made them
+EXTRA_DIST += tests/core/gamma0-mpmath.txt tests/core/gamma0-mpmath.py
 
 # Sanitizer and valgrind runs of the whole suite (.ci/run uses one).
 check-valgrind:

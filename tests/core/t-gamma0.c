@@ -9,7 +9,13 @@
    must contain the reference (up to the reference's 2^-(target + 40))
    and be narrow, within 2^-(target - 8), so that containment says
    something; and the value rounded to the target must agree with the
-   reference to the target's last bits. */
+   reference to the target's last bits.
+
+   Above 3000 bits the engine sums by blocks (gamma0-blocks.c), beyond the
+   reach of the Stirling reference: there gamma_0 for nu = 3/10 (tau =
+   ln(9/5)/pi) at 26 000 bits must contain, and round to, the 8010 digits
+   in tests/core/gamma0-mpmath.txt, computed by mpmath's digamma (Euler-
+   Maclaurin with Bernoulli numbers) by tests/core/gamma0-mpmath.py. */
 #include "tests.h"
 #include "ref-digamma.h"
 
@@ -84,6 +90,75 @@ check (const char *tau_s, mpfr_prec_t target)
   adh_material_clear (&m);
 }
 
+/* The mpmath value, read as "digits" (a decimal string), for nu = 3/10. */
+static void
+check_mpmath (void)
+{
+  const char *top = getenv ("top_srcdir");
+  char path[4096], *buf;
+  FILE *f;
+  long len;
+  const mpfr_prec_t target = 26000, pr = 26500;
+  adh_material m;
+  adh_engine *e;
+  const adh_row *row;
+  mpfr_t ref, slack, x;
+  int st;
+
+  snprintf (path, sizeof path, "%s/tests/core/gamma0-mpmath.txt",
+            top != NULL ? top : ".");
+  f = fopen (path, "r");
+  if (f == NULL)
+    {
+      test_fail ("cannot open %s", path);
+      return;
+    }
+  buf = malloc (20000);
+  len = buf == NULL ? 0 : (long) fread (buf, 1, 19999, f);
+  fclose (f);
+  if (len < 8000)
+    {
+      test_fail ("%s: %ld bytes, expected 8010 digits", path, len);
+      free (buf);
+      return;
+    }
+  while (len > 0 && (buf[len - 1] == '\n' || buf[len - 1] == ' '))
+    len--;
+  buf[len] = '\0';
+  mpfr_init2 (ref, pr + 200);
+  mpfr_inits2 (64, slack, NULL);
+  mpfr_init2 (x, target);
+  if (mpfr_set_str (ref, buf, 10, MPFR_RNDN) != 0)
+    test_fail ("%s: not a number", path);
+  free (buf);
+
+  adh_material_init (&m);
+  test_material_nu (&m, "3/10");
+  st = adh_engine_new (&e, &m, 0, target);
+  if (st == ADH_OK)
+    st = adh_engine_next (e, &row);
+  while (st == ADH_EROUND)
+    st = adh_engine_refine (e, &row);
+  if (st != ADH_OK || row == NULL)
+    test_fail ("nu = 3/10, %ld bits: engine status %d", (long) target, st);
+  else
+    {
+      /* 8010 digits: the string is within 10^-8009 < 2^-26600 of gamma_0. */
+      mpfr_set_ui_2exp (slack, 1, -pr, MPFR_RNDN);
+      if (!test_ball_contains (row->gamma0, ref, slack))
+        test_fail ("nu = 3/10, %ld bits: gamma0 ball misses mpmath's value",
+                   (long) target);
+      if (adh_ball_get_fr (x, NULL, row->gamma0, MPFR_RNDN) != ADH_OK
+          || !test_close_rel (x, ref, target - 2))
+        test_fail ("nu = 3/10, %ld bits: gamma0 does not round to mpmath's "
+                   "value", (long) target);
+    }
+  if (st == ADH_OK || st == ADH_EROUND)
+    adh_engine_free (e);
+  adh_material_clear (&m);
+  mpfr_clears (ref, slack, x, NULL);
+}
+
 int
 main (void)
 {
@@ -94,7 +169,9 @@ main (void)
   for (size_t i = 0; i < sizeof taus / sizeof taus[0]; i++)
     for (size_t j = 0; j < sizeof bits / sizeof bits[0]; j++)
       check (taus[i], bits[j]);
-  printf ("gamma0: %d taus x %d precisions against the digamma reference\n",
+  check_mpmath ();
+  printf ("gamma0: %d taus x %d precisions against the digamma reference, "
+          "nu = 3/10 at 26000 bits against mpmath\n",
           (int) (sizeof taus / sizeof taus[0]),
           (int) (sizeof bits / sizeof bits[0]));
   return test_exit ();
