@@ -17,7 +17,7 @@ CORE_SOURCES = src/core/impl.h src/core/version.c src/core/rational.c \
   src/core/gamma0-terms.c src/core/gamma0-blocks.c \
   src/core/scalars.c src/core/chain.c src/core/coef.c src/core/engine.c \
   src/core/round.c src/core/decimal.c src/core/run.c src/core/ball.c \
-  src/core/ziv.c src/core/value.c
+  src/core/ziv.c src/core/value.c src/core/threads.c
 EMIT_SOURCES = src/emit/impl.h src/emit/header.c src/emit/fortran.c \
   src/emit/symbolic.c src/emit/stability.c
 QUAD_SOURCES = src/quad/quad.c
@@ -42,7 +42,7 @@ AUDIT_SOURCES = src/audit/impl.h src/audit/check.c src/audit/invariant.c \
   src/audit/run.c
 src_libadhcoef_objs_la_SOURCES += $(AUDIT_SOURCES)
 src_libadhcoef_la_SOURCES =
-src_libadhcoef_la_LIBADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
+src_libadhcoef_la_LIBADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm -lpthread
 src_libadhcoef_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
   -export-symbols-regex '^adh_'
 
@@ -82,7 +82,7 @@ CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-pkgconfig.sh tests/cli/t-reliability.sh
 CLI_TESTS += tests/cli/t-threads.sh
 TESTS = $(check_PROGRAMS) $(CLI_TESTS)
-TESTLIBS = tests/libtests.la src/libadhcoef-objs.la -lmpfr -lgmp -lm
+TESTLIBS = tests/libtests.la src/libadhcoef-objs.la -lmpfr -lgmp -lm -lpthread
 tests_libtests_la_SOURCES = tests/tests.c tests/ref-digamma.c
 tests_core_t_parse_LDADD = $(TESTLIBS)
 tests_quad_t_quad_LDADD = $(TESTLIBS)
@@ -150,14 +150,14 @@ bench: src/adhcoef bench/plain
 EXTRA_PROGRAMS += bench/solver
 bench_solver_SOURCES = bench/solver.c
 bench_solver_CPPFLAGS = -I$(top_srcdir)/include
-bench_solver_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
+bench_solver_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm -lpthread
 CLEANFILES += bench/solver
 bench: bench/solver
 # gamma_0 at 10^3..10^5 digits, one term at a time and by blocks.
 EXTRA_PROGRAMS += bench/gamma0
 bench_gamma0_SOURCES = bench/gamma0.c
 bench_gamma0_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src
-bench_gamma0_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
+bench_gamma0_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm -lpthread
 CLEANFILES += bench/gamma0
 bench: bench/gamma0
 
@@ -231,7 +231,7 @@ EXTRA_DIST += tests/fuzz/corpus
 EXTRA_PROGRAMS += docs/models
 docs_models_SOURCES = docs/models.c
 docs_models_CPPFLAGS = -I$(top_srcdir)/include
-docs_models_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm
+docs_models_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm -lpthread
 CLEANFILES += docs/models
 EXTRA_DIST += docs/models.md docs/models.svg
 models: docs/models

@@ -58,6 +58,16 @@ long adh_version_num (void);
    then relies on for its only shared state, MPFR's caches. */
 int adh_thread_safe (void);
 
+/* How many threads one call of the library may use (default 1: it starts
+   none of its own); returns the previous value, values below 1 count as
+   1.  From 2 on, gamma_0's sum above 3000 bits (in adh_engine_new,
+   adh_engine_refine, adh_run) takes a second thread when adh_thread_safe
+   is true, about 1.8 times faster at 10^5 digits; every result is the
+   same bytes whatever the number.  A process-wide setting, not itself
+   thread-safe: set it before starting threads that use the library. */
+int adh_set_threads (int threads);
+int adh_get_threads (void);
+
 enum adh_status
 {
   ADH_OK = 0,

@@ -2,7 +2,10 @@
 
    With --threads T > 1 the decimal conversion, most of the cost of a
    table, runs on T - 1 worker threads (and on the main thread when it
-   would otherwise wait) while the main thread runs the engine.
+   would otherwise wait) while the main thread runs the engine; and the
+   library may take a second thread for gamma_0 above 3000 bits
+   (adh_set_threads), most of the cost of a short table at high
+   precision.
 
    The pipeline.  The main thread copies the balls of each row into a
    batch of a bounded ring (memory flat in N), publishes full batches,
@@ -129,8 +132,9 @@ values_usage (FILE *fp)
          "  --digits D      1 <= D <= 100000 (and N * D <= 1e10)\n"
          "  --format F      csv (default), json or text\n"
          "  -o FILE         write FILE atomically instead of standard output\n"
-         "  --threads T     decimal conversion on T threads (default: the cores\n"
-         "                  available; 1 disables; the output is the same)\n"
+         "  --threads T     decimal conversion on T threads, gamma_0 on two\n"
+         "                  (default: the cores available; 1 disables; the\n"
+         "                  output is the same)\n"
          CLI_PROGRESS_HELP, fp);
 }
 
@@ -732,9 +736,13 @@ cli_values (int argc, char **argv)
                  "(N * D must not exceed 1e10)", nmax, digits);
       return CLI_USAGE;
     }
-  /* Threads need an MPFR with thread-local caches; a row or two gain
-     nothing from them. */
-  if (!mpfr_buildopt_tls_p () || nmax < 2)
+  /* Threads need an MPFR with thread-local caches.  The library's own
+     (gamma_0) serve every table; conversion threads gain nothing on a row
+     or two. */
+  if (!mpfr_buildopt_tls_p ())
+    nthreads = 1;
+  adh_set_threads ((int) nthreads);
+  if (nmax < 2)
     nthreads = 1;
   adh_material_init (&m);
   if (cli_material_resolve (&m, &flags) != CLI_OK)

@@ -48,6 +48,8 @@
    bits than w: the dispatcher shortens the blocks for a tiny tau.  (A tau
    whose square underflows MPFR's exponent range is taken as 0: the terms
    lost are below 2^emin relatively.) */
+#define _POSIX_C_SOURCE 200112L
+#include <pthread.h>
 #include <stdlib.h>
 #include "impl.h"
 
@@ -119,9 +121,11 @@ mul_rho (mpz_t x, unsigned long k, unsigned long n)
   mpz_divexact_ui (x, x, k + 1);
 }
 
-/* D, U, V, Lambda and the step of b for the block [k0, k0 + len). */
+/* Lambda, sigma's last value and the step of b for the block [k0, k0 +
+   len), and with `polys` D, U and V (a pass needs the steps of every
+   block, the polynomials of its own only). */
 static void
-block_build (block *B, unsigned long k0, unsigned long len)
+block_build (block *B, unsigned long k0, unsigned long len, int polys)
 {
   unsigned long i, j, k;
 
@@ -142,7 +146,9 @@ block_build (block *B, unsigned long k0, unsigned long len)
       k = k0 + i;
       /* U <- U (T + q_k) + alpha D, V <- V (T + q_k) + Lambda sigma_k D,
          D <- D (T + q_k); U and V have degree i - 1 before. */
-      if (i > 0)
+      if (!polys)
+        ;
+      else if (i > 0)
         {
           poly_mul_linear (B->U, i - 1, 2 * k + 1);
           poly_mul_linear (B->V, i - 1, 2 * k + 1);
@@ -152,7 +158,7 @@ block_build (block *B, unsigned long k0, unsigned long len)
           mpz_set_ui (B->U[0], 0);
           mpz_set_ui (B->V[0], 0);
         }
-      for (j = 0; j <= i; j++)
+      for (j = 0; polys && j <= i; j++)
         {
           if (B->alpha < 0)
             mpz_sub (B->U[j], B->U[j], B->D[j]);
@@ -160,7 +166,8 @@ block_build (block *B, unsigned long k0, unsigned long len)
             mpz_add (B->U[j], B->U[j], B->D[j]);
           mpz_addmul (B->V[j], B->lsig, B->D[j]);
         }
-      poly_mul_linear (B->D, i, 2 * k + 1);
+      if (polys)
+        poly_mul_linear (B->D, i, 2 * k + 1);
 
       mpz_mul_ui (B->num, B->num, 2 * (k + B->n));
       mpz_mul_ui (B->num, B->num, B->n - k);
@@ -179,6 +186,8 @@ block_build (block *B, unsigned long k0, unsigned long len)
   /* V and Lambda share about a sixth of V's bits (the products of
      consecutive integers in sigma's numerators and denominators): drop
      them, (Lambda c U + b V)/(Lambda D) being unchanged by it. */
+  if (!polys)
+    return;
   mpz_set (B->t, B->lam);
   for (j = 0; j < len && mpz_cmp_ui (B->t, 1) != 0; j++)
     mpz_gcd (B->t, B->t, B->V[j]);
@@ -254,88 +263,116 @@ powers (mpz_t *Y, const mpfr_t T, unsigned long m, mpfr_prec_t w)
   free (ex);
 }
 
-double
-_adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m)
+/* What the passes share, read-only while they run. */
+typedef struct
 {
-  mpfr_prec_t p = mpfr_get_prec (rop);
-  unsigned long n = _adh_gamma0_cvz_length (p), k0, j;
-  mpfr_prec_t w = _adh_gamma0_cvz_prec (p, n);
-  block B;
-  mpz_t *Y, d, b, c, aU, aV, aD;
-  mpfr_t T, fn, fd, v, s, bound, tup, tlo, hu, hv, hd, hc, hb, hl;
-  double e;
+  unsigned long n, m;
+  mpfr_prec_t w;
+  const mpz_t *Y;               /* the powers of T, one exponent */
+  mpfr_srcptr d_tup, d_tlo;     /* T rounded outward, 64 bits */
+  mpz_srcptr d;                 /* T_n(3) */
+  mpfr_exp_t emin, emax;        /* the caller's exponent range */
+} shared;
 
-  if (m < 1)
-    m = 1;
-  if (m > n)
-    m = n;
-  block_init (&B, n, m);
-  Y = malloc ((m + 1) * sizeof (mpz_t));
-  if (Y == NULL)
-    abort ();
-  for (j = 0; j <= m; j++)
-    mpz_init (Y[j]);
-  mpz_inits (d, b, c, aU, aV, aD, NULL);
-  mpfr_inits2 (w, T, fn, fd, v, s, NULL);
-  mpfr_inits2 (64, bound, tup, tlo, hu, hv, hd, hc, hb, hl, NULL);
-  _adh_gamma0_cvz_d (d, n);
+/* One pass over the blocks: it steps the exact weights through all of
+   them and sums those whose index has a parity in `mask` (bit q for
+   parity q) into s[q], with its bound in bound[q]. */
+typedef struct
+{
+  const shared *S;
+  int mask;
+  mpfr_t s[2], bound[2];
+} pass;
 
-  mpfr_sqr (T, tau, MPFR_RNDN);
-  powers (Y, T, m, w);
-  /* T = tau^2 lies within T~ (1 +- 2^(1-w)). */
-  mpfr_set (tup, T, MPFR_RNDU);
-  mpfr_mul_2si (hu, tup, 1 - (long) w, MPFR_RNDU);
-  mpfr_add (tup, tup, hu, MPFR_RNDU);
-  mpfr_set (tlo, T, MPFR_RNDD);
-  mpfr_mul_2si (hu, tlo, 1 - (long) w, MPFR_RNDU);
-  mpfr_sub (tlo, tlo, hu, MPFR_RNDD);
-
-  mpz_set_si (b, -1);
-  mpz_neg (c, d);               /* c_{-1} */
-  mpfr_set_ui (s, 0, MPFR_RNDN);
-  mpfr_set_ui (bound, 0, MPFR_RNDU);
-  for (k0 = 0; k0 < n; k0 += m)
+static void
+pass_init (pass *P, const shared *S, int mask)
+{
+  P->S = S;
+  P->mask = mask;
+  for (int q = 0; q < 2; q++)
     {
-      unsigned long len = n - k0 < m ? n - k0 : m;
+      mpfr_init2 (P->s[q], S->w);
+      mpfr_set_ui (P->s[q], 0, MPFR_RNDN);
+      mpfr_init2 (P->bound[q], 64);
+      mpfr_set_ui (P->bound[q], 0, MPFR_RNDU);
+    }
+}
 
-      block_build (&B, k0, len);
-      dot (aU, B.U, len - 1, Y);
-      dot (aV, B.V, len - 1, Y);
-      dot (aD, B.D, len, Y);
+static void
+pass_clear (pass *P)
+{
+  for (int q = 0; q < 2; q++)
+    mpfr_clears (P->s[q], P->bound[q], NULL);
+}
 
-      /* The block's value (Lambda c U + b V)/(Lambda D). */
-      mpz_mul (aU, aU, B.lamv);
-      mpz_mul (aU, aU, c);
-      mpz_addmul (aU, b, aV);
-      mpz_mul (aD, aD, B.lamv);
-      mpfr_set_z (fn, aU, MPFR_RNDN);
-      mpfr_set_z (fd, aD, MPFR_RNDN);
-      mpfr_div (v, fn, fd, MPFR_RNDN);
-      mpfr_add (s, s, v, MPFR_RNDN);
+/* Add block B's value (Lambda c U + b V)/(Lambda D) to s, and
+   (4m + 4) 2^-w A/(Lambda D) + ulp(s)/2 to bound, rounded up. */
+static void
+block_add (mpfr_t s, mpfr_t bound, const block *B, unsigned long len,
+           const mpz_t c, const mpz_t b, const shared *S, mpz_t *acc,
+           mpfr_t *f)
+{
+  mpfr_ptr fn = f[0], fd = f[1], v = f[2];
+  mpfr_ptr hu = f[3], hv = f[4], hd = f[5], hc = f[6], hb = f[7], hl = f[8];
 
-      /* bound += (4m + 4) 2^-w A/(Lambda D) + ulp(s)/2, rounded up. */
-      poly_abs_bound (hu, B.U, len - 1, tup, MPFR_RNDU);
-      poly_abs_bound (hv, B.V, len - 1, tup, MPFR_RNDU);
-      poly_abs_bound (hd, B.D, len, tlo, MPFR_RNDD);
-      mpfr_set_z (hc, c, MPFR_RNDA);
-      mpfr_abs (hc, hc, MPFR_RNDU);
-      mpfr_set_z (hb, b, MPFR_RNDA);
-      mpfr_abs (hb, hb, MPFR_RNDU);
-      mpfr_set_z (hl, B.lamv, MPFR_RNDD);
-      mpfr_mul (hu, hu, hc, MPFR_RNDU);
-      mpfr_mul (hv, hv, hb, MPFR_RNDU);
-      mpfr_div (hv, hv, hl, MPFR_RNDU);
-      mpfr_add (hu, hu, hv, MPFR_RNDU);
-      mpfr_div (hu, hu, hd, MPFR_RNDU);
-      mpfr_mul_ui (hu, hu, 4 * m + 4, MPFR_RNDU);
-      mpfr_div_2ui (hu, hu, w, MPFR_RNDU);
+  dot (acc[0], B->U, len - 1, S->Y);
+  dot (acc[1], B->V, len - 1, S->Y);
+  dot (acc[2], B->D, len, S->Y);
+  mpz_mul (acc[0], acc[0], B->lamv);
+  mpz_mul (acc[0], acc[0], c);
+  mpz_addmul (acc[0], b, acc[1]);
+  mpz_mul (acc[2], acc[2], B->lamv);
+  mpfr_set_z (fn, acc[0], MPFR_RNDN);
+  mpfr_set_z (fd, acc[2], MPFR_RNDN);
+  mpfr_div (v, fn, fd, MPFR_RNDN);
+  mpfr_add (s, s, v, MPFR_RNDN);
+
+  poly_abs_bound (hu, B->U, len - 1, S->d_tup, MPFR_RNDU);
+  poly_abs_bound (hv, B->V, len - 1, S->d_tup, MPFR_RNDU);
+  poly_abs_bound (hd, B->D, len, S->d_tlo, MPFR_RNDD);
+  mpfr_set_z (hc, c, MPFR_RNDA);
+  mpfr_abs (hc, hc, MPFR_RNDU);
+  mpfr_set_z (hb, b, MPFR_RNDA);
+  mpfr_abs (hb, hb, MPFR_RNDU);
+  mpfr_set_z (hl, B->lamv, MPFR_RNDD);
+  mpfr_mul (hu, hu, hc, MPFR_RNDU);
+  mpfr_mul (hv, hv, hb, MPFR_RNDU);
+  mpfr_div (hv, hv, hl, MPFR_RNDU);
+  mpfr_add (hu, hu, hv, MPFR_RNDU);
+  mpfr_div (hu, hu, hd, MPFR_RNDU);
+  mpfr_mul_ui (hu, hu, 4 * S->m + 4, MPFR_RNDU);
+  mpfr_div_2ui (hu, hu, S->w, MPFR_RNDU);
+  mpfr_add (bound, bound, hu, MPFR_RNDU);
+  if (!mpfr_zero_p (s))
+    {
+      mpfr_set_ui_2exp (hu, 1, mpfr_get_exp (s) - S->w - 1, MPFR_RNDU);
       mpfr_add (bound, bound, hu, MPFR_RNDU);
-      if (!mpfr_zero_p (s))
-        {
-          mpfr_set_ui_2exp (hu, 1, mpfr_get_exp (s) - w - 1, MPFR_RNDU);
-          mpfr_add (bound, bound, hu, MPFR_RNDU);
-        }
+    }
+}
 
+static void
+pass_run (pass *P)
+{
+  const shared *S = P->S;
+  unsigned long k0, i;
+  block B;
+  mpz_t b, c, acc[3];
+  mpfr_t f[9];
+
+  block_init (&B, S->n, S->m);
+  mpz_inits (b, c, acc[0], acc[1], acc[2], NULL);
+  for (i = 0; i < 9; i++)
+    mpfr_init2 (f[i], i < 3 ? S->w : 64);
+  mpz_set_si (b, -1);
+  mpz_neg (c, S->d);            /* c_{-1} */
+  for (k0 = 0, i = 0; k0 < S->n; k0 += S->m, i++)
+    {
+      unsigned long len = S->n - k0 < S->m ? S->n - k0 : S->m;
+      int q = (int) (i & 1), mine = (P->mask >> q) & 1;
+
+      block_build (&B, k0, len, mine);
+      if (mine)
+        block_add (P->s[q], P->bound[q], &B, len, c, b, S, acc, f);
       /* c_{k0+len-1} = alpha c_{k0-1} + sigma b_{k0}, then b_{k0+len}. */
       mpz_mul (B.t, b, B.lsig);
       mpz_divexact (B.t, B.t, B.lam);
@@ -346,14 +383,110 @@ _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m)
       mpz_mul (b, b, B.num);
       mpz_divexact (b, b, B.den);
     }
+  block_clear (&B);
+  mpz_clears (b, c, acc[0], acc[1], acc[2], NULL);
+  for (i = 0; i < 9; i++)
+    mpfr_clear (f[i]);
+}
+
+/* The second pass on its own thread: MPFR's exponent range is per thread,
+   so it takes the caller's; its thread-local caches go with it. */
+static void *
+pass_thread (void *arg)
+{
+  pass *P = arg;
+
+  mpfr_set_emin (P->S->emin);
+  mpfr_set_emax (P->S->emax);
+  pass_run (P);
+#if MPFR_VERSION_MAJOR >= 4
+  mpfr_free_cache2 (MPFR_FREE_LOCAL_CACHE);
+#endif
+  return NULL;
+}
+
+double
+_adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m,
+                        int threads)
+{
+  mpfr_prec_t p = mpfr_get_prec (rop);
+  unsigned long n = _adh_gamma0_cvz_length (p), j;
+  shared S;
+  pass P[2];
+  mpz_t *Y, d;
+  mpfr_t T, s, bound, tup, tlo, h;
+  pthread_t th;
+  int two = 0;
+  double e;
+
+  if (m < 1)
+    m = 1;
+  if (m > n)
+    m = n;
+  Y = malloc ((m + 1) * sizeof (mpz_t));
+  if (Y == NULL)
+    abort ();
+  for (j = 0; j <= m; j++)
+    mpz_init (Y[j]);
+  mpz_init (d);
+  S.n = n;
+  S.m = m;
+  S.w = _adh_gamma0_cvz_prec (p, n);
+  mpfr_inits2 (S.w, T, s, NULL);
+  mpfr_inits2 (64, bound, tup, tlo, h, NULL);
+  _adh_gamma0_cvz_d (d, n);
+
+  mpfr_sqr (T, tau, MPFR_RNDN);
+  powers (Y, T, m, S.w);
+  /* T = tau^2 lies within T~ (1 +- 2^(1-w)). */
+  mpfr_set (tup, T, MPFR_RNDU);
+  mpfr_mul_2si (h, tup, 1 - (long) S.w, MPFR_RNDU);
+  mpfr_add (tup, tup, h, MPFR_RNDU);
+  mpfr_set (tlo, T, MPFR_RNDD);
+  mpfr_mul_2si (h, tlo, 1 - (long) S.w, MPFR_RNDU);
+  mpfr_sub (tlo, tlo, h, MPFR_RNDD);
+  S.Y = (const mpz_t *) Y;
+  S.d_tup = tup;
+  S.d_tlo = tlo;
+  S.d = d;
+  S.emin = mpfr_get_emin ();
+  S.emax = mpfr_get_emax ();
+
+  /* The even blocks and the odd ones are summed apart, whether one thread
+     does both or two threads one each: the bytes do not depend on the
+     number of threads. */
+  two = threads >= 2 && n > m && mpfr_buildopt_tls_p ();
+  pass_init (&P[0], &S, two ? 1 : 3);
+  pass_init (&P[1], &S, 2);
+  if (two && pthread_create (&th, NULL, pass_thread, &P[1]) == 0)
+    {
+      pass_run (&P[0]);
+      pthread_join (th, NULL);
+    }
+  else
+    {
+      P[0].mask = 3;
+      pass_run (&P[0]);
+      mpfr_swap (P[1].s[1], P[0].s[1]);
+      mpfr_swap (P[1].bound[1], P[0].bound[1]);
+    }
+
+  /* s = s_even + s_odd: half an ulp more. */
+  mpfr_add (s, P[0].s[0], P[1].s[1], MPFR_RNDN);
+  mpfr_add (bound, P[0].bound[0], P[1].bound[1], MPFR_RNDU);
+  if (!mpfr_zero_p (s))
+    {
+      mpfr_set_ui_2exp (h, 1, mpfr_get_exp (s) - S.w - 1, MPFR_RNDU);
+      mpfr_add (bound, bound, h, MPFR_RNDU);
+    }
+  pass_clear (&P[0]);
+  pass_clear (&P[1]);
 
   e = _adh_gamma0_cvz_finish (rop, s, bound, d, tau);
-  block_clear (&B);
   for (j = 0; j <= m; j++)
     mpz_clear (Y[j]);
   free (Y);
-  mpz_clears (d, b, c, aU, aV, aD, NULL);
-  mpfr_clears (T, fn, fd, v, s, bound, tup, tlo, hu, hv, hd, hc, hb, hl,
-               NULL);
+  mpz_clear (d);
+  mpfr_clears (T, s, bound, tup, tlo, h, NULL);
   return e;
 }

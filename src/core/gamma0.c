@@ -122,5 +122,5 @@ _adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau)
   unsigned long m = _adh_gamma0_cvz_block (mpfr_get_prec (rop), tau);
 
   return m == 0 ? _adh_gamma0_cvz_terms (rop, tau)
-    : _adh_gamma0_cvz_blocks (rop, tau, m);
+    : _adh_gamma0_cvz_blocks (rop, tau, m, adh_get_threads ());
 }

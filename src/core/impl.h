@@ -77,10 +77,13 @@ double _adh_rel_to_abs (const mpfr_t v, double e_rel);
    returned in absolute units of 2^-p, tau taken as exact (gamma0.c).
    The dispatcher picks the block size m by the precision: the sum one
    term at a time (gamma0-terms.c) or m terms at a time (gamma0-blocks.c,
-   m >= 1), which gives the same value within the bounds. */
+   m >= 1), which gives the same value within the bounds; the blocks use
+   a second thread when `threads` >= 2 (adh_set_threads), with the same
+   bytes as without. */
 double _adh_gamma0_cvz (mpfr_t rop, const mpfr_t tau);
 double _adh_gamma0_cvz_terms (mpfr_t rop, const mpfr_t tau);
-double _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m);
+double _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m,
+                               int threads);
 /* Block size for precision p and this tau, 0 for one term at a time;
    blocks from ADH_GAMMA0_BLOCKS_FROM bits. */
 #define ADH_GAMMA0_BLOCKS_FROM 3000

@@ -6,7 +6,8 @@
 # overrides the program.  Exit status 0 pass, 1 fail, 77 skip.
 #
 #   - for several (N, D, material, format), stdout with --threads 2 and 4
-#     is byte-identical to --threads 1, and so is the file -o writes;
+#     is byte-identical to --threads 1, and so is the file -o writes
+#     (D = 2000 and 5000 also take gamma_0's second thread);
 #   - nu = 0 crosses the zero of delta_n near n = 605, where the engine
 #     refines; ADHCOEF_TEST_REFUSE=K makes the workers refuse the rows
 #     n = 0 mod K as if they could not round them, so that those rows go
@@ -52,6 +53,8 @@ same "kappa = 7, N = 150, D = 2000, text" --kappa 7 --nmax 150 --digits 2000 \
 same "tau = 6, N = 400, D = 45" --tau 6 --nmax 400 --digits 45
 same "tau = 0, N = 300, D = 12" --tau 0 --nmax 300 --digits 12
 same "nu = 3/10, N = 2, D = 5" --nu 3/10 --nmax 2 --digits 5
+same "nu = 3/10, N = 1, D = 5000 (gamma_0 by blocks on two threads)" \
+  --nu 3/10 --nmax 1 --digits 5000
 
 ADHCOEF_TEST_REFUSE=7
 export ADHCOEF_TEST_REFUSE

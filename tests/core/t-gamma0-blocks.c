@@ -8,8 +8,8 @@
    steps across a block boundary, the last, shorter block) and its error
    bound: for every tau, precision and block size (1, small, odd, larger
    than the whole sum) the two balls must overlap and the block ball
-   must be narrow (below 2 units of 2^-p), and the dispatcher's choice
-   must be one of them.  Whether the shared truncation is right is
+   must be narrow (below 2 units of 2^-p), two threads must give the
+   same bits as one, and the dispatcher's choice must be sensible.  Whether the shared truncation is right is
    t-gamma0's business (against the digamma reference, and at 8000 digits
    against mpmath). */
 #include "tests.h"
@@ -19,10 +19,10 @@ static void
 check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p)
 {
   static const unsigned long ms[] = { 1, 2, 3, 7, 16, 41, 1000000 };
-  mpfr_t a, b, diff, lim;
-  double ea, eb;
+  mpfr_t a, b, b2, diff, lim;
+  double ea, eb, eb2;
 
-  mpfr_inits2 (p, a, b, NULL);
+  mpfr_inits2 (p, a, b, b2, NULL);
   mpfr_inits2 (64, diff, lim, NULL);
   ea = _adh_gamma0_cvz_terms (a, tau);
   for (size_t i = 0; i < sizeof ms / sizeof ms[0]; i++)
@@ -30,7 +30,15 @@ check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p)
       /* One block of all the terms costs O(n^3): small p only. */
       if (ms[i] > 41 && p > 1200)
         continue;
-      eb = _adh_gamma0_cvz_blocks (b, tau, ms[i]);
+      eb = _adh_gamma0_cvz_blocks (b, tau, ms[i], 1);
+      /* A second thread sums the odd blocks: the same bits. */
+      eb2 = ms[i] == 3 || ms[i] == 16
+        ? _adh_gamma0_cvz_blocks (b2, tau, ms[i], 2) : eb;
+      if (ms[i] != 3 && ms[i] != 16)
+        mpfr_set (b2, b, MPFR_RNDN);
+      if (!mpfr_equal_p (b, b2) || eb != eb2)
+        test_fail ("tau = %s, p = %ld, m = %lu: two threads give another "
+                   "value or bound", tau_s, (long) p, ms[i]);
       /* |a - b| 2^p <= ea + eb: the balls overlap. */
       mpfr_sub (diff, a, b, MPFR_RNDA);
       mpfr_abs (diff, diff, MPFR_RNDU);
@@ -44,7 +52,7 @@ check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p)
         test_fail ("tau = %s, p = %ld, m = %lu: block bound %g units",
                    tau_s, (long) p, ms[i], eb);
     }
-  mpfr_clears (a, b, diff, lim, NULL);
+  mpfr_clears (a, b, b2, diff, lim, NULL);
 }
 
 int
