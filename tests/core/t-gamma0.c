@@ -19,6 +19,22 @@
 #include "tests.h"
 #include "ref-digamma.h"
 
+/* Row 0 of a new engine for m at target bits, refined until it rounds;
+   *e is NULL or an engine to free, whatever the status. */
+static int
+row0 (adh_engine **e, const adh_material *m, mpfr_prec_t target,
+      const adh_row **row)
+{
+  int st = adh_engine_new (e, m, 0, target);
+
+  *row = NULL;
+  if (st == ADH_OK)
+    st = adh_engine_next (*e, row);
+  while (st == ADH_EROUND)
+    st = adh_engine_refine (*e, row);
+  return st;
+}
+
 static void
 check (const char *tau_s, mpfr_prec_t target)
 {
@@ -37,17 +53,12 @@ check (const char *tau_s, mpfr_prec_t target)
       adh_material_clear (&m);
       return;
     }
-  st = adh_engine_new (&e, &m, 0, target);
-  if (st == ADH_OK)
-    st = adh_engine_next (e, &row);
-  while (st == ADH_EROUND)
-    st = adh_engine_refine (e, &row);
+  st = row0 (&e, &m, target, &row);
   if (st != ADH_OK || row == NULL)
     {
       test_fail ("tau = %s, %ld bits: engine status %d", tau_s, (long) target,
                  st);
-      if (st == ADH_OK || st == ADH_EROUND)
-        adh_engine_free (e);
+      adh_engine_free (e);
       adh_material_clear (&m);
       return;
     }
@@ -134,11 +145,7 @@ check_mpmath (void)
 
   adh_material_init (&m);
   test_material_nu (&m, "3/10");
-  st = adh_engine_new (&e, &m, 0, target);
-  if (st == ADH_OK)
-    st = adh_engine_next (e, &row);
-  while (st == ADH_EROUND)
-    st = adh_engine_refine (e, &row);
+  st = row0 (&e, &m, target, &row);
   if (st != ADH_OK || row == NULL)
     test_fail ("nu = 3/10, %ld bits: engine status %d", (long) target, st);
   else
@@ -153,8 +160,7 @@ check_mpmath (void)
         test_fail ("nu = 3/10, %ld bits: gamma0 does not round to mpmath's "
                    "value", (long) target);
     }
-  if (st == ADH_OK || st == ADH_EROUND)
-    adh_engine_free (e);
+  adh_engine_free (e);
   adh_material_clear (&m);
   mpfr_clears (ref, slack, x, NULL);
 }
