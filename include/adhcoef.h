@@ -238,8 +238,9 @@ typedef struct adh_engine adh_engine;
    accelerated alternating series of about 1.31 terms per digit, summed
    by blocks above 3000 bits: a few products by small integers per term
    and three full-precision operations per block): measured 0.22 s at
-   10^4 digits, 2.4 s at 3 10^4, 34 s at ADH_DIGITS_LIMIT (`make bench`);
-   the rows after it cost O(precision) each. */
+   10^4 digits, 2.4 s at 3 10^4, 34 s at ADH_DIGITS_LIMIT, 19 s with a
+   second thread (adh_set_threads; `make bench`); the rows after it cost
+   O(precision) each. */
 int adh_engine_new (adh_engine **e, const adh_material *m, long nmax,
                     mpfr_prec_t target_bits);
 void adh_engine_free (adh_engine *e);
