@@ -21,8 +21,9 @@
      V = D sum_B Lambda sigma_k/(T + q_k):
    polynomials of degree <= len in T with integer coefficients of about
    36, 36 and 110 bits per degree (for n near 10^5; V and Lambda are then
-   divided by their common factor, which changes nothing above).  Their values are dot
-   products of those integers with T^0..T^m, computed once; a block then
+   divided by their common factor, which changes nothing above).  Their
+   values are dot products of those integers with T^0..T^m, computed
+   once; a block then
    costs 3(m + 1) products of a w-bit number by a small integer, two
    products of w-bit numbers and one division, and the exact steps of b
    and c to the next block.
@@ -109,16 +110,49 @@ poly_mul_linear (mpz_t *P, unsigned long deg, unsigned long r)
   mpz_mul_ui (P[0], P[0], r);
 }
 
-/* x <- x rho_k = 2 x (k + n)(k - n) / ((2k + 1)(k + 1)), exactly when the
-   quotient is an integer. */
+/* Term i = k - k0 of the block into its polynomials: U <- U (T + q_k)
+   + alpha_k D, V <- V (T + q_k) + Lambda sigma_k D, D <- D (T + q_k);
+   U and V have degree i - 1 before, D degree i. */
 static void
-mul_rho (mpz_t x, unsigned long k, unsigned long n)
+block_add_term (block *B, unsigned long i, unsigned long k)
 {
-  mpz_mul_ui (x, x, 2 * (k + n));
-  mpz_mul_ui (x, x, n - k);
-  mpz_neg (x, x);
-  mpz_divexact_ui (x, x, 2 * k + 1);
-  mpz_divexact_ui (x, x, k + 1);
+  unsigned long j;
+
+  if (i > 0)
+    {
+      poly_mul_linear (B->U, i - 1, 2 * k + 1);
+      poly_mul_linear (B->V, i - 1, 2 * k + 1);
+    }
+  else
+    {
+      mpz_set_ui (B->U[0], 0);
+      mpz_set_ui (B->V[0], 0);
+    }
+  for (j = 0; j <= i; j++)
+    {
+      if (B->alpha < 0)
+        mpz_sub (B->U[j], B->U[j], B->D[j]);
+      else
+        mpz_add (B->U[j], B->U[j], B->D[j]);
+      mpz_addmul (B->V[j], B->lsig, B->D[j]);
+    }
+  poly_mul_linear (B->D, i, 2 * k + 1);
+}
+
+/* V and Lambda share about a sixth of V's bits (the products of
+   consecutive integers in sigma's numerators and denominators): drop
+   them, (Lambda c U + b V)/(Lambda D) being unchanged by it. */
+static void
+block_reduce_v (block *B, unsigned long len)
+{
+  unsigned long j;
+
+  mpz_set (B->t, B->lam);
+  for (j = 0; j < len && mpz_cmp_ui (B->t, 1) != 0; j++)
+    mpz_gcd (B->t, B->t, B->V[j]);
+  mpz_divexact (B->lamv, B->lam, B->t);
+  for (j = 0; j < len; j++)
+    mpz_divexact (B->V[j], B->V[j], B->t);
 }
 
 /* Lambda, sigma's last value and the step of b for the block [k0, k0 +
@@ -127,7 +161,7 @@ mul_rho (mpz_t x, unsigned long k, unsigned long n)
 static void
 block_build (block *B, unsigned long k0, unsigned long len, int polys)
 {
-  unsigned long i, j, k;
+  unsigned long i, k;
 
   mpz_set_ui (B->lam, 1);
   for (k = k0; k + 1 < k0 + len; k++)
@@ -144,31 +178,8 @@ block_build (block *B, unsigned long k0, unsigned long len, int polys)
   for (i = 0; i < len; i++)
     {
       k = k0 + i;
-      /* U <- U (T + q_k) + alpha D, V <- V (T + q_k) + Lambda sigma_k D,
-         D <- D (T + q_k); U and V have degree i - 1 before. */
-      if (!polys)
-        ;
-      else if (i > 0)
-        {
-          poly_mul_linear (B->U, i - 1, 2 * k + 1);
-          poly_mul_linear (B->V, i - 1, 2 * k + 1);
-        }
-      else
-        {
-          mpz_set_ui (B->U[0], 0);
-          mpz_set_ui (B->V[0], 0);
-        }
-      for (j = 0; polys && j <= i; j++)
-        {
-          if (B->alpha < 0)
-            mpz_sub (B->U[j], B->U[j], B->D[j]);
-          else
-            mpz_add (B->U[j], B->U[j], B->D[j]);
-          mpz_addmul (B->V[j], B->lsig, B->D[j]);
-        }
       if (polys)
-        poly_mul_linear (B->D, i, 2 * k + 1);
-
+        block_add_term (B, i, k);
       mpz_mul_ui (B->num, B->num, 2 * (k + B->n));
       mpz_mul_ui (B->num, B->num, B->n - k);
       mpz_neg (B->num, B->num);
@@ -177,23 +188,13 @@ block_build (block *B, unsigned long k0, unsigned long len, int polys)
       if (i + 1 < len)
         {
           /* Lambda pi_{k+1}: Lambda pi_k holds den_k, so this is exact. */
-          mul_rho (B->lpi, k, B->n);
+          _adh_gamma0_cvz_rho (B->lpi, k, B->n);
           mpz_sub (B->lsig, B->lpi, B->lsig);
           B->alpha = -B->alpha;
         }
     }
-
-  /* V and Lambda share about a sixth of V's bits (the products of
-     consecutive integers in sigma's numerators and denominators): drop
-     them, (Lambda c U + b V)/(Lambda D) being unchanged by it. */
-  if (!polys)
-    return;
-  mpz_set (B->t, B->lam);
-  for (j = 0; j < len && mpz_cmp_ui (B->t, 1) != 0; j++)
-    mpz_gcd (B->t, B->t, B->V[j]);
-  mpz_divexact (B->lamv, B->lam, B->t);
-  for (j = 0; j < len; j++)
-    mpz_divexact (B->V[j], B->V[j], B->t);
+  if (polys)
+    block_reduce_v (B, len);
 }
 
 /* sum_j P[j] Y[j] for P of degree deg, exactly. */
@@ -269,7 +270,7 @@ typedef struct
   unsigned long n, m;
   mpfr_prec_t w;
   const mpz_t *Y;               /* the powers of T, one exponent */
-  mpfr_srcptr d_tup, d_tlo;     /* T rounded outward, 64 bits */
+  mpfr_srcptr tup, tlo;         /* T rounded outward, 64 bits */
   mpz_srcptr d;                 /* T_n(3) */
   mpfr_exp_t emin, emax;        /* the caller's exponent range */
 } shared;
@@ -305,49 +306,66 @@ pass_clear (pass *P)
     mpfr_clears (P->s[q], P->bound[q], NULL);
 }
 
+/* What block_add works in: the three dot products, the value at w bits
+   and its bound at 64. */
+typedef struct
+{
+  mpz_t aU, aV, aD;
+  mpfr_t fn, fd, v;
+  mpfr_t hu, hv, hd, hc, hb, hl;
+} scratch;
+
+static void
+scratch_init (scratch *X, mpfr_prec_t w)
+{
+  mpz_inits (X->aU, X->aV, X->aD, NULL);
+  mpfr_inits2 (w, X->fn, X->fd, X->v, NULL);
+  mpfr_inits2 (64, X->hu, X->hv, X->hd, X->hc, X->hb, X->hl, NULL);
+}
+
+static void
+scratch_clear (scratch *X)
+{
+  mpz_clears (X->aU, X->aV, X->aD, NULL);
+  mpfr_clears (X->fn, X->fd, X->v, X->hu, X->hv, X->hd, X->hc, X->hb, X->hl,
+               NULL);
+}
+
 /* Add block B's value (Lambda c U + b V)/(Lambda D) to s, and
    (4m + 4) 2^-w A/(Lambda D) + ulp(s)/2 to bound, rounded up. */
 static void
 block_add (mpfr_t s, mpfr_t bound, const block *B, unsigned long len,
-           const mpz_t c, const mpz_t b, const shared *S, mpz_t *acc,
-           mpfr_t *f)
+           const mpz_t c, const mpz_t b, const shared *S, scratch *X)
 {
-  mpfr_ptr fn = f[0], fd = f[1], v = f[2];
-  mpfr_ptr hu = f[3], hv = f[4], hd = f[5], hc = f[6], hb = f[7], hl = f[8];
+  dot (X->aU, B->U, len - 1, S->Y);
+  dot (X->aV, B->V, len - 1, S->Y);
+  dot (X->aD, B->D, len, S->Y);
+  mpz_mul (X->aU, X->aU, B->lamv);
+  mpz_mul (X->aU, X->aU, c);
+  mpz_addmul (X->aU, b, X->aV);
+  mpz_mul (X->aD, X->aD, B->lamv);
+  mpfr_set_z (X->fn, X->aU, MPFR_RNDN);
+  mpfr_set_z (X->fd, X->aD, MPFR_RNDN);
+  mpfr_div (X->v, X->fn, X->fd, MPFR_RNDN);
+  mpfr_add (s, s, X->v, MPFR_RNDN);
 
-  dot (acc[0], B->U, len - 1, S->Y);
-  dot (acc[1], B->V, len - 1, S->Y);
-  dot (acc[2], B->D, len, S->Y);
-  mpz_mul (acc[0], acc[0], B->lamv);
-  mpz_mul (acc[0], acc[0], c);
-  mpz_addmul (acc[0], b, acc[1]);
-  mpz_mul (acc[2], acc[2], B->lamv);
-  mpfr_set_z (fn, acc[0], MPFR_RNDN);
-  mpfr_set_z (fd, acc[2], MPFR_RNDN);
-  mpfr_div (v, fn, fd, MPFR_RNDN);
-  mpfr_add (s, s, v, MPFR_RNDN);
-
-  poly_abs_bound (hu, B->U, len - 1, S->d_tup, MPFR_RNDU);
-  poly_abs_bound (hv, B->V, len - 1, S->d_tup, MPFR_RNDU);
-  poly_abs_bound (hd, B->D, len, S->d_tlo, MPFR_RNDD);
-  mpfr_set_z (hc, c, MPFR_RNDA);
-  mpfr_abs (hc, hc, MPFR_RNDU);
-  mpfr_set_z (hb, b, MPFR_RNDA);
-  mpfr_abs (hb, hb, MPFR_RNDU);
-  mpfr_set_z (hl, B->lamv, MPFR_RNDD);
-  mpfr_mul (hu, hu, hc, MPFR_RNDU);
-  mpfr_mul (hv, hv, hb, MPFR_RNDU);
-  mpfr_div (hv, hv, hl, MPFR_RNDU);
-  mpfr_add (hu, hu, hv, MPFR_RNDU);
-  mpfr_div (hu, hu, hd, MPFR_RNDU);
-  mpfr_mul_ui (hu, hu, 4 * S->m + 4, MPFR_RNDU);
-  mpfr_div_2ui (hu, hu, S->w, MPFR_RNDU);
-  mpfr_add (bound, bound, hu, MPFR_RNDU);
-  if (!mpfr_zero_p (s))
-    {
-      mpfr_set_ui_2exp (hu, 1, mpfr_get_exp (s) - S->w - 1, MPFR_RNDU);
-      mpfr_add (bound, bound, hu, MPFR_RNDU);
-    }
+  poly_abs_bound (X->hu, B->U, len - 1, S->tup, MPFR_RNDU);
+  poly_abs_bound (X->hv, B->V, len - 1, S->tup, MPFR_RNDU);
+  poly_abs_bound (X->hd, B->D, len, S->tlo, MPFR_RNDD);
+  mpfr_set_z (X->hc, c, MPFR_RNDA);
+  mpfr_abs (X->hc, X->hc, MPFR_RNDU);
+  mpfr_set_z (X->hb, b, MPFR_RNDA);
+  mpfr_abs (X->hb, X->hb, MPFR_RNDU);
+  mpfr_set_z (X->hl, B->lamv, MPFR_RNDD);
+  mpfr_mul (X->hu, X->hu, X->hc, MPFR_RNDU);
+  mpfr_mul (X->hv, X->hv, X->hb, MPFR_RNDU);
+  mpfr_div (X->hv, X->hv, X->hl, MPFR_RNDU);
+  mpfr_add (X->hu, X->hu, X->hv, MPFR_RNDU);
+  mpfr_div (X->hu, X->hu, X->hd, MPFR_RNDU);
+  mpfr_mul_ui (X->hu, X->hu, 4 * S->m + 4, MPFR_RNDU);
+  mpfr_div_2ui (X->hu, X->hu, S->w, MPFR_RNDU);
+  mpfr_add (bound, bound, X->hu, MPFR_RNDU);
+  _adh_gamma0_cvz_half_ulp (bound, s, X->hu);
 }
 
 static void
@@ -356,13 +374,12 @@ pass_run (pass *P)
   const shared *S = P->S;
   unsigned long k0, i;
   block B;
-  mpz_t b, c, acc[3];
-  mpfr_t f[9];
+  scratch X;
+  mpz_t b, c;
 
   block_init (&B, S->n, S->m);
-  mpz_inits (b, c, acc[0], acc[1], acc[2], NULL);
-  for (i = 0; i < 9; i++)
-    mpfr_init2 (f[i], i < 3 ? S->w : 64);
+  scratch_init (&X, S->w);
+  mpz_inits (b, c, NULL);
   mpz_set_si (b, -1);
   mpz_neg (c, S->d);            /* c_{-1} */
   for (k0 = 0, i = 0; k0 < S->n; k0 += S->m, i++)
@@ -372,7 +389,7 @@ pass_run (pass *P)
 
       block_build (&B, k0, len, mine);
       if (mine)
-        block_add (P->s[q], P->bound[q], &B, len, c, b, S, acc, f);
+        block_add (P->s[q], P->bound[q], &B, len, c, b, S, &X);
       /* c_{k0+len-1} = alpha c_{k0-1} + sigma b_{k0}, then b_{k0+len}. */
       mpz_mul (B.t, b, B.lsig);
       mpz_divexact (B.t, B.t, B.lam);
@@ -384,9 +401,8 @@ pass_run (pass *P)
       mpz_divexact (b, b, B.den);
     }
   block_clear (&B);
-  mpz_clears (b, c, acc[0], acc[1], acc[2], NULL);
-  for (i = 0; i < 9; i++)
-    mpfr_clear (f[i]);
+  scratch_clear (&X);
+  mpz_clears (b, c, NULL);
 }
 
 /* The second pass on its own thread: MPFR's exponent range is per thread,
@@ -446,8 +462,8 @@ _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m,
   mpfr_mul_2si (h, tlo, 1 - (long) S.w, MPFR_RNDU);
   mpfr_sub (tlo, tlo, h, MPFR_RNDD);
   S.Y = (const mpz_t *) Y;
-  S.d_tup = tup;
-  S.d_tlo = tlo;
+  S.tup = tup;
+  S.tlo = tlo;
   S.d = d;
   S.emin = mpfr_get_emin ();
   S.emax = mpfr_get_emax ();
@@ -474,11 +490,7 @@ _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m,
   /* s = s_even + s_odd: half an ulp more. */
   mpfr_add (s, P[0].s[0], P[1].s[1], MPFR_RNDN);
   mpfr_add (bound, P[0].bound[0], P[1].bound[1], MPFR_RNDU);
-  if (!mpfr_zero_p (s))
-    {
-      mpfr_set_ui_2exp (h, 1, mpfr_get_exp (s) - S.w - 1, MPFR_RNDU);
-      mpfr_add (bound, bound, h, MPFR_RNDU);
-    }
+  _adh_gamma0_cvz_half_ulp (bound, s, h);
   pass_clear (&P[0]);
   pass_clear (&P[1]);
 

@@ -45,19 +45,8 @@ _adh_gamma0_cvz_terms (mpfr_t rop, const mpfr_t tau)
       mpfr_mul_d (tmp, tmp, 4.02, MPFR_RNDU);
       mpfr_div_2ui (tmp, tmp, w, MPFR_RNDU);
       mpfr_add (bound, bound, tmp, MPFR_RNDU);
-      if (!mpfr_zero_p (s))
-        {
-          mpfr_set_ui_2exp (tmp, 1, mpfr_get_exp (s) - w - 1, MPFR_RNDU);
-          mpfr_add (bound, bound, tmp, MPFR_RNDU);
-        }
-      /* b <- b (k + n)(k - n) / ((k + 1/2)(k + 1)), exactly. */
-      mpz_mul_si (b, b, (long) (k + n));
-      mpz_mul_si (b, b, (long) k - (long) n);
-      mpz_mul_2exp (b, b, 1);
-      /* Exact: the coefficients of T_n(1 - 2x) are integers, so (2k+1)
-         divides, and then (k+1) the quotient. */
-      mpz_divexact_ui (b, b, 2 * k + 1);
-      mpz_divexact_ui (b, b, k + 1);
+      _adh_gamma0_cvz_half_ulp (bound, s, tmp);
+      _adh_gamma0_cvz_rho (b, k, n);   /* b_{k+1}, exactly */
     }
 
   e = _adh_gamma0_cvz_finish (rop, s, bound, d, tau);

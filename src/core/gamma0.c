@@ -57,6 +57,33 @@ _adh_gamma0_cvz_d (mpz_t d, unsigned long n)
   mpz_clears (t0, t1, NULL);
 }
 
+/* x <- x rho_k = 2 x (k + n)(k - n) / ((2k + 1)(k + 1)) (b_{k+1} from b_k),
+   exactly when the quotient is an integer, as it is for b (the
+   coefficients of T_n(1 - 2x) are integers): then 2k + 1 divides, and
+   k + 1 the quotient.  In two steps each, which a 32-bit unsigned long
+   also holds. */
+void
+_adh_gamma0_cvz_rho (mpz_t x, unsigned long k, unsigned long n)
+{
+  mpz_mul_ui (x, x, 2 * (k + n));
+  mpz_mul_ui (x, x, n - k);
+  mpz_neg (x, x);
+  mpz_divexact_ui (x, x, 2 * k + 1);
+  mpz_divexact_ui (x, x, k + 1);
+}
+
+/* bound += ulp(s)/2 at the precision of s, rounded up (one rounding of
+   s); tmp is scratch. */
+void
+_adh_gamma0_cvz_half_ulp (mpfr_t bound, const mpfr_t s, mpfr_t tmp)
+{
+  if (mpfr_zero_p (s))
+    return;
+  mpfr_set_ui_2exp (tmp, 1, mpfr_get_exp (s) - mpfr_get_prec (s) - 1,
+                    MPFR_RNDU);
+  mpfr_add (bound, bound, tmp, MPFR_RNDU);
+}
+
 /* gamma_0 = 2 tau s / d from the sum s at precision w, whose error is at
    most `bound` (absolute); returns the error of rop in units of 2^-p:
    |2 tau| bound / d, plus the rounding of the division (relative 2^-w of

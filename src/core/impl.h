@@ -89,10 +89,13 @@ double _adh_gamma0_cvz_blocks (mpfr_t rop, const mpfr_t tau, unsigned long m,
 #define ADH_GAMMA0_BLOCKS_FROM 3000
 unsigned long _adh_gamma0_cvz_block (mpfr_prec_t p, const mpfr_t tau);
 /* What the two share: the number of terms n, the working precision, d =
-   T_n(3), and the last steps with the truncation bound. */
+   T_n(3), the step b_{k+1} = rho_k b_k, the half ulp of a rounded sum,
+   and the last steps with the truncation bound. */
 unsigned long _adh_gamma0_cvz_length (mpfr_prec_t p);
 mpfr_prec_t _adh_gamma0_cvz_prec (mpfr_prec_t p, unsigned long n);
 void _adh_gamma0_cvz_d (mpz_t d, unsigned long n);
+void _adh_gamma0_cvz_rho (mpz_t x, unsigned long k, unsigned long n);
+void _adh_gamma0_cvz_half_ulp (mpfr_t bound, const mpfr_t s, mpfr_t tmp);
 double _adh_gamma0_cvz_finish (mpfr_t rop, mpfr_t s, mpfr_t bound,
                                const mpz_t d, const mpfr_t tau);
 

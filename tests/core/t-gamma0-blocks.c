@@ -31,14 +31,15 @@ check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p)
       if (ms[i] > 41 && p > 1200)
         continue;
       eb = _adh_gamma0_cvz_blocks (b, tau, ms[i], 1);
-      /* A second thread sums the odd blocks: the same bits. */
-      eb2 = ms[i] == 3 || ms[i] == 16
-        ? _adh_gamma0_cvz_blocks (b2, tau, ms[i], 2) : eb;
-      if (ms[i] != 3 && ms[i] != 16)
-        mpfr_set (b2, b, MPFR_RNDN);
-      if (!mpfr_equal_p (b, b2) || eb != eb2)
-        test_fail ("tau = %s, p = %ld, m = %lu: two threads give another "
-                   "value or bound", tau_s, (long) p, ms[i]);
+      /* A second thread sums the odd blocks: the same bits (for two
+         block sizes, to keep the test short). */
+      if (ms[i] == 3 || ms[i] == 16)
+        {
+          eb2 = _adh_gamma0_cvz_blocks (b2, tau, ms[i], 2);
+          if (!mpfr_equal_p (b, b2) || eb != eb2)
+            test_fail ("tau = %s, p = %ld, m = %lu: two threads give "
+                       "another value or bound", tau_s, (long) p, ms[i]);
+        }
       /* |a - b| 2^p <= ea + eb: the balls overlap. */
       mpfr_sub (diff, a, b, MPFR_RNDA);
       mpfr_abs (diff, diff, MPFR_RNDU);
