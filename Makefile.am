@@ -148,14 +148,14 @@ bench: src/adhcoef bench/plain
 .PHONY: bench check-valgrind
 # The superposition solver's strip load (bench/run-bench.sh's last block).
 EXTRA_PROGRAMS += bench/solver
-bench_solver_SOURCES = bench/solver.c
+bench_solver_SOURCES = bench/solver.c bench/now.h
 bench_solver_CPPFLAGS = -I$(top_srcdir)/include
 bench_solver_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm -lpthread
 CLEANFILES += bench/solver
 bench: bench/solver
 # gamma_0 at 10^3..10^5 digits, one term at a time and by blocks.
 EXTRA_PROGRAMS += bench/gamma0
-bench_gamma0_SOURCES = bench/gamma0.c
+bench_gamma0_SOURCES = bench/gamma0.c bench/now.h
 bench_gamma0_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src
 bench_gamma0_LDADD = src/libadhcoef-objs.la -lmpfr -lgmp -lm -lpthread
 CLEANFILES += bench/gamma0

@@ -11,16 +11,8 @@
 #define _POSIX_C_SOURCE 200112L
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 #include "core/impl.h"
-
-static double
-now (void)
-{
-  struct timespec t;
-  clock_gettime (CLOCK_MONOTONIC, &t);
-  return (double) t.tv_sec + 1e-9 * (double) t.tv_nsec;
-}
+#include "now.h"
 
 /* Best wall time of `runs` evaluations; the last result stays in rop. */
 static double

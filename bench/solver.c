@@ -5,17 +5,9 @@
    solver fails. */
 #define _POSIX_C_SOURCE 200112L
 #include <stdio.h>
-#include <time.h>
 #include "adhcoef.h"
 #include "adhcoef_strip.h"
-
-static double
-now (void)
-{
-  struct timespec t;
-  clock_gettime (CLOCK_MONOTONIC, &t);
-  return (double) t.tv_sec + 1e-9 * (double) t.tv_nsec;
-}
+#include "now.h"
 
 int
 main (void)
