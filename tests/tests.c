@@ -152,6 +152,20 @@ test_table_compute (test_table *t, const adh_material *m, long nmax,
   return adh_run (m, nmax, target_bits, table_row, &c);
 }
 
+int
+test_table_for_nu (test_table *t, adh_material *m, const char *nu, long nmax,
+                   mpfr_prec_t target_bits)
+{
+  adh_material_init (m);
+  test_material_nu (m, nu);
+  if (test_table_compute (t, m, nmax, target_bits, 0) == ADH_OK)
+    return 1;
+  test_fail ("nu = %s: engine failed", nu);
+  test_table_clear (t);
+  adh_material_clear (m);
+  return 0;
+}
+
 void
 test_table_clear (test_table *t)
 {

@@ -46,6 +46,12 @@ int test_table_compute (test_table *t, const adh_material *m, long nmax,
                         mpfr_prec_t target_bits, mpfr_prec_t check_bits);
 void test_table_clear (test_table *t);
 
+/* m from plane-strain nu (initialised here) and t its table, as
+   test_table_compute with no rounding forced; 1 on success, else one
+   failure naming nu, t and m cleared, and 0. */
+int test_table_for_nu (test_table *t, adh_material *m, const char *nu,
+                       long nmax, mpfr_prec_t target_bits);
+
 /* The audit's view of t (pointers into it). */
 void test_table_audit (adh_audit_table *a, const test_table *t);
 

@@ -87,15 +87,8 @@ main (void)
       adh_audit_table t;
       adh_audit_check c;
 
-      adh_material_init (&m);
-      test_material_nu (&m, nu);
-      if (test_table_compute (&tt, &m, NMAX, BITS, 0) != ADH_OK)
-        {
-          test_fail ("nu = %s: engine failed", nu);
-          test_table_clear (&tt);
-          adh_material_clear (&m);
-          continue;
-        }
+      if (!test_table_for_nu (&tt, &m, nu, NMAX, BITS))
+        continue;
       test_table_audit (&t, &tt);
       c = audit (&t);
       printf ("nu = %-6s A+ forms: %ld cases, worst %.3g of its bound at "

@@ -143,15 +143,8 @@ main (void)
       adh_audit_table t;
       adh_audit_check s, c;
 
-      adh_material_init (&m);
-      test_material_nu (&m, nu);
-      if (test_table_compute (&tt, &m, NMAX, BITS, 0) != ADH_OK)
-        {
-          test_fail ("nu = %s: engine failed", nu);
-          test_table_clear (&tt);
-          adh_material_clear (&m);
-          continue;
-        }
+      if (!test_table_for_nu (&tt, &m, nu, NMAX, BITS))
+        continue;
       test_table_audit (&t, &tt);
       audit (&s, &c, &t, NMAX - 1);
       printf ("nu = %-6s (2.16): %ld cases, worst %.3g; (2.28): %ld cases, "
