@@ -81,44 +81,38 @@ _adh_sv_mat_set (sv_mat *sm, const adh_material *m)
   return ADH_OK;
 }
 
+/* P_n(z) into *pn (by the three-term recurrence) and P_n'(z) returned. */
+static sv_real
+legendre (sv_real z, int n, sv_real *pn)
+{
+  sv_real p0 = 1, p1 = z;
+  for (int k = 2; k <= n; k++)
+    {
+      sv_real p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+      p0 = p1;
+      p1 = p2;
+    }
+  *pn = p1;
+  return n * (z * p1 - p0) / (z * z - 1);
+}
+
 void
 _adh_sv_gauss_legendre (sv_real *x, sv_real *w, int n)
 {
   const sv_real pi = 3.14159265358979323846264338327950288L;
   for (int i = 0; i < n; i++)
     {
-      sv_real z = cosl (pi * (i + 0.75L) / (n + 0.5L)), p0, p1, dp;
+      sv_real z = cosl (pi * (i + 0.75L) / (n + 0.5L)), pn, dp;
       for (int it = 0; it < 100; it++)
         {
           sv_real dz;
-          p0 = 1;
-          p1 = z;
-          for (int k = 2; k <= n; k++)
-            {
-              sv_real p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-              p0 = p1;
-              p1 = p2;
-            }
-          if (n == 1)
-            p0 = 1;
-          dp = n * (z * p1 - p0) / (z * z - 1);
-          dz = p1 / dp;
+          dp = legendre (z, n, &pn);
+          dz = pn / dp;
           z -= dz;
-          if (fabsl (dz) < 1e-21L)
-            {
-              if (it > 0)
-                break;
-            }
+          if (fabsl (dz) < 1e-21L && it > 0)
+            break;
         }
-      p0 = 1;
-      p1 = z;
-      for (int k = 2; k <= n; k++)
-        {
-          sv_real p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-      dp = n * (z * p1 - p0) / (z * z - 1);
+      dp = legendre (z, n, &pn);
       x[i] = z;
       w[i] = 2 / ((1 - z * z) * dp * dp);
     }
