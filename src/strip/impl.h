@@ -21,4 +21,14 @@ int _adh_strip_grow (adh_strip *st);
 int _adh_strip_mfac_q (mpq_t q, const adh_material *m, const mpq_t E,
                        const mpq_t R);
 
+/* Are the strip's E, h, R and a (or P) all > 0, as every entry point
+   asks? */
+static inline int
+_adh_strip_positive (const mpq_t E, const mpq_t h, const mpq_t R,
+                     const mpq_t x)
+{
+  return mpq_sgn (E) > 0 && mpq_sgn (h) > 0 && mpq_sgn (R) > 0
+    && mpq_sgn (x) > 0;
+}
+
 #endif /* ADH_STRIP_IMPL_H */

@@ -98,8 +98,7 @@ adh_load_strip_row (adh_load_row *row, const adh_material *m,
   if (opts->digits < 1 || opts->digits > ADH_SOLVER_DIGITS_LIMIT
       || (opts->order != 1 && opts->order != 2) || opts->K != 0)
     return ADH_ELIMIT;
-  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
-      || mpq_sgn (a) <= 0)
+  if (!_adh_strip_positive (E, h, R, a))
     return ADH_ERANGE;
   prec = adh_target_bits_for_digits (opts->digits) + 32;
   mpfr_inits2 (prec, P2s, t, (mpfr_ptr) 0);
@@ -184,8 +183,7 @@ adh_load_strip_solve (adh_load_row *row, const adh_material *m,
 
   if (D < 1 || Ds > ADH_SOLVER_DIGITS_LIMIT || opts->K != 0)
     return ADH_ELIMIT;
-  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
-      || mpq_sgn (P) <= 0)
+  if (!_adh_strip_positive (E, h, R, P))
     return ADH_ERANGE;
   mpfr_inits2 (128, a0, a1, a2, f0, f1, lnP, t, (mpfr_ptr) 0);
   mpq_inits (qa, qlo, qhi, eta, (mpq_ptr) 0);

@@ -137,17 +137,18 @@ adh_solver_load (mpfr_t P2, int *digits_confirmed, const adh_material *m,
   mpfr_prec_t p = mpfr_get_prec (P2) + 32;
   int st;
 
-  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
-      || mpq_sgn (a) <= 0)
+  if (!_adh_strip_positive (E, h, R, a))
     return ADH_ERANGE;
-  if (m->input == ADH_INPUT_TAU && !m->kappa_exact)
-    return ADH_ERANGE;   /* m needs nu (or kappa) */
   mpq_inits (eta, f, (mpq_ptr) 0);
+  if (_adh_strip_mfac_q (f, m, E, R) != ADH_OK)
+    {
+      mpq_clears (eta, f, (mpq_ptr) 0);
+      return ADH_ERANGE;   /* m needs nu (or kappa) */
+    }
   mpfr_inits2 (p, G, pi, (mpfr_ptr) 0);
   mpq_div (eta, a, h);
   st = adh_solver_G (G, digits_confirmed, m, model, eta, digits);
   /* P_2 = (m/(2R)) a^2 G = pi q a^2 G */
-  (void) _adh_strip_mfac_q (f, m, E, R);   /* the material checked above */
   mpq_mul (f, f, a);
   mpq_mul (f, f, a);
   mpfr_const_pi (pi, MPFR_RNDN);

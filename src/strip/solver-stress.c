@@ -214,17 +214,18 @@ adh_solver_stress (double *q1, double *q2, int *digits_confirmed,
   double scale;
   int st;
 
-  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
-      || mpq_sgn (a) <= 0)
+  if (!_adh_strip_positive (E, h, R, a))
     return ADH_ERANGE;
-  if (m->input == ADH_INPUT_TAU && !m->kappa_exact)
-    return ADH_ERANGE;   /* m needs nu (or kappa) */
   mpq_inits (eta, f, (mpq_ptr) 0);
+  if (_adh_strip_mfac_q (f, m, E, R) != ADH_OK)
+    {
+      mpq_clears (eta, f, (mpq_ptr) 0);
+      return ADH_ERANGE;   /* m needs nu (or kappa) */
+    }
   mpq_div (eta, a, h);
   st = adh_solver_stress_Q (q1, q2, digits_confirmed, m, model, eta, u, n,
                             digits);
   /* m a/R = 2 (m/(2R)) a = 2 pi q a */
-  (void) _adh_strip_mfac_q (f, m, E, R);   /* the material checked above */
   mpq_mul (f, f, a);
   scale = (double) (2 * SV_PI * (sv_real) mpq_get_d (f));
   if (st == ADH_OK || st == ADH_EPREC)

@@ -96,8 +96,7 @@ adh_stress_table (mpfr_t scale, double *Q1, double *Q2, int *digits_confirmed,
 
   if (n < 1 || (K != 0 && model != ADH_MODEL_PAPER))
     return ADH_ERANGE;
-  if (mpq_sgn (E) <= 0 || mpq_sgn (h) <= 0 || mpq_sgn (R) <= 0
-      || mpq_sgn (a) <= 0)
+  if (!_adh_strip_positive (E, h, R, a))
     return ADH_ERANGE;
   for (long i = 0; i < n; i++)
     if (!(u[i] >= -1 && u[i] <= 1))
