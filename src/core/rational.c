@@ -3,7 +3,6 @@
    "0.3" must mean 3/10, not the binary double nearest to it, so numbers
    are read digit by digit into GMP integers and never pass through a
    floating-point type. */
-#include <stdlib.h>
 #include <limits.h>
 #include <string.h>
 #include "impl.h"
@@ -12,20 +11,37 @@
    for a gigantic power of ten. */
 #define ADH_EXP10_LIMIT 1000
 
-/* Digits [s, s + n) into z; n may be 0. */
+/* The integer whose digits are [a, a + na) then [b, b + nb) into z (0
+   for no digits).  adh_parse_rational bounds the whole string by
+   ADH_NUMBER_LENGTH_LIMIT first, so the digits fit on the stack. */
 static void
-digits_to_z (mpz_t z, const char *s, size_t n)
+digits_to_z (mpz_t z, const char *a, size_t na, const char *b, size_t nb)
 {
-  char *buf = (char *) malloc (n + 2);
-  if (n == 0)
-    mpz_set_ui (z, 0);
-  else
+  char buf[ADH_NUMBER_LENGTH_LIMIT + 1];
+
+  if (na + nb == 0)
     {
-      memcpy (buf, s, n);
-      buf[n] = '\0';
-      mpz_set_str (z, buf, 10);
+      mpz_set_ui (z, 0);
+      return;
     }
-  free (buf);
+  memcpy (buf, a, na);
+  memcpy (buf + na, b, nb);
+  buf[na + nb] = '\0';
+  mpz_set_str (z, buf, 10);
+}
+
+/* rop = (neg ? -num : num)/den, den > 0; num and den are cleared. */
+static int
+set_rational (mpq_t rop, mpz_t num, mpz_t den, int neg)
+{
+  if (neg)
+    mpz_neg (num, num);
+  mpq_set_num (rop, num);
+  mpq_set_den (rop, den);
+  mpq_canonicalize (rop);
+  mpz_clear (num);
+  mpz_clear (den);
+  return ADH_OK;
 }
 
 static size_t
@@ -86,14 +102,8 @@ parse_decimal (mpq_t rop, const char *s)
 
   mpz_init (num);
   mpz_init (den);
-  {
-    /* The integer and fraction digits side by side form the numerator. */
-    char *all = (char *) malloc (ni + nf + 1);
-    memcpy (all, ip, ni);
-    memcpy (all + ni, fp, nf);
-    digits_to_z (num, all, ni + nf);
-    free (all);
-  }
+  /* The integer and fraction digits side by side form the numerator. */
+  digits_to_z (num, ip, ni, fp, nf);
   exp10 -= (long) nf;
   mpz_ui_pow_ui (den, 10, (unsigned long) (exp10 < 0 ? -exp10 : exp10));
   if (exp10 > 0)
@@ -101,14 +111,7 @@ parse_decimal (mpq_t rop, const char *s)
       mpz_mul (num, num, den);
       mpz_set_ui (den, 1);
     }
-  if (neg)
-    mpz_neg (num, num);
-  mpq_set_num (rop, num);
-  mpq_set_den (rop, den);
-  mpq_canonicalize (rop);
-  mpz_clear (num);
-  mpz_clear (den);
-  return ADH_OK;
+  return set_rational (rop, num, den, neg);
 }
 
 /* [+-]digits/digits, denominator non-zero. */
@@ -129,22 +132,15 @@ parse_fraction (mpq_t rop, const char *s, const char *slash)
     return ADH_EPARSE;
   mpz_init (num);
   mpz_init (den);
-  digits_to_z (num, s, nn);
-  digits_to_z (den, slash + 1, nd);
+  digits_to_z (num, s, nn, "", 0);
+  digits_to_z (den, slash + 1, nd, "", 0);
   if (mpz_sgn (den) == 0)
     {
       mpz_clear (num);
       mpz_clear (den);
       return ADH_EPARSE;
     }
-  if (neg)
-    mpz_neg (num, num);
-  mpq_set_num (rop, num);
-  mpq_set_den (rop, den);
-  mpq_canonicalize (rop);
-  mpz_clear (num);
-  mpz_clear (den);
-  return ADH_OK;
+  return set_rational (rop, num, den, neg);
 }
 
 int
