@@ -205,23 +205,22 @@ run "$adh_lt" /dev/null "$adh" stress --nu 3/10 --E 1 --h 30 --R 100 --a 1 --poi
 printf '  stress --points 101             %6.3f s  %s\n' "$r_wall" \
   "$(awk -v t="$r_wall" 'BEGIN { print (t < 1) ? "PASS" : "MISS" }')"
 
+# bench_program NAME WHAT: run bench/NAME, a program of its own that
+# prints its figures, or say that it is not built.
+bench_program () {
+  echo
+  if [ -x "$top_builddir/bench/$1" ]; then
+    "$top_builddir/bench/$1" || echo "bench/$1 failed"
+  else
+    echo "bench/$1 is not built (make bench/$1): $2 not timed"
+  fi
+}
+
 # The strip's load by the superposition solver (bench/solver.c): one a,
 # 15 digits, a/h = 0.1, 1, 2, target 5 s each.
-echo
-solver=$top_builddir/bench/solver
-if [ -x "$solver" ]; then
-  "$solver" || echo "bench/solver failed"
-else
-  echo "bench/solver is not built (make bench/solver): strip load not timed"
-fi
+bench_program solver "strip load"
 
 # gamma_0 at 10^3..10^5 digits, one term at a time and by blocks
 # (bench/gamma0.c; about a minute, most of it the 10^5 digits).
-echo
-g0=$top_builddir/bench/gamma0
-if [ -x "$g0" ]; then
-  "$g0" || echo "bench/gamma0 failed"
-else
-  echo "bench/gamma0 is not built (make bench/gamma0): gamma_0 not timed"
-fi
+bench_program gamma0 gamma_0
 exit 0
