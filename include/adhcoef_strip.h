@@ -129,7 +129,8 @@ enum
 #define ADH_STRIP_ROUTE_COLLOCATION 16u  /* the series-free solver in MPFR */
 #define ADH_STRIP_ROUTE_SUPERPOSITION 32u /* the long-double solver */
 #define ADH_STRIP_ROUTE_QUADRATURE 64u   /* the solution formula (2.6) */
-#define ADH_STRIP_ROUTE_COUNT 7
+#define ADH_STRIP_ROUTE_FINAL_STATE 128u /* the final state's (2.7) alone */
+#define ADH_STRIP_ROUTE_COUNT 8
 
 typedef struct
 {
@@ -146,8 +147,8 @@ typedef struct
    NULL for another value. */
 const char *adh_strip_basis_name (int basis);
 /* "closed", "series", "closed_form", "longer_series", "collocation",
-   "superposition", "quadrature" for the bits in that order; NULL for
-   another value. */
+   "superposition", "quadrature", "final_state" for the bits in that
+   order; NULL for another value. */
 const char *adh_strip_route_name (unsigned route);
 /* For bindings that cannot know the layout: a result on the heap (NULL
    when out of memory; free accepts NULL) and its fields by name
@@ -263,6 +264,44 @@ int adh_strip_estimate (mpfr_t rop, adh_strip *s, int which, const mpq_t a);
    when y contains 0. */
 int adh_strip_change (mpfr_t rop, const adh_ball *x, const adh_ball *y,
                       int digits);
+
+/* ---------------------------------------------------------------- */
+/* The inclined load: P_1 = L P_2, the contact [-a, b].              */
+
+/* The punch pushed at an angle, P_1 = L P_2 from the start (proportional
+   loading; q_1 = tau_xy, P_1 = int q_1, the signs of (1.1)): the contact
+   [-a, b] grows at both ends, b(a) unknown, the punch translates without
+   rotating and every point sticks from the time it enters (docs/math.md,
+   "The inclined load").  The half-plane and (1.4) (models halfplane and
+   paper); the O((a/h)^2) model and the strip are not solved yet
+   (ADH_ERANGE). */
+
+/* Largest digits of the inclined load, and the largest |L|: beyond it
+   the pressure of the half-plane's solution turns negative inside the
+   contact (docs/math.md). */
+#define ADH_STRIP_INCLINED_DIGITS_LIMIT 50
+#define ADH_STRIP_SHEAR_LIMIT 1
+
+/* b (the right end of the contact), P1, P2 (initialised by the caller,
+   any precision) at the left end a > 0 for P_1 = L P_2, each a ball
+   that rounds to `digits` significant digits; res (may be NULL) says
+   how.  The routes: the half-plane by its closed form in 2F1 (the
+   increments) and by the final state's solvability condition (2.7)
+   (ADH_STRIP_ROUTES); (1.4) by the collocation of its two entering
+   ends' Volterra equations in MPFR at two discretisations
+   (ADH_STRIP_DISCRETISATIONS).  L = 0 is the symmetric load (b = a).
+   ADH_ERANGE: a model other than those two, |L| > ADH_STRIP_SHEAR_LIMIT,
+   a <= 0 or a/h beyond ADH_STRIP_ETA_LIMIT; ADH_ELIMIT: digits outside
+   1..ADH_STRIP_INCLINED_DIGITS_LIMIT, or more than the discretisations
+   confirm (res->digits says how many they do); ADH_EPREC: no solution
+   found (b(a) not increasing); each with adh_message. */
+int adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
+                        adh_strip_result *res, adh_strip *s, const mpq_t L,
+                        const mpq_t a, int digits);
+/* Its checks alone, before it computes: ADH_OK or the status and message
+   adh_strip_inclined would give. */
+int adh_strip_check_inclined (const adh_strip *s, const mpq_t L,
+                              const mpq_t a, int digits);
 
 /* ---------------------------------------------------------------- */
 /* The contact stresses.                                             */

@@ -386,7 +386,7 @@ class Strip:
     @staticmethod
     def _result(r, digits):
         routes = lib.adh_strip_result_get(r, b"routes")
-        names = [lib.adh_strip_route_name(1 << i).decode() for i in range(7)
+        names = [lib.adh_strip_route_name(1 << i).decode() for i in range(8)
                  if routes & (1 << i)]
         basis = lib.adh_strip_basis_name(lib.adh_strip_result_get(r, b"basis"))
         return {"digits": digits, "basis": basis.decode() if basis else None,

@@ -36,20 +36,20 @@ enum
 {
   C_A, C_ETA, C_MU_A, C_P2, C_P2_HP, C_RATIO, C_D, C_STIFF, C_TERMS,
   C_MODEL_ERROR, C_PUNCH, C_P2_O2, C_O2_CHANGE, C_P2_PAPER, C_PAPER_CHANGE,
-  C_K, C_METHOD, C_BASIS, NCOL
+  C_K, C_METHOD, C_BASIS, C_B, C_P1, NCOL
 };
 static const char *const col_name[NCOL] = {
   "a", "eta", "mu_a", "P2", "P2_halfplane", "ratio", "d", "stiffness",
   "terms", "model_error", "punch_deviation", "P2_order2", "order2_change",
-  "P2_paper", "paper_change", "K", "method", "basis" };
+  "P2_paper", "paper_change", "K", "method", "basis", "b", "P1" };
 
 typedef struct
 {
   cli_strip s;
-  const char *a, *load, *approach, *plot, *plot_kind, *out;
+  const char *a, *load, *approach, *plot, *plot_kind, *out, *shear;
   int digits, format, curve;
   long count;
-  mpq_t qP, a0, a1;
+  mpq_t qP, a0, a1, qL;
   adh_strip *pb, *o2, *paper;   /* the problem, and the models beside */
   int col[NCOL], ncol;
   char desc[256];
@@ -71,8 +71,9 @@ load_usage (FILE *fp)
     "Usage: adhcoef load (--nu X [--plane-stress] | --kappa K) --E E --h H --R R\n"
     "                    (--a A | --a A0:A1:COUNT | --load P | --approach D)\n"
     "                    [--digits D] [--model halfplane|paper|order2|strip]\n"
-    "                    [--order 1|2] [--closed-form K] [--format csv|json]\n"
-    "                    [--plot FILE.svg [--plot-kind ratio|curve]] [-o FILE]\n"
+    "                    [--order 1|2] [--closed-form K] [--shear L]\n"
+    "                    [--format csv|json] [--plot FILE.svg\n"
+    "                    [--plot-kind ratio|curve]] [-o FILE]\n"
     "\n"
     "The load per unit length P_2 needed for a contact half-width a of a rigid\n"
     "parabolic punch (radius R) pressed with adhesion into a strip of thickness\n"
@@ -118,6 +119,12 @@ load_usage (FILE *fp)
     "  --load P          solve P_2(a) = P > 0 for a, shown by a bracket of two\n"
     "                    loads\n"
     "  --approach D      solve d(a) = D > 0 for a, the same way\n"
+    "  --shear L         the inclined load P1 = L P2, |L| <= %d: the contact\n"
+    "                    [-a, b] grows at both ends; columns a, b (the right\n"
+    "                    end), eta and mu_a (not the half-plane), P1, P2,\n"
+    "                    method, basis; the half-plane (closed form in 2F1\n"
+    "                    and the final state's (2.7), two routes) and (1.4)\n"
+    "                    (collocation, two discretisations), D <= %d\n"
     "  --digits D        1 <= D <= %d (default 16)\n"
     "  --format F        csv (default) or json (numbers as strings)\n"
     "  --plot FILE.svg   draw P2/P2_halfplane against a/h, or with\n"
@@ -126,7 +133,8 @@ load_usage (FILE *fp)
     "                    (constants --help)\n"
     "  -o FILE           write FILE atomically instead of standard output\n",
     adh_solver_digits_carried (0), ADH_STRIP_TABLE_COUNT_LIMIT,
-    ADH_STRIP_ETA_LIMIT, ADH_STRIP_DIGITS_LIMIT);
+    ADH_STRIP_ETA_LIMIT, ADH_STRIP_SHEAR_LIMIT,
+    ADH_STRIP_INCLINED_DIGITS_LIMIT, ADH_STRIP_DIGITS_LIMIT);
 }
 
 /* --a A or --a A0:A1:COUNT. */
@@ -194,6 +202,15 @@ columns (load_args *g)
 {
   adh_strip_model model = adh_strip_get_model (g->pb);
   int *c = g->col, n = 0;
+  if (g->shear)
+    {
+      c[n++] = C_A, c[n++] = C_B;
+      if (model != ADH_STRIP_HALFPLANE)
+        c[n++] = C_ETA, c[n++] = C_MU_A;
+      c[n++] = C_P1, c[n++] = C_P2, c[n++] = C_METHOD, c[n++] = C_BASIS;
+      g->ncol = n;
+      return;
+    }
   if (model == ADH_STRIP_STRIP)
     {
       static const int strip_cols[] = { C_A, C_ETA, C_P2, C_P2_HP, C_RATIO,
@@ -216,6 +233,27 @@ columns (load_args *g)
   c[n++] = C_METHOD;
   c[n++] = C_BASIS;
   g->ncol = n;
+}
+
+/* --shear L: with --a only, no plot, no model beside. */
+static int
+validate_shear (load_args *g)
+{
+  int st = cli_parse_number (g->qL, "shear", g->shear);
+  if (st != CLI_OK)
+    return st;
+  if (!g->a)
+    {
+      cli_error ("load: --shear needs --a (the inverse of the inclined load "
+                 "is not solved yet)");
+      return CLI_USAGE;
+    }
+  if (g->plot || g->s.order == 2)
+    {
+      cli_error ("load: --shear takes no %s", g->plot ? "--plot" : "--order 2");
+      return CLI_USAGE;
+    }
+  return CLI_OK;
 }
 
 /* The checks of the inputs that need no computation. */
@@ -256,6 +294,8 @@ validate (load_args *g)
     }
   if (g->a && (st = parse_a (g)) != CLI_OK)
     return st;
+  if (g->shear && (st = validate_shear (g)) != CLI_OK)
+    return st;
   if (g->a && (s = adh_strip_check_table (g->count, g->digits)) != ADH_OK)
     return cli_library_error (s);
   if (cli_same_output (g->out, g->plot))
@@ -281,14 +321,16 @@ validate (load_args *g)
   /* the inputs of the computation, before any: the range's last a, or the
      inverse's load */
   mpq_init (a);
-  s = !g->a ? adh_strip_check_solve (g->pb, g->approach
+  s = g->shear ? adh_strip_check_inclined (g->pb, g->qL, g->a0, g->digits)
+    : !g->a ? adh_strip_check_solve (g->pb, g->approach
                                      ? ADH_STRIP_APPROACH : ADH_STRIP_P2,
                                      g->qP, g->digits)
     : adh_strip_check_load (g->pb, g->a0, g->digits);
   if (s == ADH_OK && (g->approach || g->curve))
     s = adh_strip_check_approach (g->pb);
   if (s == ADH_OK && g->a)
-    s = adh_strip_check_load (g->pb, g->a1, g->digits);
+    s = g->shear ? adh_strip_check_inclined (g->pb, g->qL, g->a1, g->digits)
+      : adh_strip_check_load (g->pb, g->a1, g->digits);
   mpq_clear (a);
   return s == ADH_OK ? CLI_OK : cli_library_error (s);
 }
@@ -386,9 +428,68 @@ count_str (long v)
   return dup_str (buf);
 }
 
+static int row_plain (row_t *row, load_args *g, const mpq_t a,
+                      const adh_ball *aball);
+
+/* The row of the inclined load at a. */
+static int
+row_shear (row_t *row, load_args *g, const mpq_t a)
+{
+  adh_ball b, P1, P2, x, q;
+  adh_strip_result r;
+  int D = g->digits, st;
+
+  memset (row, 0, sizeof *row);
+  adh_ball_init (&b, 64);
+  adh_ball_init (&P1, 64);
+  adh_ball_init (&P2, 64);
+  adh_ball_init (&x, 64);
+  adh_ball_init (&q, adh_digits_to_bits (D) + 32);
+  st = adh_strip_inclined (&b, &P1, &P2, &r, g->pb, g->qL, a, D);
+  if (st == ADH_OK && adh_strip_get_model (g->pb) != ADH_STRIP_HALFPLANE)
+    {
+      mpq_t eta, h;
+      mpq_inits (eta, h, (mpq_ptr) 0);
+      st = adh_strip_load (&x, NULL, g->pb, ADH_STRIP_MU_A, a, D);
+      adh_parse_rational (h, g->s.h);
+      mpq_div (eta, a, h);
+      adh_ball_set_q (&q, eta);
+      row->cell[C_ETA] = ball_str (&q, D);
+      row->cell[C_MU_A] = ball_str (&x, D);
+      mpq_clears (eta, h, (mpq_ptr) 0);
+    }
+  if (st == ADH_OK)
+    {
+      adh_ball_set_q (&q, a);
+      row->cell[C_A] = ball_str (&q, D);
+      row->cell[C_B] = ball_str (&b, D);
+      /* P1 = L P2 is 0 exactly at L = 0 */
+      row->cell[C_P1] = mpq_sgn (g->qL) ? ball_str (&P1, D)
+        : dup_str ("0");
+      row->cell[C_P2] = ball_str (&P2, D);
+      row->cell[C_METHOD] = method_str (&r, NULL, NULL, NULL);
+      row->cell[C_BASIS] = basis_str (r.basis);
+    }
+  adh_ball_clear (&b);
+  adh_ball_clear (&P1);
+  adh_ball_clear (&P2);
+  adh_ball_clear (&x);
+  adh_ball_clear (&q);
+  return st;
+}
+
 /* The row at a (the inverse's a given as a ball). */
 static int
 row_at (row_t *row, load_args *g, const mpq_t a, const adh_ball *aball)
+{
+  if (g->shear)
+    return row_shear (row, g, a);
+  return row_plain (row, g, a, aball);
+}
+
+/* The row of the symmetric load at a. */
+static int
+row_plain (row_t *row, load_args *g, const mpq_t a, const adh_ball *aball)
 {
   adh_strip_model model = adh_strip_get_model (g->pb);
   adh_ball P2, hp, ratio, x, P2o, P2p, d, S;
@@ -677,6 +778,7 @@ cli_load (int argc, char **argv)
     {"a", required_argument, NULL, 'a'},
     {"load", required_argument, NULL, 'P'},
     {"approach", required_argument, NULL, 'D' + 256},
+    {"shear", required_argument, NULL, 'S' + 256},
     {"plot-kind", required_argument, NULL, 'k' + 256},
     {"digits", required_argument, NULL, 'd'},
     {"format", required_argument, NULL, 'f'},
@@ -692,7 +794,7 @@ cli_load (int argc, char **argv)
   memset (&g, 0, sizeof g);
   g.format = CLI_FMT_CSV;
   g.s.order = 1;
-  mpq_inits (g.qP, g.a0, g.a1, (mpq_ptr) 0);
+  mpq_inits (g.qP, g.a0, g.a1, g.qL, (mpq_ptr) 0);
   optind = 1;
   cli_once_init (&once, "load", opts, NULL);
   opterr = 0;
@@ -706,6 +808,7 @@ cli_load (int argc, char **argv)
         case 'a': g.a = optarg; break;
         case 'P': g.load = optarg; break;
         case 'D' + 256: g.approach = optarg; break;
+        case 'S' + 256: g.shear = optarg; break;
         case 'k' + 256: g.plot_kind = optarg; break;
         case 'o': g.out = optarg; break;
         case 'p': g.plot = optarg; break;
@@ -731,7 +834,7 @@ cli_load (int argc, char **argv)
   if (st == CLI_OK)
     st = run (&g);
 out:
-  mpq_clears (g.qP, g.a0, g.a1, (mpq_ptr) 0);
+  mpq_clears (g.qP, g.a0, g.a1, g.qL, (mpq_ptr) 0);
   adh_strip_free (g.pb);
   adh_strip_free (g.o2);
   adh_strip_free (g.paper);

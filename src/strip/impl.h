@@ -233,6 +233,25 @@ void _adh_order2_state (double *psi, double *M1, double *c, double *rho,
                        const adh_order2 *o, const mpq_t a, long N);
 
 /* ---------------------------------------------------------------- */
+/* The inclined load P_1 = L P_2 (inclined-hp.c, inclined.c).        */
+
+/* The half-plane's beta = b/a and G = P_2/(m a^2/(2R)) at precision p,
+   err an estimate of the larger error of the two: by the increments
+   (the closed form in 2F1) and by the final state (the paper's (2.7)).
+   ADH_EPREC when the iteration fails. */
+int _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
+                         const mpfr_t L, mpfr_prec_t p);
+int _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
+                         const mpfr_t L, mpfr_prec_t p);
+/* (1.4)'s beta1 = b/a and G at eps = mu a by the collocation of N
+   Chebyshev terms (inclined.c), the sigma integrals with step 1/steps,
+   at precision p; Newton starts from the half-plane's (beta_hp, G_hp).
+   ADH_EPREC when it does not converge. */
+int _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau,
+                      const mpfr_t L, const mpfr_t eps, double beta_hp,
+                      double G_hp, long N, double steps, mpfr_prec_t p);
+
+/* ---------------------------------------------------------------- */
 /* The strip and the punch by the series (series.c).                 */
 
 typedef struct

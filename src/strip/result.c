@@ -40,7 +40,7 @@ adh_strip_route_name (unsigned route)
 {
   static const char *const names[ADH_STRIP_ROUTE_COUNT] = {
     "closed", "series", "closed_form", "longer_series", "collocation",
-    "superposition", "quadrature" };
+    "superposition", "quadrature", "final_state" };
   for (int i = 0; i < ADH_STRIP_ROUTE_COUNT; i++)
     if (route == 1u << i)
       return names[i];

@@ -1,0 +1,335 @@
+/* inclined-api.c -- the inclined load as one call: the checks, the
+   routes, the digits they confirm.
+
+   The half-plane: beta and G by the increments (2F1) and by the final
+   state (2.7), each Ziv-refined until both round alike (_adh_accept);
+   (1.4): the collocation of inclined.c at two discretisations that
+   differ in the degree, the quadrature's step and the precision, the
+   finer value with twice the difference as its radius, and the radius
+   of mu a (chi c_12 by quadrature) carried through |dG/d(mu a)| <= 2.
+   The number of terms and the step for D digits were measured (nu =
+   1/3, L = 0.3): the quadrature's error falls about 2.25 digits per
+   unit of 1/step, the collocation's about 2.4/(1 + 0.6 a/h) digits a
+   term (2.5 at a/h = 0.1, 1.5 at a/h = 1); a pair that does not agree
+   is retried with more of both, twice. */
+
+
+/* Copyright 2026 The adhcoef authors.
+
+   This file is part of adhcoef.
+
+   adhcoef is free software: you can redistribute it and/or modify it
+   under the terms of the GNU Lesser General Public License as published
+   by the Free Software Foundation; either version 3 of the License, or
+   (at your option) any later version.
+
+   adhcoef is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+   FITNESS FOR A PARTICULAR PURPOSE.  See the GNU Lesser General Public
+   License for more details.
+
+   You should have received a copy of the GNU Lesser General Public
+   License, and of the GNU General Public License it extends, along with
+   adhcoef (COPYING.LESSER and COPYING).  If not, see
+   <https://www.gnu.org/licenses/>.  */
+
+
+#include <math.h>
+#include <stdlib.h>
+#include "strip/impl.h"
+
+#define INCL_ATTEMPTS 3
+#define INCL_SAFETY_BITS 8
+
+static int
+shear_check (const mpq_t L)
+{
+  mpq_t lim;
+  int far;
+  mpq_init (lim);
+  mpq_abs (lim, L);
+  far = mpq_cmp_si (lim, ADH_STRIP_SHEAR_LIMIT, 1) > 0;
+  mpq_clear (lim);
+  if (far)
+    {
+      char q[ADH_QUOTE_SIZE], v[64];
+      gmp_snprintf (v, sizeof v, "%Qd", L);
+      return _adh_fail (ADH_ERANGE, "shear: L = %s is beyond the range "
+                        "solved (|L| <= %d: further out the half-plane's "
+                        "pressure turns negative inside the contact)",
+                        _adh_quote (q, v), ADH_STRIP_SHEAR_LIMIT);
+    }
+  return ADH_OK;
+}
+
+int
+adh_strip_check_inclined (const adh_strip *s, const mpq_t L, const mpq_t a,
+                          int digits)
+{
+  int st = _adh_strip_check_call (s, "the inclined load", a, digits,
+                                  ADH_STRIP_INCLINED_DIGITS_LIMIT);
+  if (st != ADH_OK)
+    return st;
+  if (s->model != ADH_STRIP_HALFPLANE && s->model != ADH_STRIP_PAPER)
+    return _adh_fail (ADH_ERANGE, "the inclined load: solved for the "
+                      "half-plane and (1.4), not yet for %s",
+                      _adh_strip_model_words (s->model));
+  if (s->K != 0)
+    return _adh_fail (ADH_ERANGE, "the inclined load: the closed form "
+                      "(2.22) is the symmetric punch's; give no K");
+  return shear_check (L);
+}
+
+/* tau at precision p (a rigorous ball's midpoint: far below the
+   collocation's digits). */
+static int
+tau_at (mpfr_t tau, const adh_material *m, int D)
+{
+  adh_ball e[ADH_STRIP_ENGINE_N];
+  int st;
+  for (int i = 0; i < ADH_STRIP_ENGINE_N; i++)
+    adh_ball_init (&e[i], mpfr_get_prec (tau));
+  st = adh_strip_engine_constants (e, m, D);
+  if (st == ADH_OK)
+    mpfr_set (tau, e[ADH_STRIP_TAU].mid, MPFR_RNDN);
+  for (int i = 0; i < ADH_STRIP_ENGINE_N; i++)
+    adh_ball_clear (&e[i]);
+  return st;
+}
+
+/* The half-plane's beta and G as balls rounding to D digits. */
+static int
+halfplane (adh_ball *beta, adh_ball *G, const adh_material *m,
+           const mpfr_t L, int D)
+{
+  char *buf = malloc (ADH_STR_SIZE (D + 2));
+  mpfr_t tau, b1, G1, e1, b2, G2, e2;
+  adh_ball x, y;
+  adh_ziv z;
+  mpfr_prec_t p0 = adh_target_bits_for_digits (D + 2) + 32;
+  int st;
+
+  if (buf == NULL)
+    return ADH_ENOMEM;
+  adh_ball_init (&x, 64);
+  adh_ball_init (&y, 64);
+  mpfr_inits2 (64, tau, b1, G1, e1, b2, G2, e2, (mpfr_ptr) 0);
+  for (_adh_ziv_init (&z, p0, p0 / 2);;)
+    {
+      mpfr_set_prec (tau, z.prec);
+      if ((st = tau_at (tau, m, D + 8)) != ADH_OK
+          || (st = _adh_incl_hp_closed (b1, G1, e1, tau, L, z.prec)) != ADH_OK
+          || (st = _adh_incl_hp_static (b2, G2, e2, tau, L, z.prec)) != ADH_OK)
+        break;
+      mpfr_set_prec (x.mid, z.prec);
+      mpfr_set_prec (y.mid, z.prec);
+      adh_ball_set_fr_err (&x, b2, e2);
+      adh_ball_set_fr_err (&y, b1, e1);
+      st = _adh_accept (beta, &x, &y, INCL_SAFETY_BITS, D + 2, buf);
+      if (st == ADH_OK)
+        {
+          adh_ball_set_fr_err (&x, G2, e2);
+          adh_ball_set_fr_err (&y, G1, e1);
+          st = _adh_accept (G, &x, &y, INCL_SAFETY_BITS, D + 2, buf);
+        }
+      if (st != ADH_EROUND || !_adh_ziv_next (&z, 0))
+        break;
+    }
+  mpfr_clears (tau, b1, G1, e1, b2, G2, e2, (mpfr_ptr) 0);
+  adh_ball_clear (&x);
+  adh_ball_clear (&y);
+  free (buf);
+  return st;
+}
+
+/* -log10 of the larger relative difference of two pairs. */
+static double
+agree (const mpfr_t a1, const mpfr_t a2, const mpfr_t b1, const mpfr_t b2)
+{
+  double da, db;
+  mpfr_t d;
+  mpfr_init2 (d, mpfr_get_prec (a2));
+  mpfr_sub (d, a1, a2, MPFR_RNDN);
+  mpfr_div (d, d, a2, MPFR_RNDN);
+  da = fabs (mpfr_get_d (d, MPFR_RNDN));
+  mpfr_sub (d, b1, b2, MPFR_RNDN);
+  mpfr_div (d, d, b2, MPFR_RNDN);
+  db = fabs (mpfr_get_d (d, MPFR_RNDN));
+  mpfr_clear (d);
+  da = da > db ? da : db;
+  return da == 0 ? 1000 : -log10 (da);
+}
+
+/* The finer value with radius 2 |difference| + 2 |rad mu a| into r. */
+static void
+ball_of (adh_ball *r, const mpfr_t fine, const mpfr_t coarse,
+         const mpfr_t erad)
+{
+  mpfr_t d;
+  mpfr_init2 (d, 64);
+  mpfr_sub (d, fine, coarse, MPFR_RNDA);
+  mpfr_abs (d, d, MPFR_RNDU);
+  mpfr_add (d, d, erad, MPFR_RNDU);
+  mpfr_mul_2ui (d, d, 1, MPFR_RNDU);
+  mpfr_set_prec (r->mid, mpfr_get_prec (fine));
+  adh_ball_set_fr_err (r, fine, d);
+  mpfr_clear (d);
+}
+
+/* (1.4)'s beta and G as balls rounding to D digits; *reach the digits
+   the last pair confirmed. */
+static int
+paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, adh_strip *s,
+       const mpfr_t L, const mpq_t a, int D)
+{
+  mpfr_prec_t bits = adh_target_bits_for_digits (D + 4);
+  mpfr_t tau, eps, erad, b1, G1, b2, G2, bh, Gh, he;
+  char *buf = malloc (ADH_STR_SIZE (D));
+  double eta = mpq_get_d (a) / mpq_get_d (s->h), rate = 2.4 / (1 + 0.6 * eta);
+  double N = (D + 4) / rate + 2, steps = D / 2.25 + 1;
+  int st;
+
+  *reach = 0;
+  if (buf == NULL)
+    return ADH_ENOMEM;
+  if ((st = _adh_strip_series_state (s, bits + 16, D + 4)) != ADH_OK)
+    {
+      free (buf);
+      return st;
+    }
+  mpfr_inits2 (bits + 64, tau, eps, b1, G1, b2, G2, bh, Gh, (mpfr_ptr) 0);
+  mpfr_inits2 (64, erad, he, (mpfr_ptr) 0);
+  mpfr_mul_q (eps, s->ser->mu.mid, a, MPFR_RNDN);
+  {
+    adh_ball e;
+    adh_ball_init (&e, mpfr_get_prec (s->ser->mu.mid) + 32);
+    adh_ball_mul_q (&e, &s->ser->mu, a);
+    adh_ball_get_rad (erad, &e);
+    adh_ball_clear (&e);
+  }
+  if ((st = tau_at (tau, &s->mat, D + 8)) == ADH_OK)
+    st = _adh_incl_hp_closed (bh, Gh, he, tau, L, 64);
+  if (st != ADH_OK)
+    goto out;
+  for (int k = 0; k < INCL_ATTEMPTS; k++)
+    {
+      long N1 = (long) N, N2 = N1 + (N1 / 5 > 4 ? N1 / 5 : 4);
+      double d;
+      mpfr_prec_t p1 = bits + 32 + 2 * N1;
+      st = _adh_incl_colloc (b1, G1, tau, L, eps, mpfr_get_d (bh, MPFR_RNDN),
+                      mpfr_get_d (Gh, MPFR_RNDN), N1, steps, p1);
+      if (st != ADH_OK)
+        break;
+      st = _adh_incl_colloc (b2, G2, tau, L, eps, mpfr_get_d (bh, MPFR_RNDN),
+                        mpfr_get_d (Gh, MPFR_RNDN), N2, steps * 1.25 + 2,
+                        p1 + 32);
+      if (st != ADH_OK)
+        break;
+      d = agree (b1, b2, G1, G2);
+      *reach = d - 2 < 0 ? 0 : d - 2 > D ? D : (int) (d - 2);
+      *degree = N2;
+      ball_of (beta, b2, b1, erad);
+      ball_of (G, G2, G1, erad);
+      if (adh_ball_get_str (buf, beta, D) == ADH_OK
+          && adh_ball_get_str (buf, G, D) == ADH_OK)
+        break;
+      st = ADH_EROUND;
+      N *= 1.5;
+      steps *= 1.3;
+    }
+out:
+  mpfr_clears (tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, (mpfr_ptr) 0);
+  free (buf);
+  return st;
+}
+
+/* b = beta a, P2 = G m a^2/(2R), P1 = L P2 into the caller's balls;
+   ADH_EROUND when one of them does not round to D digits. */
+static int
+results (adh_ball *b, adh_ball *P1, adh_ball *P2, const adh_ball *beta,
+         const adh_ball *G, adh_strip *s, const mpq_t L, const mpq_t a, int D)
+{
+  char *buf = malloc (ADH_STR_SIZE (D));
+  adh_ball f;
+  int st = ADH_OK;
+  mpfr_prec_t p = mpfr_get_prec (G->mid);
+  if (buf == NULL)
+    return ADH_ENOMEM;
+  adh_ball_init (&f, p);
+  _adh_strip_scale (&f, s, a, p + 16);
+  mpfr_set_prec (P2->mid, p);
+  adh_ball_mul (P2, G, &f);
+  mpfr_set_prec (P1->mid, p);
+  adh_ball_mul_q (P1, P2, L);
+  mpfr_set_prec (b->mid, p);
+  adh_ball_mul_q (b, beta, a);
+  if (adh_ball_get_str (buf, b, D) != ADH_OK
+      || adh_ball_get_str (buf, P2, D) != ADH_OK
+      || (mpq_sgn (L) != 0 && adh_ball_get_str (buf, P1, D) != ADH_OK))
+    st = ADH_EROUND;
+  adh_ball_clear (&f);
+  free (buf);
+  return st;
+}
+
+int
+adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
+                    adh_strip_result *res, adh_strip *s, const mpq_t L,
+                    const mpq_t a, int digits)
+{
+  adh_strip_result dummy;
+  adh_ball beta, G;
+  mpfr_t Lf;
+  long degree = 0;
+  int st, reach = digits, D = digits;
+  char w[96];
+
+  if (res == NULL)
+    res = &dummy;
+  *res = (adh_strip_result) { 0, 0, 0, 0, 0, 0 };
+  if ((st = adh_strip_check_inclined (s, L, a, digits)) != ADH_OK)
+    return st;
+  adh_ball_init (&beta, 64);
+  adh_ball_init (&G, 64);
+  mpfr_init2 (Lf, adh_target_bits_for_digits (D + 4) + 96);
+  mpfr_set_q (Lf, L, MPFR_RNDN);
+  /* two more digits than asked, so that the products still round */
+  for (int k = 0; k < 2; k++, D += 3)
+    {
+      if (s->model == ADH_STRIP_HALFPLANE)
+        st = halfplane (&beta, &G, &s->mat, Lf, D + 2);
+      else
+        st = paper (&beta, &G, &degree, &reach, s, Lf, a, D + 2);
+      if (st == ADH_OK)
+        st = results (b, P1, P2, &beta, &G, s, L, a, digits);
+      if (st != ADH_EROUND || reach < D + 2)
+        break;
+    }
+  res->basis = s->model == ADH_STRIP_HALFPLANE ? ADH_STRIP_ROUTES
+    : ADH_STRIP_DISCRETISATIONS;
+  res->routes = s->model == ADH_STRIP_HALFPLANE
+    ? ADH_STRIP_ROUTE_CLOSED | ADH_STRIP_ROUTE_FINAL_STATE
+    : ADH_STRIP_ROUTE_COLLOCATION;
+  res->degree = degree;
+  adh_ball_clear (&beta);
+  adh_ball_clear (&G);
+  mpfr_clear (Lf);
+  if (st == ADH_OK)
+    {
+      res->digits = digits;
+      return ADH_OK;
+    }
+  if (st == ADH_EROUND)
+    {
+      res->digits = reach < digits ? reach : digits - 1;
+      return _adh_fail (ADH_ELIMIT, "the inclined load: at %s the "
+                        "collocation's two discretisations confirm %d "
+                        "digits, not %d", _adh_strip_where (w, sizeof w, s, a),
+                        res->digits, digits);
+    }
+  if (st == ADH_EPREC)
+    return _adh_fail (ADH_EPREC, "the inclined load: at %s no solution "
+                      "with both ends growing was found",
+                      _adh_strip_where (w, sizeof w, s, a));
+  return _adh_fail (st, "the inclined load: %s", adh_strerror (st));
+}

@@ -1,0 +1,721 @@
+/* inclined.c -- the inclined load on (1.4): the two entering ends'
+   Volterra equations solved by Chebyshev collocation in MPFR.
+
+   The contact [-a', b(a')] grows with the time a' in [0, A]; each
+   increment dP_2 is the stick flat punch on the current contact with
+   dP = (L + i) dP_2 and the mu term in closed form, whose slope outside
+   the contact is m (dv' + i du') = (1 - iL) dP_2 X(x) [1 + mu tau l -
+   i mu (x - x_c)], X = (x - b)^p (x + a')^conj(p), p = -1/2 + i tau/2,
+   continued with X < 0 left of -a', l = (a' + b)/2, x_c = (b - a')/2
+   (docs/math.md, "The inclined load").  A point is stuck from the time
+   it enters, so the slope condition holds at each entering end.  With
+   a' = A s, b = A s beta(s), dP_2/da' = (m/R) a' V(s), eps = mu A, at
+   each time t (s = t sigma, omega = 1 - sigma):
+     (R) beta(t) = int_0^1 sigma V(s) Re{(1 - iL) (omega E)^p
+                   (beta(t) + sigma)^conj(p) [1 + eps t tau sigma (1 +
+                   beta(s))/2 - i eps t (beta(t) - sigma (beta(s) - 1)/2)]}
+                   dsigma,
+     (L)     -1 = int_0^1 sigma V(s) Re{-(1 - iL) (1 + sigma beta(s))^p
+                   omega^conj(p) [1 + eps t tau sigma (1 + beta(s))/2 +
+                   i eps t (1 + sigma (beta(s) - 1)/2)]} dsigma,
+   E = (t beta(t) - s beta(s))/(t - s) = beta(t) + s (beta(t) -
+   beta(s))/(t - s), computed from the Chebyshev divided differences (no
+   cancellation).  G = P_2/(m A^2/(2R)) = 2 int_0^1 t V(t) dt and b/a =
+   beta(1).  V and beta depend on t through eps t only and are analytic
+   on [0, 1]: both are sums of N shifted Chebyshev polynomials, (R) and
+   (L) are imposed at the N roots of T_N(2t - 1), and the sigma
+   integrals are tanh-sinh sums with 1 - sigma exact.  At eps = 0 the
+   solution is the half-plane's constant one, the start of Newton's
+   method; the Jacobian is computed at 64 bits (and reused: chord steps)
+   while the residual is made at the working precision.
+
+   The value is not a proof: inclined-api.c compares two collocations
+   that differ in N, in the quadrature's step and in the precision. */
+
+
+/* Copyright 2026 The adhcoef authors.
+
+   This file is part of adhcoef.
+
+   adhcoef is free software: you can redistribute it and/or modify it
+   under the terms of the GNU Lesser General Public License as published
+   by the Free Software Foundation; either version 3 of the License, or
+   (at your option) any later version.
+
+   adhcoef is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+   FITNESS FOR A PARTICULAR PURPOSE.  See the GNU Lesser General Public
+   License for more details.
+
+   You should have received a copy of the GNU Lesser General Public
+   License, and of the GNU General Public License it extends, along with
+   adhcoef (COPYING.LESSER and COPYING).  If not, see
+   <https://www.gnu.org/licenses/>.  */
+
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "strip/impl.h"
+
+#define JAC_PREC 64
+#define NEWTON_LIMIT 30
+#define CHORD_LIMIT 40
+
+/* The tanh-sinh rule on [0, 1]: sigma, omega = 1 - sigma, ln omega and
+   the weight, for nodes k h, |k| <= K. */
+typedef struct
+{
+  long M;
+  mpfr_t *sg, *om, *lom, *wt;
+} rule;
+
+static void
+rule_clear (rule *r)
+{
+  for (long j = 0; j < r->M; j++)
+    mpfr_clears (r->sg[j], r->om[j], r->lom[j], r->wt[j], (mpfr_ptr) 0);
+  free (r->sg);
+  free (r->om);
+  free (r->lom);
+  free (r->wt);
+  r->M = 0;
+}
+
+/* The rule for precision p with step 1/steps: the range where the
+   integrands, O(omega^1/2) and O(sigma^2) at the ends, are above
+   2^-(p + 16). */
+static int
+rule_make (rule *r, mpfr_prec_t p, double steps)
+{
+  double tmax = asinh (2 * ((double) p + 16) * ADH_LN2 / ADH_PI);
+  long K = (long) ceil (tmax * steps);
+  mpfr_t t, u, e;
+  r->M = 2 * K + 1;
+  r->sg = malloc ((size_t) r->M * sizeof *r->sg);
+  r->om = malloc ((size_t) r->M * sizeof *r->om);
+  r->lom = malloc ((size_t) r->M * sizeof *r->lom);
+  r->wt = malloc ((size_t) r->M * sizeof *r->wt);
+  if (!r->sg || !r->om || !r->lom || !r->wt)
+    {
+      free (r->sg), free (r->om), free (r->lom), free (r->wt);
+      r->M = 0;
+      return ADH_ENOMEM;
+    }
+  mpfr_inits2 (p + 16, t, u, e, (mpfr_ptr) 0);
+  for (long k = -K; k <= K; k++)
+    {
+      long j = k + K;
+      mpfr_inits2 (p, r->sg[j], r->om[j], r->lom[j], r->wt[j], (mpfr_ptr) 0);
+      mpfr_set_si (t, k, MPFR_RNDN);
+      mpfr_div_d (t, t, steps, MPFR_RNDN);
+      mpfr_sinh (u, t, MPFR_RNDN);
+      mpfr_const_pi (e, MPFR_RNDN);
+      mpfr_mul (u, u, e, MPFR_RNDN);            /* 2u = pi sh t */
+      /* sigma = 1/(1 + e^-2u), omega = 1/(1 + e^2u) */
+      mpfr_neg (e, u, MPFR_RNDN);
+      mpfr_exp (e, e, MPFR_RNDN);
+      mpfr_add_ui (e, e, 1, MPFR_RNDN);
+      mpfr_ui_div (r->sg[j], 1, e, MPFR_RNDN);
+      mpfr_exp (e, u, MPFR_RNDN);
+      mpfr_add_ui (e, e, 1, MPFR_RNDN);
+      mpfr_ui_div (r->om[j], 1, e, MPFR_RNDN);
+      mpfr_log (r->lom[j], r->om[j], MPFR_RNDN);
+      /* dsigma = pi ch t sigma omega dt */
+      mpfr_cosh (e, t, MPFR_RNDN);
+      mpfr_mul (e, e, r->sg[j], MPFR_RNDN);
+      mpfr_mul (e, e, r->om[j], MPFR_RNDN);
+      mpfr_const_pi (u, MPFR_RNDN);
+      mpfr_mul (e, e, u, MPFR_RNDN);
+      mpfr_div_d (r->wt[j], e, steps, MPFR_RNDN);
+    }
+  mpfr_clears (t, u, e, (mpfr_ptr) 0);
+  return ADH_OK;
+}
+
+/* One collocation: N, the points and T_k there, the rule, the unknowns
+   x = (V_0 .. V_N-1, B_0 .. B_N-1). */
+typedef struct
+{
+  long N;
+  mpfr_prec_t p;
+  mpfr_t tau, L, eps;
+  mpfr_t *ti, *Ti;             /* t_i, T_k(u_i) at Ti[i N + k] */
+  mpfr_t *x, *F;
+  rule r;
+} colloc;
+
+/* Scratch for one evaluation. */
+typedef struct
+{
+  mpfr_t *Ts, *Dd;
+  mpfr_t s, u, Vs, bs, DD, E, bi, bsg, mag, ph, cs, sn, kr, ki, brr, bri,
+    er, t1, t2, ax, fx;
+  double *Tsd, *Ddd;
+} scratch;
+
+#define SCR_FIELDS(c) c.s, c.u, c.Vs, c.bs, c.DD, c.E, c.bi, c.bsg, c.mag, \
+    c.ph, c.cs, c.sn, c.kr, c.ki, c.brr, c.bri, c.er, c.t1, c.t2, c.ax, c.fx
+
+static int
+scratch_init (scratch *w, long N, mpfr_prec_t p)
+{
+  w->Ts = malloc ((size_t) N * sizeof *w->Ts);
+  w->Dd = malloc ((size_t) N * sizeof *w->Dd);
+  w->Tsd = malloc ((size_t) N * sizeof *w->Tsd);
+  w->Ddd = malloc ((size_t) N * sizeof *w->Ddd);
+  if (!w->Ts || !w->Dd || !w->Tsd || !w->Ddd)
+    {
+      free (w->Ts), free (w->Dd), free (w->Tsd), free (w->Ddd);
+      return ADH_ENOMEM;
+    }
+  for (long k = 0; k < N; k++)
+    mpfr_inits2 (p, w->Ts[k], w->Dd[k], (mpfr_ptr) 0);
+  mpfr_inits2 (p, SCR_FIELDS ((*w)), (mpfr_ptr) 0);
+  return ADH_OK;
+}
+
+static void
+scratch_clear (scratch *w, long N)
+{
+  for (long k = 0; k < N; k++)
+    mpfr_clears (w->Ts[k], w->Dd[k], (mpfr_ptr) 0);
+  mpfr_clears (SCR_FIELDS ((*w)), (mpfr_ptr) 0);
+  free (w->Ts), free (w->Dd), free (w->Tsd), free (w->Ddd);
+}
+
+/* T_k(u) and the divided differences [T_k](u_i, u) for k < N. */
+static void
+cheb_at (scratch *w, long N, const mpfr_t u, const mpfr_t ui)
+{
+  mpfr_set_ui (w->Ts[0], 1, MPFR_RNDN);
+  mpfr_set_ui (w->Dd[0], 0, MPFR_RNDN);
+  if (N > 1)
+    {
+      mpfr_set (w->Ts[1], u, MPFR_RNDN);
+      mpfr_set_ui (w->Dd[1], 1, MPFR_RNDN);
+    }
+  for (long k = 1; k + 1 < N; k++)
+    {
+      /* [T_k+1] = 2 (T_k(u) + u_i [T_k]) - [T_k-1] */
+      mpfr_fma (w->Dd[k + 1], ui, w->Dd[k], w->Ts[k], MPFR_RNDN);
+      mpfr_mul_2ui (w->Dd[k + 1], w->Dd[k + 1], 1, MPFR_RNDN);
+      mpfr_sub (w->Dd[k + 1], w->Dd[k + 1], w->Dd[k - 1], MPFR_RNDN);
+      mpfr_mul (w->Ts[k + 1], u, w->Ts[k], MPFR_RNDN);
+      mpfr_mul_2ui (w->Ts[k + 1], w->Ts[k + 1], 1, MPFR_RNDN);
+      mpfr_sub (w->Ts[k + 1], w->Ts[k + 1], w->Ts[k - 1], MPFR_RNDN);
+    }
+}
+
+static void
+colloc_clear (colloc *c)
+{
+  for (long i = 0; i < c->N; i++)
+    mpfr_clear (c->ti[i]);
+  for (long k = 0; k < c->N * c->N; k++)
+    mpfr_clear (c->Ti[k]);
+  for (long k = 0; k < 2 * c->N; k++)
+    mpfr_clears (c->x[k], c->F[k], (mpfr_ptr) 0);
+  free (c->ti), free (c->Ti), free (c->x), free (c->F);
+  mpfr_clears (c->tau, c->L, c->eps, (mpfr_ptr) 0);
+  rule_clear (&c->r);
+}
+
+/* The points t_i = (1 + cos((2i + 1) pi/(2N)))/2, T_k(2 t_i - 1), the
+   rule of step 1/steps, all at p. */
+static int
+colloc_init (colloc *c, long N, mpfr_prec_t p, double steps,
+             const mpfr_t tau, const mpfr_t L, const mpfr_t eps)
+{
+  mpfr_t u, pi;
+  c->N = N;
+  c->p = p;
+  c->ti = malloc ((size_t) N * sizeof *c->ti);
+  c->Ti = malloc ((size_t) (N * N) * sizeof *c->Ti);
+  c->x = malloc ((size_t) (2 * N) * sizeof *c->x);
+  c->F = malloc ((size_t) (2 * N) * sizeof *c->F);
+  if (!c->ti || !c->Ti || !c->x || !c->F
+      || rule_make (&c->r, p, steps) != ADH_OK)
+    {
+      free (c->ti), free (c->Ti), free (c->x), free (c->F);
+      return ADH_ENOMEM;
+    }
+  mpfr_inits2 (p, c->tau, c->L, c->eps, (mpfr_ptr) 0);
+  mpfr_set (c->tau, tau, MPFR_RNDN);
+  mpfr_set (c->L, L, MPFR_RNDN);
+  mpfr_set (c->eps, eps, MPFR_RNDN);
+  mpfr_inits2 (p + 16, u, pi, (mpfr_ptr) 0);
+  mpfr_const_pi (pi, MPFR_RNDN);
+  for (long k = 0; k < 2 * N; k++)
+    mpfr_inits2 (p, c->x[k], c->F[k], (mpfr_ptr) 0);
+  for (long i = 0; i < N; i++)
+    {
+      mpfr_t *T = c->Ti + i * N;
+      mpfr_mul_ui (u, pi, (unsigned long) (2 * i + 1), MPFR_RNDN);
+      mpfr_div_ui (u, u, (unsigned long) (2 * N), MPFR_RNDN);
+      mpfr_cos (u, u, MPFR_RNDN);
+      mpfr_init2 (c->ti[i], p);
+      mpfr_add_ui (c->ti[i], u, 1, MPFR_RNDN);
+      mpfr_div_2ui (c->ti[i], c->ti[i], 1, MPFR_RNDN);
+      for (long k = 0; k < N; k++)
+        mpfr_init2 (T[k], p);
+      mpfr_set_ui (T[0], 1, MPFR_RNDN);
+      if (N > 1)
+        mpfr_set (T[1], u, MPFR_RNDN);
+      for (long k = 1; k + 1 < N; k++)
+        {
+          mpfr_mul (T[k + 1], u, T[k], MPFR_RNDN);
+          mpfr_mul_2ui (T[k + 1], T[k + 1], 1, MPFR_RNDN);
+          mpfr_sub (T[k + 1], T[k + 1], T[k - 1], MPFR_RNDN);
+        }
+    }
+  mpfr_clears (u, pi, (mpfr_ptr) 0);
+  return ADH_OK;
+}
+
+/* rop = sum_k c[k] T[k], k < N. */
+static void
+dot (mpfr_t rop, mpfr_t *c, mpfr_t *T, long N, mpfr_t tmp)
+{
+  mpfr_set_zero (rop, 1);
+  for (long k = 0; k < N; k++)
+    {
+      mpfr_mul (tmp, c[k], T[k], MPFR_RNDN);
+      mpfr_add (rop, rop, tmp, MPFR_RNDN);
+    }
+}
+
+/* (kr, ki) = sign (1 - iL) mag e^(i ph) and the real part of its product
+   with (brr + i bri) into re (w->cs, w->sn hold cos, sin ph). */
+static void
+kernel (scratch *w, const colloc *c, int sign, mpfr_t re)
+{
+  mpfr_sin_cos (w->sn, w->cs, w->ph, MPFR_RNDN);
+  mpfr_fma (w->kr, c->L, w->sn, w->cs, MPFR_RNDN);
+  mpfr_fms (w->ki, c->L, w->cs, w->sn, MPFR_RNDN);
+  mpfr_neg (w->ki, w->ki, MPFR_RNDN);
+  mpfr_mul (w->kr, w->kr, w->mag, MPFR_RNDN);
+  mpfr_mul (w->ki, w->ki, w->mag, MPFR_RNDN);
+  if (sign < 0)
+    {
+      mpfr_neg (w->kr, w->kr, MPFR_RNDN);
+      mpfr_neg (w->ki, w->ki, MPFR_RNDN);
+    }
+  mpfr_mul (re, w->kr, w->brr, MPFR_RNDN);
+  mpfr_mul (w->t1, w->ki, w->bri, MPFR_RNDN);
+  mpfr_sub (re, re, w->t1, MPFR_RNDN);
+}
+
+/* Im of the same product. */
+static double
+kernel_im (const scratch *w)
+{
+  return mpfr_get_d (w->kr, MPFR_RNDN) * mpfr_get_d (w->bri, MPFR_RNDN)
+    + mpfr_get_d (w->ki, MPFR_RNDN) * mpfr_get_d (w->brr, MPFR_RNDN);
+}
+
+/* The Jacobian's share of node (i, j), in double: rows R and L of J
+   (2N columns each). */
+typedef struct
+{
+  double f, fw, reR, imR, krR, kiR, E, bsg, reL, imL, krL, kiL, g, sg, s,
+    et, tau, aT;
+} jac_node;
+
+static void
+jac_add (double *rowR, double *rowL, jac_node *n, const scratch *w, long N)
+{
+  double pE = -(n->reR + n->tau * n->imR) / (2 * n->E);
+  double pb = -(n->reR - n->tau * n->imR) / (2 * n->bsg);
+  double aD = n->f * pE * 2 * n->s;
+  double aS = n->f * (n->et * n->sg / 2) * (n->tau * n->krR - n->kiR);
+  double bS = n->f * (-n->sg * (n->reL + n->tau * n->imL) / (2 * n->g)
+                      + (n->et * n->sg / 2) * (n->tau * n->krL - n->kiL));
+  n->aT += n->f * (pE + pb + n->et * n->kiR);
+  for (long k = 0; k < N; k++)
+    {
+      double T = w->Tsd[k];
+      rowR[k] += n->fw * n->reR * T;
+      rowL[k] += n->fw * n->reL * T;
+      rowR[N + k] += aD * w->Ddd[k] + aS * T;
+      rowL[N + k] += bS * T;
+    }
+}
+
+/* F = the residuals of (R) (rows 0..N-1) and (L) (rows N..2N-1) at c->x;
+   J (2N x 2N, row-major, may be NULL) their Jacobian in double. */
+static int
+eval (colloc *c, double *J)
+{
+  long N = c->N, n2 = 2 * N;
+  mpfr_t *V = c->x, *B = c->x + N;
+  scratch w;
+  int st = scratch_init (&w, N, c->p);
+  if (st != ADH_OK)
+    return st;
+  if (J)
+    memset (J, 0, (size_t) (n2 * n2) * sizeof *J);
+  for (long i = 0; i < N; i++)
+    {
+      mpfr_t *Ti = c->Ti + i * N, accR, accL, et;
+      jac_node jn;
+      double *rowR = J ? J + i * n2 : NULL, *rowL = J ? J + (N + i) * n2 : NULL;
+      mpfr_inits2 (c->p, accR, accL, et, (mpfr_ptr) 0);
+      mpfr_set_zero (accR, 1);
+      mpfr_set_zero (accL, 1);
+      mpfr_mul (et, c->eps, c->ti[i], MPFR_RNDN);
+      dot (w.bi, B, Ti, N, w.t1);
+      mpfr_mul_2ui (w.ax, c->ti[i], 1, MPFR_RNDN);
+      mpfr_sub_ui (w.ax, w.ax, 1, MPFR_RNDN);          /* u_i */
+      jn.aT = 0;
+      jn.tau = mpfr_get_d (c->tau, MPFR_RNDN);
+      jn.et = mpfr_get_d (et, MPFR_RNDN);
+      for (long j = 0; j < c->r.M; j++)
+        {
+          mpfr_srcptr sg = c->r.sg[j], om = c->r.om[j];
+          mpfr_mul (w.s, c->ti[i], sg, MPFR_RNDN);
+          mpfr_mul_2ui (w.u, w.s, 1, MPFR_RNDN);
+          mpfr_sub_ui (w.u, w.u, 1, MPFR_RNDN);
+          cheb_at (&w, N, w.u, w.ax);
+          dot (w.Vs, V, w.Ts, N, w.t1);
+          dot (w.bs, B, w.Ts, N, w.t1);
+          dot (w.DD, B, w.Dd, N, w.t1);
+          mpfr_mul_2ui (w.DD, w.DD, 1, MPFR_RNDN);
+          mpfr_fma (w.E, w.s, w.DD, w.bi, MPFR_RNDN);
+          mpfr_add (w.bsg, w.bi, sg, MPFR_RNDN);
+          if (mpfr_sgn (w.E) <= 0)
+            {
+              st = ADH_EPREC;       /* b(s) not increasing: no solution here */
+              break;
+            }
+          /* f = weight sigma V(s) */
+          mpfr_mul (w.fx, c->r.wt[j], sg, MPFR_RNDN);
+          mpfr_mul (w.t2, w.fx, w.Vs, MPFR_RNDN);
+          /* (R): (omega E)^p (beta_i + sigma)^conj(p) */
+          mpfr_mul (w.mag, om, w.E, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, w.bsg, MPFR_RNDN);
+          mpfr_rec_sqrt (w.mag, w.mag, MPFR_RNDN);
+          mpfr_log (w.ph, w.E, MPFR_RNDN);
+          mpfr_add (w.ph, w.ph, c->r.lom[j], MPFR_RNDN);
+          mpfr_log (w.t1, w.bsg, MPFR_RNDN);
+          mpfr_sub (w.ph, w.ph, w.t1, MPFR_RNDN);
+          mpfr_mul (w.ph, w.ph, c->tau, MPFR_RNDN);
+          mpfr_div_2ui (w.ph, w.ph, 1, MPFR_RNDN);
+          /* brr = 1 + eps t tau sigma (1 + beta(s))/2 */
+          mpfr_add_ui (w.brr, w.bs, 1, MPFR_RNDN);
+          mpfr_mul (w.brr, w.brr, sg, MPFR_RNDN);
+          mpfr_mul (w.brr, w.brr, c->tau, MPFR_RNDN);
+          mpfr_mul (w.brr, w.brr, et, MPFR_RNDN);
+          mpfr_div_2ui (w.brr, w.brr, 1, MPFR_RNDN);
+          mpfr_add_ui (w.brr, w.brr, 1, MPFR_RNDN);
+          /* bri = -eps t (beta_i - sigma (beta(s) - 1)/2) */
+          mpfr_sub_ui (w.bri, w.bs, 1, MPFR_RNDN);
+          mpfr_mul (w.bri, w.bri, sg, MPFR_RNDN);
+          mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
+          mpfr_sub (w.bri, w.bri, w.bi, MPFR_RNDN);
+          mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
+          kernel (&w, c, 1, w.er);
+          mpfr_fma (accR, w.t2, w.er, accR, MPFR_RNDN);
+          if (J)
+            {
+              jn.f = mpfr_get_d (w.t2, MPFR_RNDN);
+              jn.fw = mpfr_get_d (w.fx, MPFR_RNDN);
+              jn.reR = mpfr_get_d (w.er, MPFR_RNDN);
+              jn.imR = kernel_im (&w);
+              jn.krR = mpfr_get_d (w.kr, MPFR_RNDN);
+              jn.kiR = mpfr_get_d (w.ki, MPFR_RNDN);
+              jn.E = mpfr_get_d (w.E, MPFR_RNDN);
+              jn.bsg = mpfr_get_d (w.bsg, MPFR_RNDN);
+              jn.sg = mpfr_get_d (sg, MPFR_RNDN);
+              jn.s = mpfr_get_d (w.s, MPFR_RNDN);
+            }
+          /* (L): -(1 + sigma beta(s))^p omega^conj(p) */
+          mpfr_mul (w.t2, sg, w.bs, MPFR_RNDN);
+          mpfr_add_ui (w.t2, w.t2, 1, MPFR_RNDN);          /* g */
+          if (mpfr_sgn (w.t2) <= 0)
+            {
+              st = ADH_EPREC;
+              break;
+            }
+          mpfr_mul (w.mag, w.t2, om, MPFR_RNDN);
+          mpfr_rec_sqrt (w.mag, w.mag, MPFR_RNDN);
+          mpfr_log (w.ph, w.t2, MPFR_RNDN);
+          mpfr_sub (w.ph, w.ph, c->r.lom[j], MPFR_RNDN);
+          mpfr_mul (w.ph, w.ph, c->tau, MPFR_RNDN);
+          mpfr_div_2ui (w.ph, w.ph, 1, MPFR_RNDN);
+          if (J)
+            jn.g = mpfr_get_d (w.t2, MPFR_RNDN);
+          /* bri = eps t (1 + sigma (beta(s) - 1)/2) */
+          mpfr_sub_ui (w.bri, w.bs, 1, MPFR_RNDN);
+          mpfr_mul (w.bri, w.bri, sg, MPFR_RNDN);
+          mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
+          mpfr_add_ui (w.bri, w.bri, 1, MPFR_RNDN);
+          mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
+          kernel (&w, c, -1, w.er);
+          mpfr_mul (w.t2, w.fx, w.Vs, MPFR_RNDN);
+          mpfr_fma (accL, w.t2, w.er, accL, MPFR_RNDN);
+          if (J)
+            {
+              jn.reL = mpfr_get_d (w.er, MPFR_RNDN);
+              jn.imL = kernel_im (&w);
+              jn.krL = mpfr_get_d (w.kr, MPFR_RNDN);
+              jn.kiL = mpfr_get_d (w.ki, MPFR_RNDN);
+              for (long k = 0; k < N; k++)
+                {
+                  w.Tsd[k] = mpfr_get_d (w.Ts[k], MPFR_RNDN);
+                  w.Ddd[k] = mpfr_get_d (w.Dd[k], MPFR_RNDN);
+                }
+              jac_add (rowR, rowL, &jn, &w, N);
+            }
+        }
+      mpfr_sub (c->F[i], accR, w.bi, MPFR_RNDN);
+      mpfr_add_ui (c->F[N + i], accL, 1, MPFR_RNDN);
+      if (J)
+        for (long k = 0; k < N; k++)
+          rowR[N + k] += (jn.aT - 1) * mpfr_get_d (Ti[k], MPFR_RNDN);
+      mpfr_clears (accR, accL, et, (mpfr_ptr) 0);
+      if (st != ADH_OK)
+        break;
+    }
+  scratch_clear (&w, N);
+  return st;
+}
+
+/* LU with partial pivoting of the n x n matrix A (row-major) in place;
+   0 when singular. */
+static int
+lu (double *A, long *piv, long n)
+{
+  for (long k = 0; k < n; k++)
+    {
+      long m = k;
+      for (long i = k + 1; i < n; i++)
+        if (fabs (A[i * n + k]) > fabs (A[m * n + k]))
+          m = i;
+      piv[k] = m;
+      if (A[m * n + k] == 0 || !isfinite (A[m * n + k]))
+        return 0;
+      if (m != k)
+        for (long j = 0; j < n; j++)
+          {
+            double t = A[k * n + j];
+            A[k * n + j] = A[m * n + j];
+            A[m * n + j] = t;
+          }
+      for (long i = k + 1; i < n; i++)
+        {
+          double f = A[i * n + k] /= A[k * n + k];
+          for (long j = k + 1; j < n; j++)
+            A[i * n + j] -= f * A[k * n + j];
+        }
+    }
+  return 1;
+}
+
+static void
+lu_solve (const double *A, const long *piv, double *b, long n)
+{
+  for (long k = 0; k < n; k++)
+    {
+      double t = b[k];
+      b[k] = b[piv[k]];
+      b[piv[k]] = t;
+    }
+  for (long i = 0; i < n; i++)
+    for (long j = 0; j < i; j++)
+      b[i] -= A[i * n + j] * b[j];
+  for (long i = n - 1; i >= 0; i--)
+    {
+      for (long j = i + 1; j < n; j++)
+        b[i] -= A[i * n + j] * b[j];
+      b[i] /= A[i * n + i];
+    }
+}
+
+/* x -= J^-1 F (J factored; F scaled by a power of 2 into double's
+   range); the largest |step| relative to max |x|. */
+static double
+step (colloc *c, const double *J, const long *piv, double *d)
+{
+  long n = 2 * c->N;
+  mpfr_exp_t e = mpfr_get_emin ();
+  double big = 0, dx = 0;
+  mpfr_t t;
+  for (long k = 0; k < n; k++)
+    if (mpfr_regular_p (c->F[k]) && mpfr_get_exp (c->F[k]) > e)
+      e = mpfr_get_exp (c->F[k]);
+  if (e == mpfr_get_emin ())
+    return 0;
+  mpfr_init2 (t, 53);
+  for (long k = 0; k < n; k++)
+    {
+      mpfr_mul_2si (t, c->F[k], -e, MPFR_RNDN);
+      d[k] = mpfr_get_d (t, MPFR_RNDN);
+    }
+  lu_solve (J, piv, d, n);
+  for (long k = 0; k < n; k++)
+    {
+      double xk;
+      mpfr_set_d (t, d[k], MPFR_RNDN);
+      mpfr_mul_2si (t, t, e, MPFR_RNDN);
+      mpfr_sub (c->x[k], c->x[k], t, MPFR_RNDN);
+      xk = fabs (mpfr_get_d (c->x[k], MPFR_RNDN));
+      big = xk > big ? xk : big;
+      dx = fabs (d[k]) > dx ? fabs (d[k]) : dx;
+    }
+  mpfr_clear (t);
+  dx = ldexp (dx, (int) (e < -100000 ? -100000 : e > 100000 ? 100000 : e));
+  return big > 0 ? dx / big : dx;
+}
+
+static double
+max_abs_F (const colloc *c)
+{
+  double m = 0;
+  for (long k = 0; k < 2 * c->N; k++)
+    {
+      double v = fabs (mpfr_get_d (c->F[k], MPFR_RNDN));
+      m = v > m || !isfinite (v) ? v : m;
+    }
+  return m;
+}
+
+/* Newton at 64 bits from c->x; J factored at the solution on success. */
+static int
+newton_lo (colloc *c, double *J, long *piv, double *d)
+{
+  long n = 2 * c->N;
+  double r0 = INFINITY;
+  for (int it = 0; it < NEWTON_LIMIT; it++)
+    {
+      int st = eval (c, J);
+      double r = max_abs_F (c), dx;
+      if (st != ADH_OK)
+        return st;
+      if (!(r < 2 * r0) || !lu (J, piv, n))
+        return ADH_EPREC;              /* diverging: the caller continues */
+      r0 = r;
+      dx = step (c, J, piv, d);
+      if (dx < 1e-14)
+        return eval (c, J) == ADH_OK && lu (J, piv, n) ? ADH_OK : ADH_EPREC;
+    }
+  return ADH_EPREC;
+}
+
+/* The start: the half-plane's constant solution, V = G_hp, beta =
+   beta_hp. */
+static void
+start (colloc *c, double beta_hp, double G_hp)
+{
+  for (long k = 0; k < 2 * c->N; k++)
+    mpfr_set_zero (c->x[k], 1);
+  mpfr_set_d (c->x[0], G_hp, MPFR_RNDN);
+  mpfr_set_d (c->x[c->N], beta_hp, MPFR_RNDN);
+}
+
+/* Newton at 64 bits at eps, continued from eps/2 when it fails
+   (depth levels at most). */
+static int
+solve_lo (colloc *c, double *J, long *piv, double *d, double beta_hp,
+          double G_hp, int depth)
+{
+  mpfr_t e;
+  int st;
+  start (c, beta_hp, G_hp);
+  if (newton_lo (c, J, piv, d) == ADH_OK)
+    return ADH_OK;
+  if (depth == 0)
+    return ADH_EPREC;
+  mpfr_init2 (e, c->p);
+  mpfr_set (e, c->eps, MPFR_RNDN);
+  mpfr_div_2ui (c->eps, c->eps, 1, MPFR_RNDN);
+  st = solve_lo (c, J, piv, d, beta_hp, G_hp, depth - 1);
+  mpfr_set (c->eps, e, MPFR_RNDN);
+  mpfr_clear (e);
+  return st == ADH_OK ? newton_lo (c, J, piv, d) : st;
+}
+
+/* rop = int_{-1}^1 T_n = 2/(1 - n^2) for even n, else 0. */
+static void
+int_T (mpfr_t rop, long n)
+{
+  if (n % 2)
+    mpfr_set_zero (rop, 1);
+  else
+    {
+      mpfr_set_ui (rop, 2, MPFR_RNDN);
+      mpfr_div_si (rop, rop, 1 - n * n, MPFR_RNDN);
+    }
+}
+
+/* rop = int_0^1 t T_k(2t - 1) dt = (int u T_k + int T_k)/4 over [-1, 1],
+   int u T_k = (int T_k+1 + int T_|k-1|)/2. */
+static void
+moment (mpfr_t rop, long k, mpfr_t t)
+{
+  int_T (rop, k + 1);
+  int_T (t, k > 0 ? k - 1 : 1);
+  mpfr_add (rop, rop, t, MPFR_RNDN);
+  mpfr_div_2ui (rop, rop, 1, MPFR_RNDN);
+  int_T (t, k);
+  mpfr_add (rop, rop, t, MPFR_RNDN);
+  mpfr_div_2ui (rop, rop, 2, MPFR_RNDN);
+}
+
+int
+_adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
+                  const mpfr_t eps, double beta_hp, double G_hp, long N,
+                  double steps, mpfr_prec_t p)
+{
+  colloc lo, hi;
+  long n2 = 2 * N, *piv = malloc ((size_t) n2 * sizeof *piv);
+  double *J = malloc ((size_t) (n2 * n2) * sizeof *J);
+  double *d = malloc ((size_t) n2 * sizeof *d);
+  int st = ADH_ENOMEM;
+
+  if (piv && J && d
+      && (st = colloc_init (&lo, N, JAC_PREC, 6, tau, L, eps)) == ADH_OK)
+    {
+      st = solve_lo (&lo, J, piv, d, beta_hp, G_hp, 6);
+      if (st == ADH_OK && (st = colloc_init (&hi, N, p, steps, tau, L, eps))
+          == ADH_OK)
+        {
+          int it;
+          for (long k = 0; k < n2; k++)
+            mpfr_set (hi.x[k], lo.x[k], MPFR_RNDN);
+          for (it = 0; it < CHORD_LIMIT; it++)
+            {
+              double dx;
+              if ((st = eval (&hi, NULL)) != ADH_OK)
+                break;
+              dx = step (&hi, J, piv, d);
+              if (dx < ldexp (1.0, -(int) p + 8))
+                break;
+            }
+          if (st == ADH_OK && it == CHORD_LIMIT)
+            st = ADH_EPREC;
+          if (st == ADH_OK)
+            {
+              mpfr_t t, m;
+              mpfr_inits2 (p, t, m, (mpfr_ptr) 0);
+              mpfr_set_prec (beta1, p);
+              mpfr_set_prec (G, p);
+              mpfr_set_zero (beta1, 1);
+              mpfr_set_zero (G, 1);
+              for (long k = 0; k < N; k++)
+                {
+                  moment (m, k, t);
+                  mpfr_add (beta1, beta1, hi.x[N + k], MPFR_RNDN);
+                  mpfr_mul (t, hi.x[k], m, MPFR_RNDN);
+                  mpfr_add (G, G, t, MPFR_RNDN);
+                }
+              mpfr_mul_2ui (G, G, 1, MPFR_RNDN);
+              mpfr_clears (t, m, (mpfr_ptr) 0);
+            }
+          colloc_clear (&hi);
+        }
+      colloc_clear (&lo);
+    }
+  free (piv), free (J), free (d);
+  return st;
+}
