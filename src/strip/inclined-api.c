@@ -111,6 +111,15 @@ halfplane (adh_ball *beta, adh_ball *G, const adh_material *m,
 
   if (buf == NULL)
     return ADH_ENOMEM;
+  if (adh_material_tau_is_zero (m))
+    {
+      /* tau = 0: the kernel is even in x, so b = a and G = 1 (Hertz)
+         exactly, whatever L; the final state's (2.7) is then singular */
+      adh_ball_set_si (beta, 1);
+      adh_ball_set_si (G, 1);
+      free (buf);
+      return ADH_OK;
+    }
   adh_ball_init (&x, 64);
   adh_ball_init (&y, 64);
   mpfr_inits2 (64, tau, b1, G1, e1, b2, G2, e2, (mpfr_ptr) 0);
@@ -305,11 +314,11 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
       if (st != ADH_EROUND || reach < D + 2)
         break;
     }
-  res->basis = s->model == ADH_STRIP_HALFPLANE ? ADH_STRIP_ROUTES
-    : ADH_STRIP_DISCRETISATIONS;
-  res->routes = s->model == ADH_STRIP_HALFPLANE
-    ? ADH_STRIP_ROUTE_CLOSED | ADH_STRIP_ROUTE_FINAL_STATE
-    : ADH_STRIP_ROUTE_COLLOCATION;
+  res->basis = s->model != ADH_STRIP_HALFPLANE ? ADH_STRIP_DISCRETISATIONS
+    : adh_material_tau_is_zero (&s->mat) ? ADH_STRIP_PROOF : ADH_STRIP_ROUTES;
+  res->routes = s->model != ADH_STRIP_HALFPLANE ? ADH_STRIP_ROUTE_COLLOCATION
+    : adh_material_tau_is_zero (&s->mat) ? ADH_STRIP_ROUTE_CLOSED
+    : ADH_STRIP_ROUTE_CLOSED | ADH_STRIP_ROUTE_FINAL_STATE;
   res->degree = degree;
   adh_ball_clear (&beta);
   adh_ball_clear (&G);

@@ -1,0 +1,214 @@
+/* t-inclined.c -- the inclined load P_1 = L P_2 (issue: the paper's
+   general problem), against what the library's routes do not use:
+
+   1. L = 0 is the symmetric problem: b = a, and P_2 equals the symmetric
+      load of the half-plane (closed form m a^2/(2R delta_1), a proof)
+      and of (1.4) (the series (2.19) and the closed form (2.22)) to
+      every digit;
+   2. tau = 0 (nu = 1/2): b = a for every L on the half-plane (its kernel
+      is then even in x); not on (1.4), whose mu P_1 tilts the contact;
+   3. the mirror x -> -x: the state (L, a, b) is the state (-L, b, a),
+      so beta(L) beta(-L) = 1 and G(-L) = G(L)/beta^2 on the half-plane,
+      and on (1.4) (-L at a' = b, the same h) gives b' = a, P_2' = P_2;
+   4. the half-plane's beta at nu = 1/3: 0.967 at L = 0.1 and 0.904 at
+      0.3 (the independent study the issue quotes), and (1.4) pulls b/a
+      towards 1 and lowers P_2;
+   5. the refusals: |L| beyond the limit, the models not solved, digits,
+      a closed form K. */
+
+
+/* Copyright 2026 The adhcoef authors.
+
+   This file is part of adhcoef.
+
+   adhcoef is free software: you can redistribute it and/or modify it
+   under the terms of the GNU Lesser General Public License as published
+   by the Free Software Foundation; either version 3 of the License, or
+   (at your option) any later version.
+
+   adhcoef is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+   FITNESS FOR A PARTICULAR PURPOSE.  See the GNU Lesser General Public
+   License for more details.
+
+   You should have received a copy of the GNU Lesser General Public
+   License, and of the GNU General Public License it extends, along with
+   adhcoef (COPYING.LESSER and COPYING).  If not, see
+   <https://www.gnu.org/licenses/>.  */
+
+
+#include <math.h>
+#include <string.h>
+#include "tests.h"
+#include "adhcoef_strip.h"
+
+#define D 16
+
+typedef struct
+{
+  char b[ADH_STR_SIZE (40)], P1[ADH_STR_SIZE (40)], P2[ADH_STR_SIZE (40)];
+  int st;
+} incl;
+
+static incl
+inclined (adh_strip *s, const char *L, const char *a, int digits)
+{
+  incl r;
+  adh_ball b, P1, P2;
+  mpq_t qL, qa;
+  mpq_inits (qL, qa, (mpq_ptr) 0);
+  adh_parse_rational (qL, L);
+  adh_parse_rational (qa, a);
+  adh_ball_init (&b, 64);
+  adh_ball_init (&P1, 64);
+  adh_ball_init (&P2, 64);
+  r.st = adh_strip_inclined (&b, &P1, &P2, NULL, s, qL, qa, digits);
+  r.b[0] = r.P1[0] = r.P2[0] = '\0';
+  if (r.st == ADH_OK)
+    {
+      adh_ball_get_str (r.b, &b, digits);
+      adh_ball_get_str (r.P2, &P2, digits);
+      if (mpq_sgn (qL))
+        adh_ball_get_str (r.P1, &P1, digits);
+    }
+  else
+    test_fail ("inclined L = %s a = %s: %s", L, a, adh_message ());
+  adh_ball_clear (&b);
+  adh_ball_clear (&P1);
+  adh_ball_clear (&P2);
+  mpq_clears (qL, qa, (mpq_ptr) 0);
+  return r;
+}
+
+static void
+same (const char *what, const char *x, const char *y)
+{
+  if (strcmp (x, y) != 0)
+    test_fail ("%s: %s != %s", what, x, y);
+}
+
+static void
+near (const char *what, double x, double y, double tol)
+{
+  if (!(fabs (x - y) <= tol * fabs (y)))
+    test_fail ("%s: %.17g, expected %.17g (tol %g)", what, x, y, tol);
+}
+
+/* 1. L = 0 against the symmetric routes. */
+static void
+check_symmetric (void)
+{
+  static const char *const models[] = { "halfplane", "paper" };
+  for (int k = 0; k < 2; k++)
+    {
+      adh_strip *s = test_strip ("1/3", "1", "10", "1", models[k]);
+      char P2[ADH_STR_SIZE (40)];
+      incl r = inclined (s, "0", "1", D);
+      if (test_strip_load (P2, s, ADH_STRIP_P2, "1", D, NULL) != ADH_OK)
+        test_fail ("symmetric load %s: %s", models[k], adh_message ());
+      same ("L = 0: P2 = the symmetric load", r.P2, P2);
+      same ("L = 0: b = a", r.b, "1.000000000000000e+00");
+      adh_strip_free (s);
+    }
+}
+
+/* 2. tau = 0. */
+static void
+check_tau_zero (void)
+{
+  adh_strip *s = test_strip ("1/2", "1", "4", "1", "halfplane");
+  adh_strip *p = test_strip ("1/2", "1", "4", "1", "paper");
+  incl r = inclined (s, "3/10", "1", D), q = inclined (p, "3/10", "1", D);
+  same ("tau = 0: b = a", r.b, "1.000000000000000e+00");
+  if (!(fabs (atof (q.b) - 1) > 1e-3))
+    test_fail ("(1.4) at tau = 0: b = %s, expected the tilt of mu P_1", q.b);
+  adh_strip_free (s);
+  adh_strip_free (p);
+}
+
+/* 3. the mirror. */
+static void
+check_mirror (void)
+{
+  adh_strip *hp = test_strip ("1/3", "1", "10", "1", "halfplane");
+  adh_strip *pa = test_strip ("0", "1", "4", "1", "paper");
+  incl p = inclined (hp, "1/10", "1", 30), m = inclined (hp, "-1/10", "1", 30);
+  double bp = atof (p.b), bm = atof (m.b);
+  incl q, r;
+  char a2[ADH_STR_SIZE (40)];
+  near ("half-plane beta(L) beta(-L)", bp * bm, 1, 1e-15);
+  near ("half-plane G(-L) beta^2", atof (m.P2) * bp * bp, atof (p.P2), 1e-15);
+  /* (1.4): -L at a' = b (b to 30 digits: the 20 compared stand) */
+  q = inclined (pa, "3/10", "1", 22);
+  snprintf (a2, sizeof a2, "%s", q.b);
+  r = inclined (pa, "-3/10", a2, D);
+  near ("(1.4) mirror: b' = a", atof (r.b), 1, 1e-15);
+  near ("(1.4) mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-15);
+  adh_strip_free (hp);
+  adh_strip_free (pa);
+}
+
+/* 4. sizes. */
+static void
+check_sizes (void)
+{
+  adh_strip *hp = test_strip ("1/3", "1", "10", "1", "halfplane");
+  adh_strip *pa = test_strip ("1/3", "1", "10", "1", "paper");
+  incl h1 = inclined (hp, "1/10", "1", D), h3 = inclined (hp, "3/10", "1", D);
+  incl p1 = inclined (pa, "1/10", "1", D);
+  near ("half-plane beta(0.1)", atof (h1.b), 0.967, 5e-4);
+  near ("half-plane beta(0.3)", atof (h3.b), 0.904, 5e-4);
+  if (!(atof (p1.b) > atof (h1.b) && atof (p1.b) < 1))
+    test_fail ("(1.4) b/a = %s is not between the half-plane's %s and 1",
+               p1.b, h1.b);
+  if (!(atof (p1.P2) < atof (h1.P2)))
+    test_fail ("(1.4) P2 = %s is not below the half-plane's %s", p1.P2, h1.P2);
+  near ("P1 = L P2", atof (p1.P1), atof (p1.P2) / 10, 1e-15);
+  adh_strip_free (hp);
+  adh_strip_free (pa);
+}
+
+/* 5. the refusals. */
+static void
+refuse (adh_strip *s, const char *L, const char *a, int digits, int want,
+        const char *words)
+{
+  mpq_t qL, qa;
+  int st;
+  mpq_inits (qL, qa, (mpq_ptr) 0);
+  adh_parse_rational (qL, L);
+  adh_parse_rational (qa, a);
+  st = adh_strip_check_inclined (s, qL, qa, digits);
+  if (st != want || strstr (adh_message (), words) == NULL)
+    test_fail ("refusal L = %s a = %s digits %d: status %d '%s'", L, a, digits,
+               st, adh_message ());
+  mpq_clears (qL, qa, (mpq_ptr) 0);
+}
+
+static void
+check_refusals (void)
+{
+  adh_strip *pa = test_strip ("1/3", "1", "10", "1", "paper");
+  adh_strip *st = test_strip ("1/3", "1", "10", "1", "strip");
+  refuse (pa, "2", "1", D, ADH_ERANGE, "beyond the range");
+  refuse (pa, "-11/10", "1", D, ADH_ERANGE, "beyond the range");
+  refuse (pa, "1/10", "21", D, ADH_ERANGE, "a/h <= 2");
+  refuse (pa, "1/10", "0", D, ADH_ERANGE, "must be positive");
+  refuse (pa, "1/10", "1", 51, ADH_ELIMIT, "digits");
+  refuse (st, "1/10", "1", D, ADH_ERANGE, "not yet for the strip");
+  adh_strip_set_closed_form (pa, 5);
+  refuse (pa, "1/10", "1", D, ADH_ERANGE, "give no K");
+  adh_strip_free (pa);
+  adh_strip_free (st);
+}
+
+int
+main (void)
+{
+  check_symmetric ();
+  check_tau_zero ();
+  check_mirror ();
+  check_sizes ();
+  check_refusals ();
+  return test_exit ();
+}
