@@ -104,6 +104,7 @@ check_HEADERS = tests/tests.h tests/ref-digamma.h
 CLI_TESTS = tests/cli/t-cli.sh tests/cli/t-symbolic-syntax.sh \
   tests/cli/t-data.sh tests/cli/t-check.sh tests/cli/t-stability-cli.sh \
   tests/cli/t-constants-cli.sh tests/cli/t-load-cli.sh tests/cli/t-approach-cli.sh \
+  tests/cli/t-inclined-cli.sh \
   tests/cli/t-header.sh tests/cli/t-gen.sh tests/cli/t-symbols.sh \
   tests/cli/t-pkgconfig.sh tests/cli/t-reliability.sh
 CLI_TESTS += tests/cli/t-threads.sh

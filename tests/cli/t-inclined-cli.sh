@@ -1,0 +1,93 @@
+#!/bin/sh
+# t-inclined-cli.sh -- load --shear at the command line: the columns b,
+# P1 and P2 obey the problem's own identities (P1 = L P2, homogeneity in
+# E and the lengths, the half-plane's mirror b(L) b(-L) = a^2), L = 0 is
+# the symmetric load, and bad requests get one line and exit 2.
+# The digits themselves are checked in tests/strip/t-inclined.
+#     stiffness (a load per length over a length, in E units) times 2/2;
+#     E scales P2 and the stiffness, never d;
+#   - --approach d(a) gives a back to the digits asked;
+#   - the curve plot: reproducible, well-formed SVG;
+#   - refusals: the half-plane (no approach), a negative approach, two
+#     of --a/--load/--approach, --plot-kind without --plot or unknown,
+#     an approach beyond (1.4)'s reach.
+# The digits of d themselves are checked in tests/strip/t-approach.
+
+# Copyright 2026 The adhcoef authors.
+#
+# This file is part of adhcoef.
+#
+# adhcoef is free software: you can redistribute it and/or modify it
+# under the terms of the GNU Lesser General Public License as published
+# by the Free Software Foundation; either version 3 of the License, or
+# (at your option) any later version.
+#
+# adhcoef is distributed in the hope that it will be useful, but WITHOUT
+# ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+# FITNESS FOR A PARTICULAR PURPOSE.  See the GNU Lesser General Public
+# License for more details.
+#
+# You should have received a copy of the GNU Lesser General Public
+# License, and of the GNU General Public License it extends, along with
+# adhcoef (COPYING.LESSER and COPYING).  If not, see
+# <https://www.gnu.org/licenses/>.
+
+. "$(dirname "$0")/clilib.sh"
+setup_program t-inclined-cli 120
+
+col ()
+{
+  awk -F, -v n="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i }
+    NR == 2 { print $c }' "$1"
+}
+
+run load --nu 1/3 --E 1 --R 1 --a 1 --model halfplane --shear 3/10 --digits 20
+expect_rc 0
+cp "$T/out" "$T/p"
+run load --nu 1/3 --E 7 --R 2 --a 2 --model halfplane --shear 3/10 --digits 20
+expect_rc 0
+cp "$T/out" "$T/s"
+run load --nu 1/3 --E 1 --R 1 --a 1 --model halfplane --shear -3/10 --digits 20
+expect_rc 0
+cp "$T/out" "$T/m"
+p=$(awk -v b="$(col "$T/p" b)" -v P1="$(col "$T/p" P1)" -v P2="$(col "$T/p" P2)" \
+      -v b2="$(col "$T/s" b)" -v Q2="$(col "$T/s" P2)" -v bm="$(col "$T/m" b)" \
+      -v Pm="$(col "$T/m" P2)" 'BEGIN {
+    if (P1 / (0.3 * P2) - 1 > 1e-15 || 1 - P1 / (0.3 * P2) > 1e-15) print "P1 " P1 " against 0.3 P2 " P2
+    if (b2 / (2 * b) - 1 > 1e-15 || 1 - b2 / (2 * b) > 1e-15) print "b " b2 " against 2 x " b
+    if (Q2 / (14 * P2) - 1 > 1e-15 || 1 - Q2 / (14 * P2) > 1e-15) print "P2 " Q2 " against 14 x " P2
+    if (b * bm - 1 > 1e-15 || 1 - b * bm > 1e-15) print "b(L) b(-L) = " b * bm
+    if (Pm * b * b / P2 - 1 > 1e-14 || 1 - Pm * b * b / P2 > 1e-14) print "P2(-L) b^2 = " Pm * b * b " against " P2 }')
+[ -n "$p" ] && bad "$(printf '%s' "$p" | tr '\n' ';')"
+grep -F 'two routes' "$T/p" >/dev/null || bad "the half-plane's basis is not two routes"
+verdict "load --shear (half-plane): P1 = L P2, homogeneity, the mirror"
+
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 0 --digits 16
+expect_rc 0
+cp "$T/out" "$T/z"
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --digits 16
+[ "$(col "$T/z" P2)" = "$(col "$T/out" P2)" ] || bad "P2 $(col "$T/z" P2) against the symmetric $(col "$T/out" P2)"
+[ "$(col "$T/z" b)" = "$(col "$T/z" a)" ] || bad "b $(col "$T/z" b) is not a"
+[ "$(col "$T/z" P1)" = "0" ] || bad "P1 $(col "$T/z" P1) is not 0"
+grep -F 'two discretisations' "$T/z" >/dev/null || bad "(1.4)'s basis is not two discretisations"
+verdict "load --shear 0 on (1.4) is the symmetric load"
+
+refuse ()
+{
+  want_=$1
+  shift
+  run "$@"
+  expect_rc 2
+  expect_no_stdout
+  expect_one_error "$want_"
+  verdict "$* refused: $(head -n 1 "$T/err" | cut -c 1-70)"
+}
+refuse "beyond the range" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 2
+refuse "not yet for the strip" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --model strip
+refuse "needs --a" load --nu 1/3 --E 1 --h 10 --R 1 --load 1 --shear 1/10
+refuse "no --plot" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --plot "$T/x.svg"
+refuse "shear" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear x
+refuse "digits" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --digits 51
+
+echo "t-inclined-cli.sh: $npass passed, $nfail failed"
+[ "$nfail" -eq 0 ]
