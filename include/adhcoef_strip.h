@@ -276,9 +276,9 @@ int adh_strip_change (mpfr_t rop, const adh_ball *x, const adh_ball *y,
    paper); the O((a/h)^2) model and the strip are not solved yet
    (ADH_ERANGE). */
 
-/* Largest digits of the inclined load, and the largest |L|: beyond it
-   the pressure of the half-plane's solution turns negative inside the
-   contact (docs/math.md). */
+/* Largest digits of the inclined load, and the largest |L|: the range
+   where the solutions were checked (docs/math.md); beyond it, that both
+   ends grow and the pressure stays positive is not established. */
 #define ADH_STRIP_INCLINED_DIGITS_LIMIT 50
 #define ADH_STRIP_SHEAR_LIMIT 1
 

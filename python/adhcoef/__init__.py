@@ -416,6 +416,27 @@ class Strip:
         out[quantity] = b.decimal(digits)
         return out
 
+    def inclined(self, a, L, digits=16):
+        """The inclined load P1 = L P2 with the contact [-a, b] (`adhcoef
+        load --shear L`): a dict with b, P1, P2 (Decimals of `digits`
+        correct digits) and what stands behind them (as load)."""
+        x = _Rational(a, "a")
+        q = _Rational(L, "shear")
+        digits = _int(digits, "digits")
+        bb, b1, b2 = _Ball(), _Ball(), _Ball()
+        r = lib.adh_strip_result_new()
+        try:
+            _check(lib.adh_strip_inclined(bb.p, b1.p, b2.p, r, self.p, q.p,
+                                          x.p, digits))
+            out = self._result(r, digits)
+        finally:
+            lib.adh_strip_result_free(r)
+        out["b"] = bb.decimal(digits)
+        out["P1"] = (b1.decimal(digits) if fractions.Fraction(str(L)) != 0
+                     else decimal.Decimal(0))
+        out["P2"] = b2.decimal(digits)
+        return out
+
     def solve(self, P=None, digits=16, d=None):
         """The contact half-width a at which the load is P, or (with d
         instead) at which the approach is d: a Decimal of `digits` digits,

@@ -55,9 +55,10 @@ shear_check (const mpq_t L)
       char q[ADH_QUOTE_SIZE], v[64];
       gmp_snprintf (v, sizeof v, "%Qd", L);
       return _adh_fail (ADH_ERANGE, "shear: L = %s is beyond the range "
-                        "solved (|L| <= %d: further out the half-plane's "
-                        "pressure turns negative inside the contact)",
-                        _adh_quote (q, v), ADH_STRIP_SHEAR_LIMIT);
+                        "checked (|L| <= %d: further out, that both ends "
+                        "grow and the pressure stays positive is not "
+                        "established)", _adh_quote (q, v),
+                        ADH_STRIP_SHEAR_LIMIT);
     }
   return ADH_OK;
 }

@@ -290,3 +290,21 @@ for t in (test_values, test_exact, test_value, test_constants, test_errors,
     t()
 print("%s: %d failure(s)" % ("FAIL" if failures else "ok", failures))
 sys.exit(1 if failures else 0)
+
+
+def test_inclined():
+    """The inclined load: L = 0 is the symmetric load (the closed form
+    m a^2/(2R delta_1) of the half-plane, a proof); the half-plane's mirror
+    b(L) b(-L) = a^2; a bad L gets the library's message, as the CLI's."""
+    s = adhcoef.Strip(nu="1/3", E=1, R=1, model="halfplane")
+    r = s.inclined(1, 0, 20)
+    assert r["P2"] == s.load(1, 20)["P2"] and r["b"] == 1 and r["P1"] == 0
+    p, m = s.inclined(1, "3/10", 20), s.inclined(1, "-3/10", 20)
+    assert abs(p["b"] * m["b"] - 1) < decimal.Decimal("1e-18")
+    assert p["basis"] == "two routes"
+    try:
+        s.inclined(1, 2)
+    except ValueError as e:
+        assert "beyond the range checked (|L| <= 1" in str(e)
+    else:
+        raise AssertionError("L = 2 accepted")
