@@ -285,13 +285,6 @@ def test_approach():
             fail("approach: expected ValueError, got no error")
 
 
-for t in (test_values, test_exact, test_value, test_constants, test_errors,
-          test_load_stress, test_approach):
-    t()
-print("%s: %d failure(s)" % ("FAIL" if failures else "ok", failures))
-sys.exit(1 if failures else 0)
-
-
 def test_inclined():
     """The inclined load: L = 0 is the symmetric load (the closed form
     m a^2/(2R delta_1) of the half-plane, a proof); the half-plane's mirror
@@ -308,3 +301,11 @@ def test_inclined():
         assert "beyond the range checked (|L| <= 1" in str(e)
     else:
         raise AssertionError("L = 2 accepted")
+
+
+for t in (test_inclined, test_values, test_exact, test_value, test_constants, test_errors,
+          test_load_stress, test_approach):
+    t()
+print("%s: %d failure(s)" % ("FAIL" if failures else "ok", failures))
+sys.exit(1 if failures else 0)
+
