@@ -265,6 +265,7 @@ PY_SOURCES = python/adhcoef/__init__.py python/adhcoef/_lib.py \
   python/adhcoef/evaluator.py python/adhcoef/_version.py
 EXTRA_DIST += python/pyproject.toml python/site-dir.py
 EXTRA_DIST += $(PY_SOURCES) tests/python/test_adhcoef.py \
+  tests/python/ref-values.py tests/python/ref-values.txt \
   tests/python/test_evaluator.py
 TESTS += tests/python/t-python.sh
 EXTRA_DIST += tests/python/t-python.sh

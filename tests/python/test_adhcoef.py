@@ -21,7 +21,8 @@
 
 References that share no code with libadhcoef:
 - gamma_n, delta_n by mpmath's quadrature of their integrals
-  int_0^oo th^n(s) {sin, cos}(tau s)/ch(s) ds at 50 digits, tau = ln(kappa)/pi;
+  int_0^oo th^n(s) {sin, cos}(tau s)/ch(s) ds at 45 digits, tau = ln(kappa)/pi,
+  read from ref-values.txt (written by ref-values.py, which does them);
 - delta_0 = (pi/2)/ch(pi tau/2) in closed form;
 - A_n^0 and r_k, A_k^+ from those by the formulas of docs/math.md, in mpmath;
 - the invariant (k+1)(gamma_k gamma_{k+1} + delta_k delta_{k+1}) = delta_0;
@@ -31,6 +32,7 @@ Exit status: 0 pass, 1 fail, 77 skip (no mpmath).
 
 import decimal
 import fractions
+import os
 import sys
 
 try:
@@ -60,16 +62,33 @@ def reference(nu, nmax):
     return _refs[(nu, nmax)]
 
 
+def _quadratures():
+    """{nu: (gamma, delta)} from ref-values.txt beside this file."""
+    q = {}
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                           "ref-values.txt")) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            nu, n, g, d = line.split()
+            gs, ds = q.setdefault(nu, ([], []))
+            if int(n) != len(gs):
+                sys.exit("FAIL ref-values.txt: nu = %s, n = %s out of order" % (nu, n))
+            gs.append(mpmath.mpf(g))
+            ds.append(mpmath.mpf(d))
+    return q
+
+
 def _reference(nu, nmax):
     kappa = 3 - 4 * mpmath.mpf(fractions.Fraction(nu).numerator) \
         / fractions.Fraction(nu).denominator
     tau = mpmath.log(kappa) / mpmath.pi
-    g, d = [], []
-    for n in range(nmax + 2):
-        g.append(mpmath.quad(lambda s: mpmath.tanh(s) ** n * mpmath.sin(tau * s)
-                             / mpmath.cosh(s), [0, 2, 10, mpmath.inf]))
-        d.append(mpmath.quad(lambda s: mpmath.tanh(s) ** n * mpmath.cos(tau * s)
-                             / mpmath.cosh(s), [0, 2, 10, mpmath.inf]))
+    if "q" not in _refs:
+        _refs["q"] = _quadratures()
+    if nu not in _refs["q"] or len(_refs["q"][nu][0]) < nmax + 2:
+        sys.exit("FAIL ref-values.txt lacks nu = %s, n = 0..%d "
+                 "(tests/python/ref-values.py writes it)" % (nu, nmax + 1))
+    g, d = (x[:nmax + 2] for x in _refs["q"][nu])
     A = [None, -tau * d[0] / d[1], -d[0] / (2 * d[1] * d[2])]
     for n in range(3, nmax + 1):
         A.append(-(tau * d[n - 1] - g[n]) * A[n - 1] / d[n])
