@@ -53,13 +53,27 @@ fourier_H (double phi, double tau)
   return -log (2.0) - s;
 }
 
-/* F at psi = pi/2 - tau s/2, by the Fourier series. */
+/* F at psi = pi/2 - tau s/2, by the Fourier series; each (tau, s) is
+   summed once (the grid, the golden sections and the spot checks below
+   meet at the same points). */
 static double
 fourier_F (double tau, double s)
 {
-  double psi = 0.5 * ADH_PI - 0.5 * tau * s;
-  return 0.5 * log1p (tau * tau) + fourier_H (psi + atan (tau), tau)
+  static double memo[128][3];
+  static int nmemo;
+  double psi = 0.5 * ADH_PI - 0.5 * tau * s, f;
+  for (int i = 0; i < nmemo; i++)
+    if (memo[i][0] == tau && memo[i][1] == s)
+      return memo[i][2];
+  f = 0.5 * log1p (tau * tau) + fourier_H (psi + atan (tau), tau)
     - fourier_H (psi + 0.5 * ADH_PI, tau);
+  if (nmemo < 128)
+    {
+      memo[nmemo][0] = tau;
+      memo[nmemo][1] = s;
+      memo[nmemo++][2] = f;
+    }
+  return f;
 }
 
 static double
@@ -92,14 +106,23 @@ check_fourier (const char *nu)
       best = fourier_F (tau, x), arg = x;
   lo = arg - 0.25;
   hi = arg + 0.25;
-  for (int it = 0; it < 24; it++)
-    {
-      double m1 = hi - 0.618034 * (hi - lo), m2 = lo + 0.618034 * (hi - lo);
-      if (fourier_F (tau, m1) > fourier_F (tau, m2))
-        hi = m2;
+  {
+    /* golden sections: one new point, hence one new sum, each step */
+    const double r = 0.5 * (sqrt (5.0) - 1);
+    double m1 = hi - r * (hi - lo), m2 = lo + r * (hi - lo);
+    double f1 = fourier_F (tau, m1), f2 = fourier_F (tau, m2);
+    for (int it = 0; it < 24; it++)
+      if (f1 > f2)
+        {
+          hi = m2, m2 = m1, f2 = f1;
+          m1 = hi - r * (hi - lo), f1 = fourier_F (tau, m1);
+        }
       else
-        lo = m1;
-    }
+        {
+          lo = m1, m1 = m2, f1 = f2;
+          m2 = lo + r * (hi - lo), f2 = fourier_F (tau, m2);
+        }
+  }
   best = fmax (best, fourier_F (tau, 0.5 * (lo + hi)));
   if (!(fabs (lmax - best) < 2e-5))
     test_fail ("nu = %s: max F = %.10g, Fourier grid max %.10g", nu, lmax,
