@@ -36,7 +36,8 @@
 #include "core/impl.h"
 
 static void
-check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p)
+check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p,
+       int full_block_1200)
 {
   static const unsigned long ms[] = { 1, 2, 3, 7, 16, 41, 1000000 };
   mpfr_t a, b, b2, diff, lim;
@@ -47,8 +48,12 @@ check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p)
   ea = _adh_gamma0_cvz_terms (a, tau);
   for (size_t i = 0; i < sizeof ms / sizeof ms[0]; i++)
     {
-      /* One block of all the terms costs O(n^3): small p only. */
-      if (ms[i] > 41 && p > 1200)
+      /* One block of all the terms costs O(n^3): small p only, and at
+         1200 bits (n about 470 terms, 1 s a tau) only for a tau no
+         smaller precision has (the transcendental one, 2^-300); the
+         others have that block (m clamped to n, the same path) at 64
+         and 300 bits. */
+      if (ms[i] > 41 && (p > 1200 || (p == 1200 && !full_block_1200)))
         continue;
       eb = _adh_gamma0_cvz_blocks (b, tau, ms[i], 1);
       /* A second thread sums the odd blocks: the same bits (for two
@@ -110,7 +115,7 @@ main (void)
         }
       for (size_t j = 0; j < sizeof bits / sizeof bits[0]; j++)
         if (bits[j] < 20000 || i >= 3)
-          check (taus[i], tau, bits[j]);
+          check (taus[i], tau, bits[j], taus[i][0] == 'n');
     }
 
   /* The dispatcher: blocks from ADH_GAMMA0_BLOCKS_FROM bits, shorter ones
@@ -132,7 +137,7 @@ main (void)
     }
   /* And the blocks stay right for a tiny tau (slow but correct). */
   mpfr_set_ui_2exp (tau, 1, -300, MPFR_RNDN);
-  check ("2^-300", tau, 1200);
+  check ("2^-300", tau, 1200, 1);
   mpfr_clear (tau);
   printf ("gamma0 blocks: %d taus x %d precisions x 7 block sizes against "
           "the term-by-term sum\n", (int) (sizeof taus / sizeof taus[0]),
