@@ -50,13 +50,16 @@
 
 typedef double complex (*ufn) (void *ctx, double u);
 
-/* int_lo^hi f by tanh-sinh (ends may be singular). */
+/* int_lo^hi f by tanh-sinh (ends may be singular), step 1/16 on
+   [-5, 5]: the step 1/32 of before gave the same loads to 4e-16 and the
+   same residuals of (2.3) (1e-10 .. 2e-9, the stresses' own accuracy,
+   against the tolerance 1e-8), at twice the evaluations of Q. */
 static double complex
 ts (ufn f, void *c, double lo, double hi)
 {
-  double step = 1.0 / 32, r = 0.5 * (hi - lo);
+  double step = 1.0 / 16, r = 0.5 * (hi - lo);
   double complex s = 0;
-  for (int j = -160; j <= 160; j++)
+  for (int j = -80; j <= 80; j++)
     {
       double t = j * step, e = 0.5 * ADH_PI * sinh (t), ce = cosh (e);
       double w = 0.5 * ADH_PI * cosh (t) / (ce * ce), d = r * exp (-fabs (e)) / ce;
