@@ -215,7 +215,7 @@ refuse ()
 refuse --nu-range -1:0 --nmax 8 --type double
 expect_one_error "nu range" "reaches nu = -1"
 verdict "a range that reaches nu = -1 is refused"
-refuse --nu-range 0:1/2 --nmax 200 --type float
+refuse --nu-range 0:1/2 --nmax 140 --type float
 expect_one_error "A_136^0" "range of float" "the largest N covered is 135"
 verdict "an N past what the bound covers (float's range) is refused, naming n"
 refuse --kappa-range 6:7 --nmax 16 --type double
