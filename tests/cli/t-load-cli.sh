@@ -201,7 +201,9 @@ p=$(awk -F, 'NR > 1 && !($6 < 1 && $6 > 0.99 && $4 < $5 && $3 < 0) { print NR }'
 [ -n "$p" ] && bad "rows $p: not 0.99 < ratio < 1, P2 < P2_halfplane, mu_a < 0"
 verdict "load: columns, 30 digits, adhesion lowers the load"
 
-run load $STRIP --a 1/10:1:10 --digits 15
+# (this run also writes the first of the two plots compared below)
+run load $STRIP --a 1/10:1:10 --digits 15 --plot "$T/p1.svg"
+expect_rc 0
 p=$(awk -F, "$AWKLIB"'
   NR == FNR { for (j = 1; j <= 6; j++) v[FNR, j] = $j; next }
   FNR > 1 { for (j = 1; j <= 6; j++) { r = round_sci(v[FNR, j], 15)
@@ -253,8 +255,9 @@ else
 fi
 
 # The closed form.
-run load $STRIP --a 1 --digits 30
-s=$(col "$T/out" P2)
+# the series' P2(1) to 30 digits: the last row (a = 1) of the table l30
+[ "$(col "$T/l30" a 10)" = "1.00000000000000000000000000000e+00" ] || bad "l30's row 10 is not a = 1"
+s=$(col "$T/l30" P2 10)
 prev=1
 for K in 3 5 9 21; do
   run load $STRIP --a 1 --digits 30 --closed-form $K
@@ -325,8 +328,7 @@ verdict "load warns once when model_error is not below the strip correction"
 # ---------------------------------------------------------------------------
 # stress.
 
-run load $STRIP --a 1 --digits 20
-P2=$(col "$T/out" P2)
+P2=$(col "$T/l30" P2 10)   # a = 1 (the table above)
 run stress $STRIP --a 1 --points 401
 expect_rc 0
 expect_no_stderr
@@ -356,8 +358,8 @@ fi
 verdict "stress --format json"
 
 # Plots.
-run load $STRIP --a 1/10:1:10 --plot "$T/p1.svg"
-run load $STRIP --a 1/10:1:10 --plot "$T/p2.svg"
+# p1.svg is the D = 15 table's above
+run load $STRIP --a 1/10:1:10 --digits 15 --plot "$T/p2.svg"
 cmp -s "$T/p1.svg" "$T/p2.svg" || bad "two runs differ"
 grep -F "P2 / P2_halfplane" "$T/p1.svg" >/dev/null || bad "no title"
 if command -v python3 >/dev/null 2>&1; then
