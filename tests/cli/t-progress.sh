@@ -102,9 +102,13 @@ grep -q 'adhcoef header: [0-9]*/[0-9]* rows' "$T/h.tty" \
 run_pty "$T/q.csv" "$T/q.err" $args --quiet
 [ -s "$T/q.err" ] && { echo "FAIL --quiet still shows progress"; fail=1; }
 # shellcheck disable=SC2086
-"$ADH" $args --progress >"$T/f.csv" 2>"$T/f.err"
-grep -q 'rows/s' "$T/f.err" || { echo "FAIL --progress shows nothing in a file"; fail=1; }
-cmp -s "$T/ref.csv" "$T/f.csv" || { echo "FAIL the table differs with --progress"; fail=1; }
+# forced, the line needs no long run (N >= 1e5 is auto mode's rule): a
+# short table and its own reference
+short="values --nu 3/10 --nmax 1000 --digits 20"
+"$ADH" $short --threads 1 >"$T/fref.csv" 2>/dev/null || { echo "FAIL the short reference run"; fail=1; }
+"$ADH" $short --progress >"$T/f.csv" 2>"$T/f.err"
+grep -q 'adhcoef values: 1000/1000 rows (100%), .* rows/s' "$T/f.err" || { echo "FAIL --progress shows nothing in a file"; fail=1; }
+cmp -s "$T/fref.csv" "$T/f.csv" || { echo "FAIL the table differs with --progress"; fail=1; }
 # shellcheck disable=SC2086
 "$ADH" $args --progress --quiet >"$T/x" 2>"$T/x.err"; rc=$?
 { [ "$rc" = 2 ] && [ "$(wc -l <"$T/x.err")" = 1 ]; } \
