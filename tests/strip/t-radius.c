@@ -43,13 +43,26 @@
 #include "tests.h"
 #include "strip/impl.h"
 
+/* The terms from k = 10^6 down to 1 (the small ones first); cos and sin
+   of 2 k phi by rotation through -2 phi, restarted from cos and sin
+   themselves every 1000 terms (a rotation's rounding, below 1e-13 after
+   1000 steps, is smaller than that of the argument 2 k phi itself). */
 static double
 fourier_H (double phi, double tau)
 {
+  const double c1 = cos (2 * phi), s1 = sin (2 * phi);
   double s = 0;
-  for (long k = 1000000; k >= 1; k--)
-    s += (cos (2 * k * phi) - k * tau * sin (2 * k * phi))
-      / (k * (1 + (double) k * k * tau * tau));
+  for (long k0 = 1000000; k0 >= 1; k0 -= 1000)
+    {
+      double c = cos (2 * k0 * phi), sn = sin (2 * k0 * phi), cn;
+      for (long k = k0; k > k0 - 1000; k--)
+        {
+          s += (c - k * tau * sn) / (k * (1 + (double) k * k * tau * tau));
+          cn = c * c1 + sn * s1;
+          sn = sn * c1 - c * s1;
+          c = cn;
+        }
+    }
   return -log (2.0) - s;
 }
 
