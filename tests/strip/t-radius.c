@@ -43,23 +43,50 @@
 #include "tests.h"
 #include "strip/impl.h"
 
+/* The terms from k = 10^6 down to 1 (the small ones first); cos and sin
+   of 2 k phi by rotation through -2 phi, restarted from cos and sin
+   themselves every 1000 terms (a rotation's rounding, below 1e-13 after
+   1000 steps, is smaller than that of the argument 2 k phi itself). */
 static double
 fourier_H (double phi, double tau)
 {
+  const double c1 = cos (2 * phi), s1 = sin (2 * phi);
   double s = 0;
-  for (long k = 1000000; k >= 1; k--)
-    s += (cos (2 * k * phi) - k * tau * sin (2 * k * phi))
-      / (k * (1 + (double) k * k * tau * tau));
+  for (long k0 = 1000000; k0 >= 1; k0 -= 1000)
+    {
+      double c = cos (2 * k0 * phi), sn = sin (2 * k0 * phi), cn;
+      for (long k = k0; k > k0 - 1000; k--)
+        {
+          s += (c - k * tau * sn) / (k * (1 + (double) k * k * tau * tau));
+          cn = c * c1 + sn * s1;
+          sn = sn * c1 - c * s1;
+          c = cn;
+        }
+    }
   return -log (2.0) - s;
 }
 
-/* F at psi = pi/2 - tau s/2, by the Fourier series. */
+/* F at psi = pi/2 - tau s/2, by the Fourier series; each (tau, s) is
+   summed once (the grid, the golden sections and the spot checks below
+   meet at the same points). */
 static double
 fourier_F (double tau, double s)
 {
-  double psi = 0.5 * ADH_PI - 0.5 * tau * s;
-  return 0.5 * log1p (tau * tau) + fourier_H (psi + atan (tau), tau)
+  static double memo[128][3];
+  static int nmemo;
+  double psi = 0.5 * ADH_PI - 0.5 * tau * s, f;
+  for (int i = 0; i < nmemo; i++)
+    if (memo[i][0] == tau && memo[i][1] == s)
+      return memo[i][2];
+  f = 0.5 * log1p (tau * tau) + fourier_H (psi + atan (tau), tau)
     - fourier_H (psi + 0.5 * ADH_PI, tau);
+  if (nmemo < 128)
+    {
+      memo[nmemo][0] = tau;
+      memo[nmemo][1] = s;
+      memo[nmemo++][2] = f;
+    }
+  return f;
 }
 
 static double
@@ -92,14 +119,23 @@ check_fourier (const char *nu)
       best = fourier_F (tau, x), arg = x;
   lo = arg - 0.25;
   hi = arg + 0.25;
-  for (int it = 0; it < 24; it++)
-    {
-      double m1 = hi - 0.618034 * (hi - lo), m2 = lo + 0.618034 * (hi - lo);
-      if (fourier_F (tau, m1) > fourier_F (tau, m2))
-        hi = m2;
+  {
+    /* golden sections: one new point, hence one new sum, each step */
+    const double r = 0.5 * (sqrt (5.0) - 1);
+    double m1 = hi - r * (hi - lo), m2 = lo + r * (hi - lo);
+    double f1 = fourier_F (tau, m1), f2 = fourier_F (tau, m2);
+    for (int it = 0; it < 24; it++)
+      if (f1 > f2)
+        {
+          hi = m2, m2 = m1, f2 = f1;
+          m1 = hi - r * (hi - lo), f1 = fourier_F (tau, m1);
+        }
       else
-        lo = m1;
-    }
+        {
+          lo = m1, m1 = m2, f1 = f2;
+          m2 = lo + r * (hi - lo), f2 = fourier_F (tau, m2);
+        }
+  }
   best = fmax (best, fourier_F (tau, 0.5 * (lo + hi)));
   if (!(fabs (lmax - best) < 2e-5))
     test_fail ("nu = %s: max F = %.10g, Fourier grid max %.10g", nu, lmax,
