@@ -118,16 +118,19 @@ refuse 2 "stress without --a" "--a" -- stress $STRIP
 refuse 2 "stress a/h > 2" "beyond the solvers' reach" -- stress $STRIP --a 61
 refuse 2 "stress --points 1" "points: 1 is beyond the limit (2 to" -- stress $STRIP --a 1 --points 1
 refuse 2 "stress --digits 13" "digits: 13 is beyond the limit (1 to 12)" -- stress $STRIP --a 1 --digits 13
-# Past the old radius: answers (issue 11).
+# Past the old radius: answers (issue 11).  The library's routes and
+# basis at a/h = 1/20, 1/10, 1/4, 1/2 for these three materials are
+# t-load.c's check_rows (the same strips, 16 digits); here the command
+# line prints them, at the two ends of that range.
 for nu in 0 1/3 0.49; do
-  for eta in 1/20 1/10 1/4 1/2; do
+  for eta in 1/20 1/2; do
     run load --nu $nu --E 1 --h 1 --R 1 --a $eta
     expect_rc 0
     [ "$(col "$T/out" method)" = "series+closed_form" ] || bad "nu = $nu, a/h = $eta: method $(col "$T/out" method)"
     [ "$(col "$T/out" basis)" = "two routes" ] || bad "nu = $nu, a/h = $eta: basis $(col "$T/out" basis)"
   done
 done
-verdict "load answers for nu = 0, 1/3, 0.49 at a/h = 0.05 .. 0.5 (series + closed form: two routes)"
+verdict "load answers for nu = 0, 1/3, 0.49 at a/h = 0.05 and 0.5 (series + closed form: two routes)"
 # Beyond the series: the collocation, at two discretisations, cross-checked
 # against the digits the series does fix (issue 19: nu = 0 at a/h = 0.9,
 # nu = -1/2 at a/h = 1/4 and 1/2; the values against an independent
