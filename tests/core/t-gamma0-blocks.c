@@ -49,9 +49,11 @@ check (const char *tau_s, const mpfr_t tau, mpfr_prec_t p,
   for (size_t i = 0; i < sizeof ms / sizeof ms[0]; i++)
     {
       /* One block of all the terms costs O(n^3): small p only, and at
-         1200 bits (n about 470 terms, 1 s a tau) only for a tau no
-         smaller precision has (the transcendental one, 2^-300); the
-         others have that block (m clamped to n, the same path) at 64
+         1200 bits (n about 470 terms, 1 s a tau) for the taus that
+         bound the single block's polynomial in tau^2 -- the largest
+         (6), the tiniest (2^-300) -- and the transcendental one; tau =
+         0 (no powers), 10^-30 (tiny, as 2^-300) and 1/3 (of nu = 3/10's
+         size) have that block (m clamped to n, the same path) at 64
          and 300 bits. */
       if (ms[i] > 41 && (p > 1200 || (p == 1200 && !full_block_1200)))
         continue;
@@ -115,7 +117,7 @@ main (void)
         }
       for (size_t j = 0; j < sizeof bits / sizeof bits[0]; j++)
         if (bits[j] < 20000 || i >= 3)
-          check (taus[i], tau, bits[j], taus[i][0] == 'n');
+          check (taus[i], tau, bits[j], i >= 3);
     }
 
   /* The dispatcher: blocks from ADH_GAMMA0_BLOCKS_FROM bits, shorter ones
