@@ -92,6 +92,7 @@ else
 fi
 
 ncompiled=0
+KEEP_C=
 
 # ---------------------------------------------------------------------------
 # Helpers.
@@ -208,6 +209,10 @@ consume ()
       sed 's/^/  /' "$T/cc.$i_.err" | cut -c 1-300 | head -n 40
       nfail=$((nfail + 1))
     fi
+    # the C consumer of one header is kept if asked (the version probe)
+    case $l_ in
+      c:*) [ -n "$KEEP_C" ] && [ -f "$exe_" ] && mv "$exe_" "$KEEP_C" ;;
+    esac
     rm -f "$exe_"
   done
 }
@@ -221,8 +226,10 @@ ALLTYPES="--type double,long-double,float128,float,decimal"
 start_time=$(date +%s)
 gen "$T/h1.h" --nu 3/10 --nmax 64 $ALLTYPES --digits 60
 verdict "header: nu = 3/10, N = 64, five types, 60 digits"
+KEEP_C=$T/vers
 consume "nu = 3/10, N = 64, all types" "$T/h1.h" adh '-DMAT_NU="3/10"' \
   "$ALL5 -DDIGITS=60 -DNMAX_EXPECT=64"
+KEEP_C=
 # the other headers without -std=gnu++17
 CLANGS=
 for l in $LANGS; do
@@ -467,7 +474,9 @@ for l in $LANGS; do
   case $l in c:*) vexe=c ;; esac
 done
 if [ -n "$vexe" ]; then
-  if $CC -std=c99 $WARN $XFLAGS $INCS "-DHDR=\"$T/h1.h\"" -DPFX=adh -DPFXU=ADH \
+  # the C consumer of h1.h, kept by its consume above (else built here)
+  if [ -x "$T/vers" ] ||
+     $CC -std=c99 $WARN $XFLAGS $INCS "-DHDR=\"$T/h1.h\"" -DPFX=adh -DPFXU=ADH \
        '-DMAT_NU="3/10"' $ALL5 -DDIGITS=60 "$CONSUMER" -o "$T/vers" $LIBS \
        $XLDFLAGS >"$T/cc.err" 2>&1
   then
