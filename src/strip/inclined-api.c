@@ -195,7 +195,12 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, adh_strip *s,
   mpfr_prec_t bits = adh_target_bits_for_digits (D + 4);
   mpfr_t tau, eps, erad, b1, G1, b2, G2, bh, Gh, he;
   char *buf = malloc (ADH_STR_SIZE (D));
-  double eta = mpq_get_d (a) / mpq_get_d (s->h), rate = 2.4 / (1 + 0.6 * eta);
+  double eta = mpq_get_d (a) / mpq_get_d (s->h), td = adh_material_tau_d (&s->mat);
+  /* digits a term, measured: 2.4/(1 + 0.9 a/h) at nu = 1/3 (tau =
+     0.163), 1.53/(1 + 1.79 a/h) at nu = 0 (tau = 0.350), interpolated in
+     tau (a first guess: the retries scale N by what the pair missed) */
+  double r0 = 3.14 - 4.55 * td, c = 0.9 + 4.76 * (td - 0.163);
+  double rate = (r0 < 0.4 ? 0.4 : r0) / (1 + (c < 0.5 ? 0.5 : c) * eta);
   double N = (D + 4) / rate + 2, steps = D / 2.25 + 1;
   int st;
 
@@ -225,7 +230,7 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, adh_strip *s,
     {
       long N1 = (long) N, N2 = N1 + (N1 / 5 > 4 ? N1 / 5 : 4);
       double d;
-      mpfr_prec_t p1 = bits + 32 + 2 * N1;
+      mpfr_prec_t p1 = bits + 32;
       st = _adh_incl_colloc (b1, G1, tau, L, eps, mpfr_get_d (bh, MPFR_RNDN),
                       mpfr_get_d (Gh, MPFR_RNDN), N1, steps, p1);
       if (st != ADH_OK)
@@ -244,8 +249,14 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, adh_strip *s,
           && adh_ball_get_str (buf, G, D) == ADH_OK)
         break;
       st = ADH_EROUND;
-      N *= 1.5;
-      steps *= 1.3;
+      /* the digits grow about linearly in N and in 1/step: both scaled
+         by what the pair missed */
+      {
+        double f = 1.1 * (D + 3) / (d > 1 ? d : 1);
+        f = f < 1.25 ? 1.25 : f > 3 ? 3 : f;
+        N *= f;
+        steps *= f;
+      }
     }
 out:
   mpfr_clears (tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, (mpfr_ptr) 0);

@@ -58,7 +58,11 @@
 #include <string.h>
 #include "strip/impl.h"
 
+/* The Jacobian's precision and quadrature step: 1/10 keeps its
+   quadrature error near 64 bits', so that each chord step at the working
+   precision gains about 12 digits (1/6: 5, and twice the steps). */
 #define JAC_PREC 64
+#define JAC_STEPS 10
 #define NEWTON_LIMIT 30
 #define CHORD_LIMIT 40
 
@@ -67,14 +71,16 @@
 typedef struct
 {
   long M;
-  mpfr_t *sg, *om, *lom, *wt;
+  mpfr_t *sg, *om, *lom, *rom, *wt;   /* rom = omega^-1/2 */
 } rule;
 
 static void
 rule_clear (rule *r)
 {
   for (long j = 0; j < r->M; j++)
-    mpfr_clears (r->sg[j], r->om[j], r->lom[j], r->wt[j], (mpfr_ptr) 0);
+    mpfr_clears (r->sg[j], r->om[j], r->lom[j], r->rom[j], r->wt[j],
+                 (mpfr_ptr) 0);
+  free (r->rom);
   free (r->sg);
   free (r->om);
   free (r->lom);
@@ -96,9 +102,10 @@ rule_make (rule *r, mpfr_prec_t p, double steps)
   r->om = malloc ((size_t) r->M * sizeof *r->om);
   r->lom = malloc ((size_t) r->M * sizeof *r->lom);
   r->wt = malloc ((size_t) r->M * sizeof *r->wt);
-  if (!r->sg || !r->om || !r->lom || !r->wt)
+  r->rom = malloc ((size_t) r->M * sizeof *r->rom);
+  if (!r->sg || !r->om || !r->lom || !r->wt || !r->rom)
     {
-      free (r->sg), free (r->om), free (r->lom), free (r->wt);
+      free (r->sg), free (r->om), free (r->lom), free (r->wt), free (r->rom);
       r->M = 0;
       return ADH_ENOMEM;
     }
@@ -106,7 +113,8 @@ rule_make (rule *r, mpfr_prec_t p, double steps)
   for (long k = -K; k <= K; k++)
     {
       long j = k + K;
-      mpfr_inits2 (p, r->sg[j], r->om[j], r->lom[j], r->wt[j], (mpfr_ptr) 0);
+      mpfr_inits2 (p, r->sg[j], r->om[j], r->lom[j], r->rom[j], r->wt[j],
+                   (mpfr_ptr) 0);
       mpfr_set_si (t, k, MPFR_RNDN);
       mpfr_div_d (t, t, steps, MPFR_RNDN);
       mpfr_sinh (u, t, MPFR_RNDN);
@@ -121,6 +129,7 @@ rule_make (rule *r, mpfr_prec_t p, double steps)
       mpfr_add_ui (e, e, 1, MPFR_RNDN);
       mpfr_ui_div (r->om[j], 1, e, MPFR_RNDN);
       mpfr_log (r->lom[j], r->om[j], MPFR_RNDN);
+      mpfr_rec_sqrt (r->rom[j], r->om[j], MPFR_RNDN);
       /* dsigma = pi ch t sigma omega dt */
       mpfr_cosh (e, t, MPFR_RNDN);
       mpfr_mul (e, e, r->sg[j], MPFR_RNDN);
@@ -372,7 +381,7 @@ eval (colloc *c, double *J)
       jn.et = mpfr_get_d (et, MPFR_RNDN);
       for (long j = 0; j < c->r.M; j++)
         {
-          mpfr_srcptr sg = c->r.sg[j], om = c->r.om[j];
+          mpfr_srcptr sg = c->r.sg[j];
           mpfr_mul (w.s, c->ti[i], sg, MPFR_RNDN);
           mpfr_mul_2ui (w.u, w.s, 1, MPFR_RNDN);
           mpfr_sub_ui (w.u, w.u, 1, MPFR_RNDN);
@@ -392,13 +401,13 @@ eval (colloc *c, double *J)
           mpfr_mul (w.fx, c->r.wt[j], sg, MPFR_RNDN);
           mpfr_mul (w.t2, w.fx, w.Vs, MPFR_RNDN);
           /* (R): (omega E)^p (beta_i + sigma)^conj(p) */
-          mpfr_mul (w.mag, om, w.E, MPFR_RNDN);
-          mpfr_mul (w.mag, w.mag, w.bsg, MPFR_RNDN);
+          /* one root and one log: omega's parts are the rule's */
+          mpfr_mul (w.mag, w.E, w.bsg, MPFR_RNDN);
           mpfr_rec_sqrt (w.mag, w.mag, MPFR_RNDN);
-          mpfr_log (w.ph, w.E, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, c->r.rom[j], MPFR_RNDN);
+          mpfr_div (w.ph, w.E, w.bsg, MPFR_RNDN);
+          mpfr_log (w.ph, w.ph, MPFR_RNDN);
           mpfr_add (w.ph, w.ph, c->r.lom[j], MPFR_RNDN);
-          mpfr_log (w.t1, w.bsg, MPFR_RNDN);
-          mpfr_sub (w.ph, w.ph, w.t1, MPFR_RNDN);
           mpfr_mul (w.ph, w.ph, c->tau, MPFR_RNDN);
           mpfr_div_2ui (w.ph, w.ph, 1, MPFR_RNDN);
           /* brr = 1 + eps t tau sigma (1 + beta(s))/2 */
@@ -437,8 +446,8 @@ eval (colloc *c, double *J)
               st = ADH_EPREC;
               break;
             }
-          mpfr_mul (w.mag, w.t2, om, MPFR_RNDN);
-          mpfr_rec_sqrt (w.mag, w.mag, MPFR_RNDN);
+          mpfr_rec_sqrt (w.mag, w.t2, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, c->r.rom[j], MPFR_RNDN);
           mpfr_log (w.ph, w.t2, MPFR_RNDN);
           mpfr_sub (w.ph, w.ph, c->r.lom[j], MPFR_RNDN);
           mpfr_mul (w.ph, w.ph, c->tau, MPFR_RNDN);
@@ -674,7 +683,8 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
   int st = ADH_ENOMEM;
 
   if (piv && J && d
-      && (st = colloc_init (&lo, N, JAC_PREC, 6, tau, L, eps)) == ADH_OK)
+      && (st = colloc_init (&lo, N, JAC_PREC, JAC_STEPS, tau, L, eps))
+         == ADH_OK)
     {
       st = solve_lo (&lo, J, piv, d, beta_hp, G_hp, 6);
       if (st == ADH_OK && (st = colloc_init (&hi, N, p, steps, tau, L, eps))
@@ -689,7 +699,8 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
               if ((st = eval (&hi, NULL)) != ADH_OK)
                 break;
               dx = step (&hi, J, piv, d);
-              if (dx < ldexp (1.0, -(int) p + 8))
+              /* to 24 bits below the working precision: its guard */
+              if (dx < ldexp (1.0, -(int) p + 24))
                 break;
             }
           if (st == ADH_OK && it == CHORD_LIMIT)
