@@ -276,20 +276,25 @@ int adh_strip_change (mpfr_t rop, const adh_ball *x, const adh_ball *y,
    paper); the O((a/h)^2) model and the strip are not solved yet
    (ADH_ERANGE). */
 
-/* Largest digits of the inclined load, and the largest |L|: the range
-   where the solutions were checked (docs/math.md); beyond it, that both
-   ends grow and the pressure stays positive is not established. */
+/* Largest digits of the inclined load, and the largest |L| (an exact
+   rational, as a string): where the solution was checked unique, with
+   both ends growing and the pressure positive outside the oscillation
+   zones at the ends, for every material tried (docs/math.md; at nu = 0
+   the solution is no longer unique at L = 1). */
 #define ADH_STRIP_INCLINED_DIGITS_LIMIT 50
-#define ADH_STRIP_SHEAR_LIMIT 1
+#define ADH_STRIP_SHEAR_LIMIT "3/10"
 
 /* b (the right end of the contact), P1, P2 (initialised by the caller,
    any precision) at the left end a > 0 for P_1 = L P_2, each a ball
    that rounds to `digits` significant digits; res (may be NULL) says
    how.  The routes: the half-plane by its closed form in 2F1 (the
    increments) and by the final state's solvability condition (2.7)
-   (ADH_STRIP_ROUTES); (1.4) by the collocation of its two entering
-   ends' Volterra equations in MPFR at two discretisations
-   (ADH_STRIP_DISCRETISATIONS).  L = 0 is the symmetric load (b = a).
+   (ADH_STRIP_ROUTES); (1.4) by the collocation in MPFR of its two
+   entering ends' Volterra equations and, at another discretisation, of
+   the final state's (2.7) and resultant with the stuck slopes as the
+   unknowns (ADH_STRIP_ROUTES; where the second finds no solution, the
+   first at two discretisations, ADH_STRIP_DISCRETISATIONS).  L = 0 is
+   the symmetric load (b = a).
    ADH_ERANGE: a model other than those two, |L| > ADH_STRIP_SHEAR_LIMIT,
    a <= 0 or a/h beyond ADH_STRIP_ETA_LIMIT; ADH_ELIMIT: digits outside
    1..ADH_STRIP_INCLINED_DIGITS_LIMIT, or more than the discretisations

@@ -243,13 +243,19 @@ int _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
                          const mpfr_t L, mpfr_prec_t p);
 int _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
                          const mpfr_t L, mpfr_prec_t p);
+/* The final state's slopes k_+, k_- at beta (phi' = k x/R), in double. */
+int _adh_incl_hp_slopes (double *k, const mpfr_t beta, const mpfr_t tau,
+                         const mpfr_t L, mpfr_prec_t p);
 /* (1.4)'s beta1 = b/a and G at eps = mu a by the collocation of N
-   Chebyshev terms (inclined.c), the sigma integrals with step 1/steps,
-   at precision p; Newton starts from the half-plane's (beta_hp, G_hp).
-   ADH_EPREC when it does not converge. */
+   Chebyshev terms (inclined.c) of one of its two systems: the entering
+   ends' increments, or the final state's (2.7) and resultant with the
+   stuck slopes as unknowns; the sigma integrals with step 1/steps, at
+   precision p.  Newton starts from the half-plane's hp = (beta, G, k_+,
+   k_-).  ADH_EPREC when it does not converge. */
+enum { ADH_INCL_INCREMENTS = 0, ADH_INCL_FINAL = 1 };
 int _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau,
-                      const mpfr_t L, const mpfr_t eps, double beta_hp,
-                      double G_hp, long N, double steps, mpfr_prec_t p);
+                      const mpfr_t L, const mpfr_t eps, const double *hp,
+                      int sys, long N, double steps, mpfr_prec_t p);
 
 /* ---------------------------------------------------------------- */
 /* The strip and the punch by the series (series.c).                 */

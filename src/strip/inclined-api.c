@@ -3,15 +3,17 @@
 
    The half-plane: beta and G by the increments (2F1) and by the final
    state (2.7), each Ziv-refined until both round alike (_adh_accept);
-   (1.4): the collocation of inclined.c at two discretisations that
-   differ in the degree, the quadrature's step and the precision, the
-   finer value with twice the difference as its radius, and the radius
-   of mu a (chi c_12 by quadrature) carried through |dG/d(mu a)| <= 2.
-   The number of terms and the step for D digits were measured (nu =
-   1/3, L = 0.3): the quadrature's error falls about 2.25 digits per
-   unit of 1/step, the collocation's about 2.4/(1 + 0.6 a/h) digits a
-   term (2.5 at a/h = 0.1, 1.5 at a/h = 1); a pair that does not agree
-   is retried with more of both, twice. */
+   (1.4): the two systems of inclined.c, the increments and the final
+   state, each by collocation, at discretisations that differ in the
+   degree, the quadrature's step and the precision (the final state's
+   failing, the increments at both); the second value with twice the
+   difference as its radius, and the radius of mu a (chi c_12 by
+   quadrature) carried through |dG/d(mu a)| <= 2.  The number of terms
+   and the step for D digits were measured (nu = 1/3 and 0, L = 0.3):
+   the quadrature's error falls about 2.25 digits per unit of 1/step,
+   the collocation's at a rate that falls with a/h and tau; a pair that
+   does not agree is retried with both scaled by the digits it missed,
+   twice. */
 
 
 /* Copyright 2026 The adhcoef authors.
@@ -44,21 +46,21 @@
 static int
 shear_check (const mpq_t L)
 {
-  mpq_t lim;
+  mpq_t lim, l;
   int far;
-  mpq_init (lim);
-  mpq_abs (lim, L);
-  far = mpq_cmp_si (lim, ADH_STRIP_SHEAR_LIMIT, 1) > 0;
-  mpq_clear (lim);
+  mpq_inits (lim, l, (mpq_ptr) 0);
+  mpq_abs (l, L);
+  (void) mpq_set_str (lim, ADH_STRIP_SHEAR_LIMIT, 10);
+  far = mpq_cmp (l, lim) > 0;
+  mpq_clears (lim, l, (mpq_ptr) 0);
   if (far)
     {
       char q[ADH_QUOTE_SIZE], v[64];
       gmp_snprintf (v, sizeof v, "%Qd", L);
       return _adh_fail (ADH_ERANGE, "shear: L = %s is beyond the range "
-                        "checked (|L| <= %d: further out, that both ends "
-                        "grow and the pressure stays positive is not "
-                        "established)", _adh_quote (q, v),
-                        ADH_STRIP_SHEAR_LIMIT);
+                        "checked (|L| <= %s: further out the solution may "
+                        "not be unique, nor the pressure positive)",
+                        _adh_quote (q, v), ADH_STRIP_SHEAR_LIMIT);
     }
   return ADH_OK;
 }
@@ -187,10 +189,11 @@ ball_of (adh_ball *r, const mpfr_t fine, const mpfr_t coarse,
 }
 
 /* (1.4)'s beta and G as balls rounding to D digits; *reach the digits
-   the last pair confirmed. */
+   the last pair confirmed, *routes2 whether the pair was the two systems
+   (else the increments at two discretisations). */
 static int
-paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, adh_strip *s,
-       const mpfr_t L, const mpq_t a, int D)
+paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
+       adh_strip *s, const mpfr_t L, const mpq_t a, int D)
 {
   mpfr_prec_t bits = adh_target_bits_for_digits (D + 4);
   mpfr_t tau, eps, erad, b1, G1, b2, G2, bh, Gh, he;
@@ -201,7 +204,7 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, adh_strip *s,
      tau (a first guess: the retries scale N by what the pair missed) */
   double r0 = 3.14 - 4.55 * td, c = 0.9 + 4.76 * (td - 0.163);
   double rate = (r0 < 0.4 ? 0.4 : r0) / (1 + (c < 0.5 ? 0.5 : c) * eta);
-  double N = (D + 4) / rate + 2, steps = D / 2.25 + 1;
+  double N = (D + 4) / rate + 2, steps = D / 2.25 + 1, hp[4];
   int st;
 
   *reach = 0;
@@ -224,6 +227,12 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, adh_strip *s,
   }
   if ((st = tau_at (tau, &s->mat, D + 8)) == ADH_OK)
     st = _adh_incl_hp_closed (bh, Gh, he, tau, L, 64);
+  if (st == ADH_OK)
+    {
+      hp[0] = mpfr_get_d (bh, MPFR_RNDN);
+      hp[1] = mpfr_get_d (Gh, MPFR_RNDN);
+      st = _adh_incl_hp_slopes (hp + 2, bh, tau, L, 64);
+    }
   if (st != ADH_OK)
     goto out;
   for (int k = 0; k < INCL_ATTEMPTS; k++)
@@ -231,13 +240,21 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, adh_strip *s,
       long N1 = (long) N, N2 = N1 + (N1 / 5 > 4 ? N1 / 5 : 4);
       double d;
       mpfr_prec_t p1 = bits + 32;
-      st = _adh_incl_colloc (b1, G1, tau, L, eps, mpfr_get_d (bh, MPFR_RNDN),
-                      mpfr_get_d (Gh, MPFR_RNDN), N1, steps, p1);
+      /* the increments, and the final state at another discretisation;
+         where the latter finds no solution, the increments again */
+      st = _adh_incl_colloc (b1, G1, tau, L, eps, hp, ADH_INCL_INCREMENTS,
+                             N1, steps, p1);
       if (st != ADH_OK)
         break;
-      st = _adh_incl_colloc (b2, G2, tau, L, eps, mpfr_get_d (bh, MPFR_RNDN),
-                        mpfr_get_d (Gh, MPFR_RNDN), N2, steps * 1.25 + 2,
-                        p1 + 32);
+      *routes2 = 1;
+      st = _adh_incl_colloc (b2, G2, tau, L, eps, hp, ADH_INCL_FINAL, N2,
+                             steps * 1.25 + 2, p1 + 32);
+      if (st == ADH_EPREC)
+        {
+          *routes2 = 0;
+          st = _adh_incl_colloc (b2, G2, tau, L, eps, hp, ADH_INCL_INCREMENTS,
+                                 N2, steps * 1.25 + 2, p1 + 32);
+        }
       if (st != ADH_OK)
         break;
       d = agree (b1, b2, G1, G2);
@@ -302,7 +319,7 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
   adh_ball beta, G;
   mpfr_t Lf;
   long degree = 0;
-  int st, reach = digits, D = digits;
+  int st, reach = digits, D = digits, routes2 = 0;
   char w[96];
 
   if (res == NULL)
@@ -320,17 +337,23 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
       if (s->model == ADH_STRIP_HALFPLANE)
         st = halfplane (&beta, &G, &s->mat, Lf, D + 2);
       else
-        st = paper (&beta, &G, &degree, &reach, s, Lf, a, D + 2);
+        st = paper (&beta, &G, &degree, &reach, &routes2, s, Lf, a, D + 2);
       if (st == ADH_OK)
         st = results (b, P1, P2, &beta, &G, s, L, a, digits);
       if (st != ADH_EROUND || reach < D + 2)
         break;
     }
-  res->basis = s->model != ADH_STRIP_HALFPLANE ? ADH_STRIP_DISCRETISATIONS
-    : adh_material_tau_is_zero (&s->mat) ? ADH_STRIP_PROOF : ADH_STRIP_ROUTES;
-  res->routes = s->model != ADH_STRIP_HALFPLANE ? ADH_STRIP_ROUTE_COLLOCATION
-    : adh_material_tau_is_zero (&s->mat) ? ADH_STRIP_ROUTE_CLOSED
-    : ADH_STRIP_ROUTE_CLOSED | ADH_STRIP_ROUTE_FINAL_STATE;
+  if (s->model != ADH_STRIP_HALFPLANE)
+    {
+      res->basis = routes2 ? ADH_STRIP_ROUTES : ADH_STRIP_DISCRETISATIONS;
+      res->routes = ADH_STRIP_ROUTE_COLLOCATION
+        | (routes2 ? ADH_STRIP_ROUTE_FINAL_STATE : 0);
+    }
+  else if (adh_material_tau_is_zero (&s->mat))
+    res->basis = ADH_STRIP_PROOF, res->routes = ADH_STRIP_ROUTE_CLOSED;
+  else
+    res->basis = ADH_STRIP_ROUTES,
+      res->routes = ADH_STRIP_ROUTE_CLOSED | ADH_STRIP_ROUTE_FINAL_STATE;
   res->degree = degree;
   adh_ball_clear (&beta);
   adh_ball_clear (&G);
@@ -344,8 +367,7 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
     {
       res->digits = reach < digits ? reach : digits - 1;
       return _adh_fail (ADH_ELIMIT, "the inclined load: at %s the "
-                        "collocation's two discretisations confirm %d "
-                        "digits, not %d", _adh_strip_where (w, sizeof w, s, a),
+                        "two collocations confirm %d digits, not %d", _adh_strip_where (w, sizeof w, s, a),
                         res->digits, digits);
     }
   if (st == ADH_EPREC)

@@ -283,7 +283,7 @@ static_integrand (mpfr_t *f, const mpfr_t u, void *vc)
    (zero when P_1 = L P_2) and Re Q (G = (2T/pi) Re Q). */
 static int
 static_at (mpfr_t fval, mpfr_t ReQ, mpfr_t qerr, hp_ctx *c, const mpfr_t L,
-           mpfr_prec_t p)
+           mpfr_prec_t p, double *k)
 {
   mpfr_t I[8], kp, km, det, t, u, ImQ;
   int st;
@@ -321,6 +321,8 @@ static_at (mpfr_t fval, mpfr_t ReQ, mpfr_t qerr, hp_ctx *c, const mpfr_t L,
       mpfr_fma (ImQ, kp, I[2], ImQ, MPFR_RNDN);
       mpfr_fma (ImQ, km, I[6], ImQ, MPFR_RNDN);
       mpfr_fma (fval, L, ReQ, ImQ, MPFR_RNDN);
+      if (k)
+        k[0] = mpfr_get_d (kp, MPFR_RNDN), k[1] = mpfr_get_d (km, MPFR_RNDN);
     }
   for (int j = 0; j < 8; j++)
     mpfr_clear (I[j]);
@@ -352,11 +354,11 @@ _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
   if (mpfr_cmp_d (beta, 0.25) < 0)
     mpfr_set_d (beta, 0.25, MPFR_RNDN);
   c.beta = b0;
-  st = static_at (f0, ReQ, qerr, &c, L, p);
+  st = static_at (f0, ReQ, qerr, &c, L, p, NULL);
   c.beta = beta;
   for (it = 0; st == ADH_OK && it < HP_ITER_LIMIT; it++)
     {
-      if ((st = static_at (f1, ReQ, qerr, &c, L, p)) != ADH_OK)
+      if ((st = static_at (f1, ReQ, qerr, &c, L, p, NULL)) != ADH_OK)
         break;
       if (mpfr_zero_p (f1))
         {
@@ -383,7 +385,7 @@ _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
     }
   if (st == ADH_OK && it == HP_ITER_LIMIT)
     st = ADH_EPREC;
-  if (st == ADH_OK && (st = static_at (f1, ReQ, qerr, &c, L, p)) == ADH_OK)
+  if (st == ADH_OK && (st = static_at (f1, ReQ, qerr, &c, L, p, NULL)) == ADH_OK)
     {
       mpfr_const_pi (t, MPFR_RNDN);
       mpfr_div (G, ReQ, t, MPFR_RNDN);
@@ -402,5 +404,23 @@ _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
   mpfr_clears (c.lb, c.sb, (mpfr_ptr) 0);
   hp_ctx_clear (&c);
   mpfr_clears (b0, f0, f1, ReQ, qerr, d, t, (mpfr_ptr) 0);
+  return st;
+}
+
+int
+_adh_incl_hp_slopes (double *k, const mpfr_t beta, const mpfr_t tau,
+                     const mpfr_t L, mpfr_prec_t p)
+{
+  mpfr_t f, ReQ, qerr;
+  hp_ctx c;
+  int st;
+  mpfr_inits2 (p, f, ReQ, (mpfr_ptr) 0);
+  mpfr_init2 (qerr, 53);
+  hp_ctx_init (&c, tau, beta, p);
+  mpfr_inits2 (p + ADH_QUAD_GUARD, c.lb, c.sb, (mpfr_ptr) 0);
+  st = static_at (f, ReQ, qerr, &c, L, p, k);
+  mpfr_clears (c.lb, c.sb, (mpfr_ptr) 0);
+  hp_ctx_clear (&c);
+  mpfr_clears (f, ReQ, qerr, (mpfr_ptr) 0);
   return st;
 }

@@ -63,6 +63,9 @@
    precision gains about 12 digits (1/6: 5, and twice the steps). */
 #define JAC_PREC 64
 #define JAC_STEPS 10
+/* the final state's Jacobian is made by differences (N + 1 residuals):
+   a coarser rule there costs fewer chord steps than it saves */
+#define JAC_STEPS_FINAL 6
 #define NEWTON_LIMIT 30
 #define CHORD_LIMIT 40
 
@@ -142,11 +145,12 @@ rule_make (rule *r, mpfr_prec_t p, double steps)
   return ADH_OK;
 }
 
-/* One collocation: N, the points and T_k there, the rule, the unknowns
-   x = (V_0 .. V_N-1, B_0 .. B_N-1). */
+/* One collocation: the system, N, the points and T_k there, the rule,
+   the unknowns x (nx of them) and the residuals F. */
 typedef struct
 {
-  long N;
+  int sys;                     /* ADH_INCL_INCREMENTS or ADH_INCL_FINAL */
+  long N, nx;
   mpfr_prec_t p;
   mpfr_t tau, L, eps;
   mpfr_t *ti, *Ti;             /* t_i, T_k(u_i) at Ti[i N + k] */
@@ -157,30 +161,33 @@ typedef struct
 /* Scratch for one evaluation. */
 typedef struct
 {
-  mpfr_t *Ts, *Dd;
+  mpfr_t *Ts, *Dd, *Tp;        /* T_k(u), [T_k](u_i, u), T_k'(u) */
   mpfr_t s, u, Vs, bs, DD, E, bi, bsg, mag, ph, cs, sn, kr, ki, brr, bri,
-    er, t1, t2, ax, fx;
+    er, t1, t2, ax, fx, one;
   double *Tsd, *Ddd;
 } scratch;
 
 #define SCR_FIELDS(c) c.s, c.u, c.Vs, c.bs, c.DD, c.E, c.bi, c.bsg, c.mag, \
-    c.ph, c.cs, c.sn, c.kr, c.ki, c.brr, c.bri, c.er, c.t1, c.t2, c.ax, c.fx
+    c.ph, c.cs, c.sn, c.kr, c.ki, c.brr, c.bri, c.er, c.t1, c.t2, c.ax, c.fx, \
+    c.one
 
 static int
 scratch_init (scratch *w, long N, mpfr_prec_t p)
 {
   w->Ts = malloc ((size_t) N * sizeof *w->Ts);
   w->Dd = malloc ((size_t) N * sizeof *w->Dd);
+  w->Tp = malloc ((size_t) N * sizeof *w->Tp);
   w->Tsd = malloc ((size_t) N * sizeof *w->Tsd);
   w->Ddd = malloc ((size_t) N * sizeof *w->Ddd);
-  if (!w->Ts || !w->Dd || !w->Tsd || !w->Ddd)
+  if (!w->Ts || !w->Dd || !w->Tp || !w->Tsd || !w->Ddd)
     {
-      free (w->Ts), free (w->Dd), free (w->Tsd), free (w->Ddd);
+      free (w->Ts), free (w->Dd), free (w->Tp), free (w->Tsd), free (w->Ddd);
       return ADH_ENOMEM;
     }
   for (long k = 0; k < N; k++)
-    mpfr_inits2 (p, w->Ts[k], w->Dd[k], (mpfr_ptr) 0);
+    mpfr_inits2 (p, w->Ts[k], w->Dd[k], w->Tp[k], (mpfr_ptr) 0);
   mpfr_inits2 (p, SCR_FIELDS ((*w)), (mpfr_ptr) 0);
+  mpfr_set_ui (w->one, 1, MPFR_RNDN);
   return ADH_OK;
 }
 
@@ -188,14 +195,15 @@ static void
 scratch_clear (scratch *w, long N)
 {
   for (long k = 0; k < N; k++)
-    mpfr_clears (w->Ts[k], w->Dd[k], (mpfr_ptr) 0);
+    mpfr_clears (w->Ts[k], w->Dd[k], w->Tp[k], (mpfr_ptr) 0);
   mpfr_clears (SCR_FIELDS ((*w)), (mpfr_ptr) 0);
-  free (w->Ts), free (w->Dd), free (w->Tsd), free (w->Ddd);
+  free (w->Ts), free (w->Dd), free (w->Tp), free (w->Tsd), free (w->Ddd);
 }
 
-/* T_k(u) and the divided differences [T_k](u_i, u) for k < N. */
+/* T_k(u) and the divided differences [T_k](u_i, u) for k < N; with
+   deriv also T_k'(u) (the same recurrence at u_i = u). */
 static void
-cheb_at (scratch *w, long N, const mpfr_t u, const mpfr_t ui)
+cheb_at (scratch *w, long N, const mpfr_t u, const mpfr_t ui, int deriv)
 {
   mpfr_set_ui (w->Ts[0], 1, MPFR_RNDN);
   mpfr_set_ui (w->Dd[0], 0, MPFR_RNDN);
@@ -214,6 +222,17 @@ cheb_at (scratch *w, long N, const mpfr_t u, const mpfr_t ui)
       mpfr_mul_2ui (w->Ts[k + 1], w->Ts[k + 1], 1, MPFR_RNDN);
       mpfr_sub (w->Ts[k + 1], w->Ts[k + 1], w->Ts[k - 1], MPFR_RNDN);
     }
+  if (!deriv)
+    return;
+  mpfr_set_ui (w->Tp[0], 0, MPFR_RNDN);
+  if (N > 1)
+    mpfr_set_ui (w->Tp[1], 1, MPFR_RNDN);
+  for (long k = 1; k + 1 < N; k++)
+    {
+      mpfr_fma (w->Tp[k + 1], u, w->Tp[k], w->Ts[k], MPFR_RNDN);
+      mpfr_mul_2ui (w->Tp[k + 1], w->Tp[k + 1], 1, MPFR_RNDN);
+      mpfr_sub (w->Tp[k + 1], w->Tp[k + 1], w->Tp[k - 1], MPFR_RNDN);
+    }
 }
 
 static void
@@ -223,7 +242,7 @@ colloc_clear (colloc *c)
     mpfr_clear (c->ti[i]);
   for (long k = 0; k < c->N * c->N; k++)
     mpfr_clear (c->Ti[k]);
-  for (long k = 0; k < 2 * c->N; k++)
+  for (long k = 0; k < c->nx; k++)
     mpfr_clears (c->x[k], c->F[k], (mpfr_ptr) 0);
   free (c->ti), free (c->Ti), free (c->x), free (c->F);
   mpfr_clears (c->tau, c->L, c->eps, (mpfr_ptr) 0);
@@ -233,16 +252,18 @@ colloc_clear (colloc *c)
 /* The points t_i = (1 + cos((2i + 1) pi/(2N)))/2, T_k(2 t_i - 1), the
    rule of step 1/steps, all at p. */
 static int
-colloc_init (colloc *c, long N, mpfr_prec_t p, double steps,
+colloc_init (colloc *c, int sys, long N, mpfr_prec_t p, double steps,
              const mpfr_t tau, const mpfr_t L, const mpfr_t eps)
 {
   mpfr_t u, pi;
+  c->sys = sys;
   c->N = N;
+  c->nx = sys == ADH_INCL_FINAL ? 4 * N : 2 * N;
   c->p = p;
   c->ti = malloc ((size_t) N * sizeof *c->ti);
   c->Ti = malloc ((size_t) (N * N) * sizeof *c->Ti);
-  c->x = malloc ((size_t) (2 * N) * sizeof *c->x);
-  c->F = malloc ((size_t) (2 * N) * sizeof *c->F);
+  c->x = malloc ((size_t) c->nx * sizeof *c->x);
+  c->F = malloc ((size_t) c->nx * sizeof *c->F);
   if (!c->ti || !c->Ti || !c->x || !c->F
       || rule_make (&c->r, p, steps) != ADH_OK)
     {
@@ -255,7 +276,7 @@ colloc_init (colloc *c, long N, mpfr_prec_t p, double steps,
   mpfr_set (c->eps, eps, MPFR_RNDN);
   mpfr_inits2 (p + 16, u, pi, (mpfr_ptr) 0);
   mpfr_const_pi (pi, MPFR_RNDN);
-  for (long k = 0; k < 2 * N; k++)
+  for (long k = 0; k < c->nx; k++)
     mpfr_inits2 (p, c->x[k], c->F[k], (mpfr_ptr) 0);
   for (long i = 0; i < N; i++)
     {
@@ -354,7 +375,7 @@ jac_add (double *rowR, double *rowL, jac_node *n, const scratch *w, long N)
 /* F = the residuals of (R) (rows 0..N-1) and (L) (rows N..2N-1) at c->x;
    J (2N x 2N, row-major, may be NULL) their Jacobian in double. */
 static int
-eval (colloc *c, double *J)
+eval_increments (colloc *c, double *J)
 {
   long N = c->N, n2 = 2 * N;
   mpfr_t *V = c->x, *B = c->x + N;
@@ -385,7 +406,7 @@ eval (colloc *c, double *J)
           mpfr_mul (w.s, c->ti[i], sg, MPFR_RNDN);
           mpfr_mul_2ui (w.u, w.s, 1, MPFR_RNDN);
           mpfr_sub_ui (w.u, w.u, 1, MPFR_RNDN);
-          cheb_at (&w, N, w.u, w.ax);
+          cheb_at (&w, N, w.u, w.ax, 0);
           dot (w.Vs, V, w.Ts, N, w.t1);
           dot (w.bs, B, w.Ts, N, w.t1);
           dot (w.DD, B, w.Dd, N, w.t1);
@@ -490,6 +511,265 @@ eval (colloc *c, double *J)
   return st;
 }
 
+/* (re, im) = (a + ib)(c + id) (re, im distinct from a, b, c, d). */
+static void
+cmul (mpfr_t re, mpfr_t im, const mpfr_t a, const mpfr_t b, const mpfr_t c,
+      const mpfr_t d)
+{
+  mpfr_mul (re, a, c, MPFR_RNDN);
+  mpfr_mul (im, b, d, MPFR_RNDN);
+  mpfr_sub (re, re, im, MPFR_RNDN);
+  mpfr_mul (im, a, d, MPFR_RNDN);
+  mpfr_fma (im, b, c, im, MPFR_RNDN);
+}
+
+/* The final state's residuals at c->x (x = k_+, k_-, beta, Pi, N each):
+   at each time t, the solvability condition (2.7) S1 and the resultant
+   S2 (docs/math.md), divided by t and t^2,
+     S1 = J1 + eps t (pi/T) (L + i) Pi(t),
+     S2 = (i T/pi) J2 - (L + i) Pi(t) [1 + eps t tau (beta + 1)/2 -
+          i eps t (beta - 1)/2],
+     J1 = int_0^1 [sigma beta(s) (1 + i k_+(s)) (omega E)^conj(p) (1 +
+          sigma beta(s))^p b'(s) - sigma (1 + i k_-(s)) (beta(t) +
+          sigma)^conj(p) omega^p] dsigma,
+   J2 the same with the first term times sigma beta(s) and the second
+   times -sigma, b'(s) = beta(s) + s beta'(s); rows Re S1, Im S1, Re S2,
+   Im S2 at i, N + i, 2N + i, 3N + i. */
+/* The linear columns of the final state's Jacobian for one term of node
+   (i, j): d/dk_k of (1 + i k) A, A = (ar, ai), through J1 and (iT/pi) w2
+   J2, into columns col0 + k of rows i, N + i, 2N + i, 3N + i. */
+static void
+jac_lin (double *J, long n, long N, long i, long col0, double ar, double ai,
+         double w2, double Tpi, const double *Ts)
+{
+  for (long k = 0; k < N; k++)
+    {
+      double t = Ts[k];
+      J[i * n + col0 + k] += -ai * t;
+      J[(N + i) * n + col0 + k] += ar * t;
+      J[(2 * N + i) * n + col0 + k] += -Tpi * w2 * ar * t;
+      J[(3 * N + i) * n + col0 + k] += -Tpi * w2 * ai * t;
+    }
+}
+
+static int
+eval_final (colloc *c, double *J)
+{
+  long N = c->N;
+  mpfr_t *Kp = c->x, *Km = c->x + N, *B = c->x + 2 * N, *Pc = c->x + 3 * N;
+  mpfr_t J1r, J1i, J2r, J2i, kp, km, bp, g, zr, zi, ar, ai, Pi, et, T, pi;
+  scratch w;
+  double Tpi;
+  int st = scratch_init (&w, N, c->p);
+  if (st != ADH_OK)
+    return st;
+  mpfr_inits2 (c->p, J1r, J1i, J2r, J2i, kp, km, bp, g, zr, zi, ar, ai, Pi,
+               et, T, pi, (mpfr_ptr) 0);
+  mpfr_const_pi (pi, MPFR_RNDN);
+  mpfr_mul (T, c->tau, pi, MPFR_RNDN);
+  mpfr_div_2ui (T, T, 1, MPFR_RNDN);
+  mpfr_cosh (T, T, MPFR_RNDN);
+  Tpi = mpfr_get_d (T, MPFR_RNDN) / mpfr_get_d (pi, MPFR_RNDN);
+  if (J)
+    memset (J, 0, (size_t) (c->nx * c->nx) * sizeof *J);
+  for (long i = 0; i < N && st == ADH_OK; i++)
+    {
+      mpfr_t *Ti = c->Ti + i * N;
+      mpfr_set_zero (J1r, 1), mpfr_set_zero (J1i, 1);
+      mpfr_set_zero (J2r, 1), mpfr_set_zero (J2i, 1);
+      mpfr_mul (et, c->eps, c->ti[i], MPFR_RNDN);
+      dot (w.bi, B, Ti, N, w.t1);
+      dot (Pi, Pc, Ti, N, w.t1);
+      mpfr_mul_2ui (w.ax, c->ti[i], 1, MPFR_RNDN);
+      mpfr_sub_ui (w.ax, w.ax, 1, MPFR_RNDN);
+      for (long j = 0; j < c->r.M; j++)
+        {
+          mpfr_srcptr sg = c->r.sg[j];
+          mpfr_mul (w.s, c->ti[i], sg, MPFR_RNDN);
+          mpfr_mul_2ui (w.u, w.s, 1, MPFR_RNDN);
+          mpfr_sub_ui (w.u, w.u, 1, MPFR_RNDN);
+          cheb_at (&w, N, w.u, w.ax, 1);
+          dot (w.bs, B, w.Ts, N, w.t1);
+          dot (w.DD, B, w.Dd, N, w.t1);
+          mpfr_mul_2ui (w.DD, w.DD, 1, MPFR_RNDN);
+          mpfr_fma (w.E, w.s, w.DD, w.bi, MPFR_RNDN);
+          dot (bp, B, w.Tp, N, w.t1);
+          mpfr_mul_2ui (bp, bp, 1, MPFR_RNDN);
+          mpfr_fma (bp, w.s, bp, w.bs, MPFR_RNDN);     /* b'(s) */
+          dot (kp, Kp, w.Ts, N, w.t1);
+          dot (km, Km, w.Ts, N, w.t1);
+          mpfr_fma (g, sg, w.bs, w.one, MPFR_RNDN);     /* 1 + sigma beta(s) */
+          mpfr_add (w.bsg, w.bi, sg, MPFR_RNDN);
+          if (mpfr_sgn (w.E) <= 0 || mpfr_sgn (g) <= 0 || mpfr_sgn (bp) <= 0)
+            {
+              st = ADH_EPREC;
+              break;
+            }
+          /* +: sigma beta(s) b'(s) (1 + i k_+) omega^-1/2 (E g)^-1/2
+             e^(i tau/2 (ln(g/E) - ln omega)) */
+          mpfr_mul (w.mag, w.E, g, MPFR_RNDN);
+          mpfr_rec_sqrt (w.mag, w.mag, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, c->r.rom[j], MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, sg, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, w.bs, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, bp, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, c->r.wt[j], MPFR_RNDN);
+          mpfr_div (w.ph, g, w.E, MPFR_RNDN);
+          mpfr_log (w.ph, w.ph, MPFR_RNDN);
+          mpfr_sub (w.ph, w.ph, c->r.lom[j], MPFR_RNDN);
+          mpfr_mul (w.ph, w.ph, c->tau, MPFR_RNDN);
+          mpfr_div_2ui (w.ph, w.ph, 1, MPFR_RNDN);
+          mpfr_sin_cos (w.sn, w.cs, w.ph, MPFR_RNDN);
+          mpfr_mul (w.cs, w.cs, w.mag, MPFR_RNDN);
+          mpfr_mul (w.sn, w.sn, w.mag, MPFR_RNDN);
+          cmul (ar, ai, w.cs, w.sn, w.one, kp);
+          mpfr_add (J1r, J1r, ar, MPFR_RNDN);
+          mpfr_add (J1i, J1i, ai, MPFR_RNDN);
+          mpfr_mul (w.t2, sg, w.bs, MPFR_RNDN);
+          if (J)
+            {
+              for (long k = 0; k < N; k++)
+                w.Tsd[k] = mpfr_get_d (w.Ts[k], MPFR_RNDN);
+              jac_lin (J, c->nx, N, i, 0, mpfr_get_d (w.cs, MPFR_RNDN),
+                       mpfr_get_d (w.sn, MPFR_RNDN),
+                       mpfr_get_d (w.t2, MPFR_RNDN), Tpi, w.Tsd);
+            }
+          mpfr_fma (J2r, ar, w.t2, J2r, MPFR_RNDN);
+          mpfr_fma (J2i, ai, w.t2, J2i, MPFR_RNDN);
+          /* -: -sigma (1 + i k_-) omega^-1/2 (beta_i + sigma)^-1/2
+             e^(i tau/2 (ln omega - ln(beta_i + sigma))) */
+          mpfr_rec_sqrt (w.mag, w.bsg, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, c->r.rom[j], MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, sg, MPFR_RNDN);
+          mpfr_mul (w.mag, w.mag, c->r.wt[j], MPFR_RNDN);
+          mpfr_neg (w.mag, w.mag, MPFR_RNDN);
+          mpfr_log (w.ph, w.bsg, MPFR_RNDN);
+          mpfr_sub (w.ph, c->r.lom[j], w.ph, MPFR_RNDN);
+          mpfr_mul (w.ph, w.ph, c->tau, MPFR_RNDN);
+          mpfr_div_2ui (w.ph, w.ph, 1, MPFR_RNDN);
+          mpfr_sin_cos (w.sn, w.cs, w.ph, MPFR_RNDN);
+          mpfr_mul (w.cs, w.cs, w.mag, MPFR_RNDN);
+          mpfr_mul (w.sn, w.sn, w.mag, MPFR_RNDN);
+          cmul (ar, ai, w.cs, w.sn, w.one, km);
+          mpfr_add (J1r, J1r, ar, MPFR_RNDN);
+          mpfr_add (J1i, J1i, ai, MPFR_RNDN);
+          if (J)
+            jac_lin (J, c->nx, N, i, N, mpfr_get_d (w.cs, MPFR_RNDN),
+                     mpfr_get_d (w.sn, MPFR_RNDN), -mpfr_get_d (sg, MPFR_RNDN),
+                     Tpi, w.Tsd);
+          mpfr_fms (J2r, ar, sg, J2r, MPFR_RNDN);
+          mpfr_neg (J2r, J2r, MPFR_RNDN);
+          mpfr_fms (J2i, ai, sg, J2i, MPFR_RNDN);
+          mpfr_neg (J2i, J2i, MPFR_RNDN);
+        }
+      if (st != ADH_OK)
+        break;
+      /* (L + i) Pi */
+      mpfr_mul (zr, c->L, Pi, MPFR_RNDN);
+      mpfr_set (zi, Pi, MPFR_RNDN);
+      /* S1 = J1 + eps t (pi/T) (L + i) Pi */
+      mpfr_mul (w.t1, et, pi, MPFR_RNDN);
+      mpfr_div (w.t1, w.t1, T, MPFR_RNDN);
+      mpfr_fma (c->F[i], w.t1, zr, J1r, MPFR_RNDN);
+      mpfr_fma (c->F[N + i], w.t1, zi, J1i, MPFR_RNDN);
+      /* S2 = (iT/pi) J2 - (L + i) Pi [(1 + eps t tau (beta + 1)/2) - i eps
+         t (beta - 1)/2] */
+      mpfr_add_ui (w.t1, w.bi, 1, MPFR_RNDN);
+      mpfr_mul (w.t1, w.t1, c->tau, MPFR_RNDN);
+      mpfr_mul (w.t1, w.t1, et, MPFR_RNDN);
+      mpfr_div_2ui (w.t1, w.t1, 1, MPFR_RNDN);
+      mpfr_add_ui (w.t1, w.t1, 1, MPFR_RNDN);
+      mpfr_sub_ui (w.t2, w.bi, 1, MPFR_RNDN);
+      mpfr_mul (w.t2, w.t2, et, MPFR_RNDN);
+      mpfr_div_2ui (w.t2, w.t2, 1, MPFR_RNDN);
+      mpfr_neg (w.t2, w.t2, MPFR_RNDN);
+      cmul (ar, ai, zr, zi, w.t1, w.t2);
+      mpfr_div (w.t1, T, pi, MPFR_RNDN);
+      /* (iT/pi)(J2r + i J2i) = (T/pi)(-J2i + i J2r) */
+      mpfr_mul (w.t2, J2i, w.t1, MPFR_RNDN);
+      mpfr_neg (w.t2, w.t2, MPFR_RNDN);
+      mpfr_sub (c->F[2 * N + i], w.t2, ar, MPFR_RNDN);
+      mpfr_mul (w.t2, J2r, w.t1, MPFR_RNDN);
+      mpfr_sub (c->F[3 * N + i], w.t2, ai, MPFR_RNDN);
+      if (J)
+        {
+          /* d/dPi: S1 eps t (pi/T) (L + i), S2 -(L + i) br */
+          long n = c->nx;
+          double Ld = mpfr_get_d (c->L, MPFR_RNDN);
+          double e1 = mpfr_get_d (et, MPFR_RNDN) / Tpi;
+          double br = 1 + mpfr_get_d (et, MPFR_RNDN) * mpfr_get_d (c->tau, MPFR_RNDN)
+            * (mpfr_get_d (w.bi, MPFR_RNDN) + 1) / 2;
+          double bi = -mpfr_get_d (et, MPFR_RNDN) * (mpfr_get_d (w.bi, MPFR_RNDN) - 1) / 2;
+          for (long k = 0; k < N; k++)
+            {
+              double t = mpfr_get_d (Ti[k], MPFR_RNDN);
+              J[i * n + 3 * N + k] = e1 * Ld * t;
+              J[(N + i) * n + 3 * N + k] = e1 * t;
+              J[(2 * N + i) * n + 3 * N + k] = -(Ld * br - bi) * t;
+              J[(3 * N + i) * n + 3 * N + k] = -(Ld * bi + br) * t;
+            }
+        }
+    }
+  mpfr_clears (J1r, J1i, J2r, J2i, kp, km, bp, g, zr, zi, ar, ai, Pi, et, T,
+               pi, (mpfr_ptr) 0);
+  scratch_clear (&w, N);
+  return st;
+}
+
+/* The Jacobian of the final state: the columns of k_+-, Pi exact (the
+   system is linear in them: eval_final makes them), beta's by forward
+   differences; F is left as at c->x. */
+static int
+jac_final (colloc *c, double *J)
+{
+  long n = c->nx, N = c->N;
+  mpfr_t *F0 = malloc ((size_t) n * sizeof *F0), h;
+  int st;
+  if (F0 == NULL)
+    return ADH_ENOMEM;
+  if ((st = eval_final (c, J)) != ADH_OK)
+    {
+      free (F0);
+      return st;
+    }
+  for (long k = 0; k < n; k++)
+    {
+      mpfr_init2 (F0[k], c->p);
+      mpfr_set (F0[k], c->F[k], MPFR_RNDN);
+    }
+  mpfr_init2 (h, c->p);
+  for (long k = 2 * N; k < 3 * N && st == ADH_OK; k++)
+    {
+      double hk = 1e-8 * (1 + fabs (mpfr_get_d (c->x[k], MPFR_RNDN)));
+      mpfr_set_d (h, hk, MPFR_RNDN);
+      mpfr_add (c->x[k], c->x[k], h, MPFR_RNDN);
+      st = eval_final (c, NULL);
+      mpfr_sub (c->x[k], c->x[k], h, MPFR_RNDN);
+      for (long i = 0; i < n && st == ADH_OK; i++)
+        {
+          mpfr_sub (h, c->F[i], F0[i], MPFR_RNDN);
+          J[i * n + k] = mpfr_get_d (h, MPFR_RNDN) / hk;
+        }
+    }
+  for (long k = 0; k < n; k++)
+    {
+      mpfr_set (c->F[k], F0[k], MPFR_RNDN);
+      mpfr_clear (F0[k]);
+    }
+  free (F0);
+  mpfr_clear (h);
+  return st;
+}
+
+/* F at c->x for c's system, and J (may be NULL) its Jacobian. */
+static int
+eval (colloc *c, double *J)
+{
+  if (c->sys == ADH_INCL_INCREMENTS)
+    return eval_increments (c, J);
+  return J ? jac_final (c, J) : eval_final (c, NULL);
+}
+
 /* LU with partial pivoting of the n x n matrix A (row-major) in place;
    0 when singular. */
 static int
@@ -546,7 +826,7 @@ lu_solve (const double *A, const long *piv, double *b, long n)
 static double
 step (colloc *c, const double *J, const long *piv, double *d)
 {
-  long n = 2 * c->N;
+  long n = c->nx;
   mpfr_exp_t e = mpfr_get_emin ();
   double big = 0, dx = 0;
   mpfr_t t;
@@ -581,7 +861,7 @@ static double
 max_abs_F (const colloc *c)
 {
   double m = 0;
-  for (long k = 0; k < 2 * c->N; k++)
+  for (long k = 0; k < c->nx; k++)
     {
       double v = fabs (mpfr_get_d (c->F[k], MPFR_RNDN));
       m = v > m || !isfinite (v) ? v : m;
@@ -593,44 +873,67 @@ max_abs_F (const colloc *c)
 static int
 newton_lo (colloc *c, double *J, long *piv, double *d)
 {
-  long n = 2 * c->N;
+  long n = c->nx;
   double r0 = INFINITY;
+  /* the final state's Jacobian costs N + 1 residuals: it is kept while
+     each step gains a factor 20 (chord steps), and remade otherwise */
+  int keep = c->sys == ADH_INCL_FINAL, fresh = 0;
   for (int it = 0; it < NEWTON_LIMIT; it++)
     {
-      int st = eval (c, J);
+      int remake = !keep || !fresh;
+      int st = eval (c, remake ? J : NULL);
       double r = max_abs_F (c), dx;
       if (st != ADH_OK)
         return st;
-      if (!(r < 2 * r0) || !lu (J, piv, n))
+      if (!(r < 2 * r0))
         return ADH_EPREC;              /* diverging: the caller continues */
+      if (keep && fresh && !(r < r0 / 20))
+        {
+          if ((st = eval (c, J)) != ADH_OK)
+            return st;
+          remake = 1;
+        }
+      if (remake && !lu (J, piv, n))
+        return ADH_EPREC;
+      fresh = 1;
       r0 = r;
       dx = step (c, J, piv, d);
       if (dx < 1e-14)
-        return eval (c, J) == ADH_OK && lu (J, piv, n) ? ADH_OK : ADH_EPREC;
+        return keep ? ADH_OK
+          : eval (c, J) == ADH_OK && lu (J, piv, n) ? ADH_OK : ADH_EPREC;
     }
   return ADH_EPREC;
 }
 
-/* The start: the half-plane's constant solution, V = G_hp, beta =
-   beta_hp. */
+/* The start: the half-plane's constant solution hp = (beta, G, k_+,
+   k_-). */
 static void
-start (colloc *c, double beta_hp, double G_hp)
+start (colloc *c, const double *hp)
 {
-  for (long k = 0; k < 2 * c->N; k++)
+  long N = c->N;
+  for (long k = 0; k < c->nx; k++)
     mpfr_set_zero (c->x[k], 1);
-  mpfr_set_d (c->x[0], G_hp, MPFR_RNDN);
-  mpfr_set_d (c->x[c->N], beta_hp, MPFR_RNDN);
+  if (c->sys == ADH_INCL_INCREMENTS)
+    {
+      mpfr_set_d (c->x[0], hp[1], MPFR_RNDN);         /* V = G */
+      mpfr_set_d (c->x[N], hp[0], MPFR_RNDN);
+      return;
+    }
+  mpfr_set_d (c->x[0], hp[2], MPFR_RNDN);
+  mpfr_set_d (c->x[N], hp[3], MPFR_RNDN);
+  mpfr_set_d (c->x[2 * N], hp[0], MPFR_RNDN);
+  mpfr_set_d (c->x[3 * N], hp[1] / 2, MPFR_RNDN);    /* Pi = G/2 */
 }
 
 /* Newton at 64 bits at eps, continued from eps/2 when it fails
    (depth levels at most). */
 static int
-solve_lo (colloc *c, double *J, long *piv, double *d, double beta_hp,
-          double G_hp, int depth)
+solve_lo (colloc *c, double *J, long *piv, double *d, const double *hp,
+          int depth)
 {
   mpfr_t e;
   int st;
-  start (c, beta_hp, G_hp);
+  start (c, hp);
   if (newton_lo (c, J, piv, d) == ADH_OK)
     return ADH_OK;
   if (depth == 0)
@@ -638,7 +941,7 @@ solve_lo (colloc *c, double *J, long *piv, double *d, double beta_hp,
   mpfr_init2 (e, c->p);
   mpfr_set (e, c->eps, MPFR_RNDN);
   mpfr_div_2ui (c->eps, c->eps, 1, MPFR_RNDN);
-  st = solve_lo (c, J, piv, d, beta_hp, G_hp, depth - 1);
+  st = solve_lo (c, J, piv, d, hp, depth - 1);
   mpfr_set (c->eps, e, MPFR_RNDN);
   mpfr_clear (e);
   return st == ADH_OK ? newton_lo (c, J, piv, d) : st;
@@ -673,22 +976,23 @@ moment (mpfr_t rop, long k, mpfr_t t)
 
 int
 _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
-                  const mpfr_t eps, double beta_hp, double G_hp, long N,
+                  const mpfr_t eps, const double *hp, int sys, long N,
                   double steps, mpfr_prec_t p)
 {
   colloc lo, hi;
-  long n2 = 2 * N, *piv = malloc ((size_t) n2 * sizeof *piv);
+  long n2 = (sys == ADH_INCL_FINAL ? 4 : 2) * N, *piv = malloc ((size_t) n2 * sizeof *piv);
   double *J = malloc ((size_t) (n2 * n2) * sizeof *J);
   double *d = malloc ((size_t) n2 * sizeof *d);
   int st = ADH_ENOMEM;
 
   if (piv && J && d
-      && (st = colloc_init (&lo, N, JAC_PREC, JAC_STEPS, tau, L, eps))
+      && (st = colloc_init (&lo, sys, N, JAC_PREC, sys == ADH_INCL_FINAL
+                            ? JAC_STEPS_FINAL : JAC_STEPS, tau, L, eps))
          == ADH_OK)
     {
-      st = solve_lo (&lo, J, piv, d, beta_hp, G_hp, 6);
-      if (st == ADH_OK && (st = colloc_init (&hi, N, p, steps, tau, L, eps))
-          == ADH_OK)
+      st = solve_lo (&lo, J, piv, d, hp, 6);
+      if (st == ADH_OK
+          && (st = colloc_init (&hi, sys, N, p, steps, tau, L, eps)) == ADH_OK)
         {
           int it;
           for (long k = 0; k < n2; k++)
@@ -713,13 +1017,21 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
               mpfr_set_prec (G, p);
               mpfr_set_zero (beta1, 1);
               mpfr_set_zero (G, 1);
+              /* b/a = beta(1); G = 2 int t V (increments), 2 Pi(1)
+                 (final state) */
               for (long k = 0; k < N; k++)
-                {
-                  moment (m, k, t);
-                  mpfr_add (beta1, beta1, hi.x[N + k], MPFR_RNDN);
-                  mpfr_mul (t, hi.x[k], m, MPFR_RNDN);
-                  mpfr_add (G, G, t, MPFR_RNDN);
-                }
+                if (sys == ADH_INCL_INCREMENTS)
+                  {
+                    moment (m, k, t);
+                    mpfr_add (beta1, beta1, hi.x[N + k], MPFR_RNDN);
+                    mpfr_mul (t, hi.x[k], m, MPFR_RNDN);
+                    mpfr_add (G, G, t, MPFR_RNDN);
+                  }
+                else
+                  {
+                    mpfr_add (beta1, beta1, hi.x[2 * N + k], MPFR_RNDN);
+                    mpfr_add (G, G, hi.x[3 * N + k], MPFR_RNDN);
+                  }
               mpfr_mul_2ui (G, G, 1, MPFR_RNDN);
               mpfr_clears (t, m, (mpfr_ptr) 0);
             }

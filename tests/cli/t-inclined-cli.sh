@@ -69,7 +69,7 @@ run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --digits 16
 [ "$(col "$T/z" P2)" = "$(col "$T/out" P2)" ] || bad "P2 $(col "$T/z" P2) against the symmetric $(col "$T/out" P2)"
 [ "$(col "$T/z" b)" = "$(col "$T/z" a)" ] || bad "b $(col "$T/z" b) is not a"
 [ "$(col "$T/z" P1)" = "0" ] || bad "P1 $(col "$T/z" P1) is not 0"
-grep -F 'two discretisations' "$T/z" >/dev/null || bad "(1.4)'s basis is not two discretisations"
+grep -F 'collocation+final_state,two routes' "$T/z" >/dev/null || bad "(1.4)'s basis is not two routes"
 verdict "load --shear 0 on (1.4) is the symmetric load"
 
 refuse ()
@@ -82,7 +82,7 @@ refuse ()
   expect_one_error "$want_"
   verdict "$* refused: $(head -n 1 "$T/err" | cut -c 1-70)"
 }
-refuse "beyond the range" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 2
+refuse "beyond the range" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 31/100
 refuse "not yet for the strip" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --model strip
 refuse "needs --a" load --nu 1/3 --E 1 --h 10 --R 1 --load 1 --shear 1/10
 refuse "no --plot" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --plot "$T/x.svg"

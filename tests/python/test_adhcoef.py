@@ -315,9 +315,9 @@ def test_inclined():
     assert abs(p["b"] * m["b"] - 1) < decimal.Decimal("1e-18")
     assert p["basis"] == "two routes"
     try:
-        s.inclined(1, 2)
+        s.inclined(1, "31/100")
     except ValueError as e:
-        assert "beyond the range checked (|L| <= 1" in str(e)
+        assert "beyond the range checked (|L| <= 3/10" in str(e)
     else:
         raise AssertionError("L = 2 accepted")
 

@@ -190,8 +190,8 @@ check_refusals (void)
 {
   adh_strip *pa = test_strip ("1/3", "1", "10", "1", "paper");
   adh_strip *st = test_strip ("1/3", "1", "10", "1", "strip");
-  refuse (pa, "2", "1", D, ADH_ERANGE, "beyond the range");
-  refuse (pa, "-11/10", "1", D, ADH_ERANGE, "beyond the range");
+  refuse (pa, "31/100", "1", D, ADH_ERANGE, "beyond the range");
+  refuse (pa, "-2", "1", D, ADH_ERANGE, "beyond the range");
   refuse (pa, "1/10", "21", D, ADH_ERANGE, "a/h <= 2");
   refuse (pa, "1/10", "0", D, ADH_ERANGE, "must be positive");
   refuse (pa, "1/10", "1", 51, ADH_ELIMIT, "digits");
