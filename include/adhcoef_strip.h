@@ -308,6 +308,18 @@ int adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
 int adh_strip_check_inclined (const adh_strip *s, const mpq_t L,
                               const mpq_t a, int digits);
 
+/* The inverse: a (the left end) and b at which P_2 = P > 0 for P_1 = L
+   P_2 (P_1 = L P exactly), balls that round to `digits` digits; the
+   secants in ln a converge on the forward call's values, the radius of
+   a is twice the last step and the load's radius carried.  Statuses as
+   adh_strip_inclined (ADH_ERANGE also when the root lies beyond a/h =
+   ADH_STRIP_ETA_LIMIT); the checks alone: adh_strip_check_solve_inclined. */
+int adh_strip_solve_inclined (adh_ball *a, adh_ball *b, adh_strip_result *res,
+                              adh_strip *s, const mpq_t L, const mpq_t P,
+                              int digits);
+int adh_strip_check_solve_inclined (const adh_strip *s, const mpq_t L,
+                                    const mpq_t P, int digits);
+
 /* ---------------------------------------------------------------- */
 /* The contact stresses.                                             */
 

@@ -437,6 +437,24 @@ class Strip:
         out["P2"] = b2.decimal(digits)
         return out
 
+    def solve_inclined(self, P, L, digits=16):
+        """The inverse of inclined: the left end a and the right end b at
+        which P2 = P for P1 = L P2 (Decimals of `digits` correct digits)."""
+        q = _Rational(L, "shear")
+        x = _Rational(P, "load")
+        digits = _int(digits, "digits")
+        ba, bb = _Ball(), _Ball()
+        r = lib.adh_strip_result_new()
+        try:
+            _check(lib.adh_strip_solve_inclined(ba.p, bb.p, r, self.p, q.p,
+                                                x.p, digits))
+            out = self._result(r, digits)
+        finally:
+            lib.adh_strip_result_free(r)
+        out["a"] = ba.decimal(digits)
+        out["b"] = bb.decimal(digits)
+        return out
+
     def solve(self, P=None, digits=16, d=None):
         """The contact half-width a at which the load is P, or (with d
         instead) at which the approach is d: a Decimal of `digits` digits,

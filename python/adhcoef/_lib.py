@@ -156,6 +156,8 @@ for name, res, args in [
         ("adh_strip_solve", I, [P, P, P, I, P, I]),
         ("adh_strip_inclined", I, [P, P, P, P, P, P, P, I]),
         ("adh_strip_check_inclined", I, [P, P, P, I]),
+        ("adh_strip_solve_inclined", I, [P, P, P, P, P, P, I]),
+        ("adh_strip_check_solve_inclined", I, [P, P, P, I]),
         ("adh_strip_check_load", I, [P, P, I]),
         ("adh_strip_check_solve", I, [P, I, P, I]),
         ("adh_strip_check_order", I, [L]),

@@ -120,7 +120,8 @@ load_usage (FILE *fp)
     "                    loads\n"
     "  --approach D      solve d(a) = D > 0 for a, the same way\n"
     "  --shear L         the inclined load P1 = L P2, |L| <= %s: the contact\n"
-    "                    [-a, b] grows at both ends; columns a, b (the right\n"
+    "                    [-a, b] grows at both ends (with --a, or --load P:\n"
+    "                    the a of P2 = P); columns a, b (the right\n"
     "                    end), eta and mu_a (not the half-plane), P1, P2,\n"
     "                    method, basis; the half-plane (closed form in 2F1\n"
     "                    and the final state's (2.7), two routes) and (1.4)\n"
@@ -243,10 +244,10 @@ validate_shear (load_args *g)
   int st = cli_parse_number (g->qL, "shear", g->shear);
   if (st != CLI_OK)
     return st;
-  if (!g->a)
+  if (g->approach)
     {
-      cli_error ("load: --shear needs --a (the inverse of the inclined load "
-                 "is not solved yet)");
+      cli_error ("load: --shear takes --a or --load, not --approach (the "
+                 "inclined load's approach is not solved yet)");
       return CLI_USAGE;
     }
   if (g->plot || g->s.order == 2)
@@ -322,7 +323,10 @@ validate (load_args *g)
   /* the inputs of the computation, before any: the range's last a, or the
      inverse's load */
   mpq_init (a);
-  s = g->shear ? adh_strip_check_inclined (g->pb, g->qL, g->a0, g->digits)
+  s = g->shear ? (g->a ? adh_strip_check_inclined (g->pb, g->qL, g->a0,
+                                                     g->digits)
+                  : adh_strip_check_solve_inclined (g->pb, g->qL, g->qP,
+                                                    g->digits))
     : !g->a ? adh_strip_check_solve (g->pb, g->approach
                                      ? ADH_STRIP_APPROACH : ADH_STRIP_P2,
                                      g->qP, g->digits)
@@ -432,13 +436,15 @@ count_str (long v)
 static int row_plain (row_t *row, load_args *g, const mpq_t a,
                       const adh_ball *aball);
 
-/* The row of the inclined load at a. */
+/* The row of the inclined load at a; with --load, at the a that gives
+   P2 = P (a and b solved, P1 = L P exactly). */
 static int
-row_shear (row_t *row, load_args *g, const mpq_t a)
+row_shear (row_t *row, load_args *g, const mpq_t a_given)
 {
-  adh_ball b, P1, P2, x, q;
+  adh_ball b, P1, P2, x, q, ab;
   adh_strip_result r;
   int D = g->digits, st;
+  mpq_t a;
 
   memset (row, 0, sizeof *row);
   adh_ball_init (&b, 64);
@@ -446,7 +452,21 @@ row_shear (row_t *row, load_args *g, const mpq_t a)
   adh_ball_init (&P2, 64);
   adh_ball_init (&x, 64);
   adh_ball_init (&q, adh_digits_to_bits (D) + 32);
-  st = adh_strip_inclined (&b, &P1, &P2, &r, g->pb, g->qL, a, D);
+  adh_ball_init (&ab, 64);
+  mpq_init (a);
+  if (g->load)
+    {
+      st = adh_strip_solve_inclined (&ab, &b, &r, g->pb, g->qL, g->qP, D);
+      mpfr_get_q (a, ab.mid);
+      adh_ball_set_q (&P2, g->qP);
+      adh_ball_mul_q (&P1, &P2, g->qL);
+    }
+  else
+    {
+      mpq_set (a, a_given);
+      adh_ball_set_q (&ab, a);
+      st = adh_strip_inclined (&b, &P1, &P2, &r, g->pb, g->qL, a, D);
+    }
   if (st == ADH_OK && adh_strip_get_model (g->pb) != ADH_STRIP_HALFPLANE)
     {
       mpq_t eta, h;
@@ -461,8 +481,7 @@ row_shear (row_t *row, load_args *g, const mpq_t a)
     }
   if (st == ADH_OK)
     {
-      adh_ball_set_q (&q, a);
-      row->cell[C_A] = ball_str (&q, D);
+      row->cell[C_A] = ball_str (&ab, D);
       row->cell[C_B] = ball_str (&b, D);
       /* P1 = L P2 is 0 exactly at L = 0 */
       row->cell[C_P1] = mpq_sgn (g->qL) ? ball_str (&P1, D)
@@ -476,6 +495,8 @@ row_shear (row_t *row, load_args *g, const mpq_t a)
   adh_ball_clear (&P2);
   adh_ball_clear (&x);
   adh_ball_clear (&q);
+  adh_ball_clear (&ab);
+  mpq_clear (a);
   return st;
 }
 
@@ -691,7 +712,9 @@ run (load_args *g)
       st = CLI_RUNTIME;
       goto out;
     }
-  if (!g->a)
+  if (!g->a && g->shear)
+    s = row_shear (&rows[0], g, a);
+  else if (!g->a)
     {
       adh_ball ab;
       adh_strip_result r;

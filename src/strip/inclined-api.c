@@ -376,3 +376,172 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
                       _adh_strip_where (w, sizeof w, s, a));
   return _adh_fail (st, "the inclined load: %s", adh_strerror (st));
 }
+
+/* ---------------------------------------------------------------- */
+/* The inverse: the left end a at which P_2 = P.                    */
+
+static int
+check_solve_inclined (const adh_strip *s, const mpq_t L, const mpq_t P,
+                      int digits)
+{
+  mpq_t one;
+  int st;
+  mpq_init (one);
+  mpq_set_ui (one, 1, 1000000);
+  /* the model, K, L and digits as for the forward call (at a tiny a, so
+     that no a/h is refused before the root is known) */
+  if (s->model != ADH_STRIP_HALFPLANE)
+    mpq_mul (one, one, s->h);
+  st = adh_strip_check_inclined (s, L, one, digits);
+  mpq_clear (one);
+  if (st == ADH_OK && mpq_sgn (P) <= 0)
+    {
+      char q[ADH_QUOTE_SIZE], v[64];
+      gmp_snprintf (v, sizeof v, "%Qd", P);
+      st = _adh_fail (ADH_ERANGE, "the inclined load: the load %s must be "
+                      "positive", _adh_quote (q, v));
+    }
+  return st;
+}
+
+int
+adh_strip_check_solve_inclined (const adh_strip *s, const mpq_t L,
+                                const mpq_t P, int digits)
+{
+  return check_solve_inclined (s, L, P, digits);
+}
+
+/* ln(P2(a)/P) at a (exact), P2 and b as balls, at D digits. */
+static int
+log_ratio (double *f, adh_ball *b, adh_ball *P2, adh_strip_result *res,
+           adh_strip *s, const mpq_t L, const mpq_t a, const mpq_t P, int D)
+{
+  adh_ball P1;
+  mpfr_t t;
+  int st;
+  adh_ball_init (&P1, 64);
+  st = adh_strip_inclined (b, &P1, P2, res, s, L, a, D);
+  adh_ball_clear (&P1);
+  if (st != ADH_OK)
+    return st;
+  mpfr_init2 (t, mpfr_get_prec (P2->mid));
+  mpfr_div_q (t, P2->mid, P, MPFR_RNDN);
+  mpfr_log (t, t, MPFR_RNDN);
+  *f = mpfr_get_d (t, MPFR_RNDN);
+  mpfr_clear (t);
+  return ADH_OK;
+}
+
+int
+adh_strip_solve_inclined (adh_ball *a, adh_ball *b, adh_strip_result *res,
+                          adh_strip *s, const mpq_t L, const mpq_t P,
+                          int digits)
+{
+  adh_strip_result dummy;
+  adh_ball P2;
+  mpfr_t x, x0, dx, t;
+  mpq_t aq, lim;
+  double f, f0 = 0;
+  int st, D, k;
+  char *buf;
+
+  if (res == NULL)
+    res = &dummy;
+  *res = (adh_strip_result) { 0, 0, 0, 0, 0, 0 };
+  if ((st = check_solve_inclined (s, L, P, digits)) != ADH_OK)
+    return st;
+  if ((buf = malloc (ADH_STR_SIZE (digits))) == NULL)
+    return _adh_fail (ADH_ENOMEM, "the inclined load: out of memory");
+  adh_ball_init (&P2, 64);
+  mpfr_inits2 (adh_target_bits_for_digits (digits + 8) + 32, x, x0, dx, t,
+               (mpfr_ptr) 0);
+  mpq_inits (aq, lim, (mpq_ptr) 0);
+  /* x = ln a: ln P2 = 2 x + ln G(a), G slowly varying; the start is the
+     half-plane's G at L = 0, 1/delta_1 > 1: a = sqrt(2RP/m) */
+  mpq_set_ui (aq, 1, 1);
+  _adh_strip_scale (&P2, s, aq, mpfr_get_prec (x));
+  mpfr_set_q (x, P, MPFR_RNDN);
+  mpfr_div (x, x, P2.mid, MPFR_RNDN);
+  mpfr_log (x, x, MPFR_RNDN);
+  mpfr_div_2ui (x, x, 1, MPFR_RNDN);
+  mpfr_set_zero (dx, 1);
+  if (s->model != ADH_STRIP_HALFPLANE)
+    mpq_set_si (lim, ADH_STRIP_ETA_LIMIT, 1), mpq_mul (lim, lim, s->h);
+  for (k = 0, st = ADH_OK; k < 16; k++)
+    {
+      /* cheap digits while far, all of them to finish */
+      D = k < 2 ? (digits < 10 ? digits : 10) : digits + 3;
+      if (D > ADH_STRIP_INCLINED_DIGITS_LIMIT)
+        D = ADH_STRIP_INCLINED_DIGITS_LIMIT;
+      mpfr_exp (t, x, MPFR_RNDN);
+      mpfr_get_q (aq, t);
+      if (s->model != ADH_STRIP_HALFPLANE && mpq_cmp (aq, lim) > 0)
+        {
+          char w[96];
+          st = _adh_fail (ADH_ERANGE, "the inclined load: the load is "
+                          "reached beyond the solvers' reach (a/h <= %d; "
+                          "%s)", ADH_STRIP_ETA_LIMIT,
+                          _adh_strip_where (w, sizeof w, s, aq));
+          break;
+        }
+      if ((st = log_ratio (&f, b, &P2, res, s, L, aq, P, D)) != ADH_OK)
+        break;
+      /* secant in x (slope 2 at first) */
+      mpfr_set (x0, x, MPFR_RNDN);
+      if (k == 0)
+        mpfr_set_d (dx, -f / 2, MPFR_RNDN);
+      else if (f != f0)
+        mpfr_mul_d (dx, dx, -f / (f - f0), MPFR_RNDN);
+      else
+        mpfr_set_zero (dx, 1);
+      f0 = f;
+      mpfr_add (x, x, dx, MPFR_RNDN);
+      if (k >= 2 && !mpfr_zero_p (dx)
+          && fabs (mpfr_get_d (dx, MPFR_RNDN)) < pow (10, -(digits + 3)))
+        break;
+      if ((f == 0 || mpfr_zero_p (dx)) && k >= 2)
+        break;
+    }
+  if (st == ADH_OK && k == 16)
+    st = _adh_fail (ADH_EPREC, "the inclined load: the inverse did not "
+                    "converge");
+  if (st == ADH_OK)
+    {
+      /* a = e^x, radius 2 |a dx| + a rad(P2)/(2 P2) (d ln a = d ln P2/2);
+         b = b(a_k) a/a_k, radius 2 |b dx| more (beta moves by less) */
+      mpfr_t r, u;
+      mpfr_inits2 (64, r, u, (mpfr_ptr) 0);
+      mpfr_set_prec (a->mid, mpfr_get_prec (x));
+      mpfr_exp (a->mid, x, MPFR_RNDN);
+      adh_ball_get_rad (r, &P2);
+      mpfr_div (r, r, P2.mid, MPFR_RNDU);
+      mpfr_abs (r, r, MPFR_RNDU);
+      mpfr_div_2ui (r, r, 1, MPFR_RNDU);
+      mpfr_abs (u, dx, MPFR_RNDU);
+      mpfr_mul_2ui (u, u, 1, MPFR_RNDU);
+      mpfr_add (r, r, u, MPFR_RNDU);
+      mpfr_mul_2ui (r, r, 1, MPFR_RNDU);       /* e^x's rounding and more */
+      mpfr_mul (u, r, a->mid, MPFR_RNDU);
+      adh_ball_set_fr_err (a, a->mid, u);
+      mpfr_set_prec (t, mpfr_get_prec (x));
+      mpfr_sub (t, x, x0, MPFR_RNDN);
+      mpfr_exp (t, t, MPFR_RNDN);                 /* a/a_k */
+      mpfr_mul (b->mid, b->mid, t, MPFR_RNDN);
+      adh_ball_get_rad (u, b);
+      mpfr_fma (u, r, b->mid, u, MPFR_RNDU);
+      mpfr_abs (u, u, MPFR_RNDU);
+      adh_ball_set_rad (b, u);
+      if (adh_ball_get_str (buf, a, digits) != ADH_OK
+          || adh_ball_get_str (buf, b, digits) != ADH_OK)
+        st = _adh_fail (ADH_ELIMIT, "the inclined load: the inverse "
+                        "confirms fewer than %d digits", digits);
+      mpfr_clears (r, u, (mpfr_ptr) 0);
+    }
+  if (st == ADH_OK)
+    res->digits = digits;
+  adh_ball_clear (&P2);
+  mpfr_clears (x, x0, dx, t, (mpfr_ptr) 0);
+  mpq_clears (aq, lim, (mpq_ptr) 0);
+  free (buf);
+  return st;
+}

@@ -72,6 +72,14 @@ run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --digits 16
 grep -F 'collocation+final_state,two routes' "$T/z" >/dev/null || bad "(1.4)'s basis is not two routes"
 verdict "load --shear 0 on (1.4) is the symmetric load"
 
+run load --nu 1/3 --E 1 --R 1 --model halfplane --load "$(col "$T/p" P2)" --shear 3/10 --digits 18
+expect_rc 0
+[ "$(col "$T/out" a)" = "1.00000000000000000e+00" ] || bad "a = $(col "$T/out" a), expected 1 (18 digits)"
+p=$(awk -v x="$(col "$T/out" b)" -v y="$(col "$T/p" b)" 'BEGIN {
+    if (x / y - 1 > 1e-15 || 1 - x / y > 1e-15) print "b " x " against " y }')
+[ -n "$p" ] && bad "$p"
+verdict "load --shear --load P2(1) gives a = 1 back (half-plane)"
+
 refuse ()
 {
   want_=$1
@@ -84,7 +92,8 @@ refuse ()
 }
 refuse "beyond the range" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 31/100
 refuse "not yet for the strip" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --model strip
-refuse "needs --a" load --nu 1/3 --E 1 --h 10 --R 1 --load 1 --shear 1/10
+refuse "not --approach" load --nu 1/3 --E 1 --h 10 --R 1 --approach 1 --shear 1/10
+refuse "must be positive" load --nu 1/3 --E 1 --h 10 --R 1 --load -1 --shear 1/10
 refuse "no --plot" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --plot "$T/x.svg"
 refuse "shear" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear x
 refuse "digits" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --digits 51

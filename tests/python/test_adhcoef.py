@@ -314,6 +314,8 @@ def test_inclined():
     p, m = s.inclined(1, "3/10", 20), s.inclined(1, "-3/10", 20)
     assert abs(p["b"] * m["b"] - 1) < decimal.Decimal("1e-18")
     assert p["basis"] == "two routes"
+    inv = s.solve_inclined(p["P2"], "3/10", 18)
+    assert inv["a"] == 1 and abs(inv["b"] - p["b"]) < decimal.Decimal("1e-17")
     try:
         s.inclined(1, "31/100")
     except ValueError as e:

@@ -14,7 +14,8 @@
       0.3 (the independent study the issue quotes), and (1.4) pulls b/a
       towards 1 and lowers P_2;
    5. the refusals: |L| beyond the limit, the models not solved, digits,
-      a closed form K. */
+      a closed form K;
+   6. the inverse returns the a whose load it was given. */
 
 
 /* Copyright 2026 The adhcoef authors.
@@ -168,6 +169,45 @@ check_sizes (void)
   adh_strip_free (pa);
 }
 
+/* 6. the inverse: P2(a) at a = 1, then the a of that load, to 16
+   digits (the half-plane and (1.4)). */
+static void
+check_inverse (void)
+{
+  static const char *const models[] = { "halfplane", "paper" };
+  for (int k = 0; k < 2; k++)
+    {
+      adh_strip *s = test_strip ("1/3", "1", "10", "1", models[k]);
+      incl r = inclined (s, "3/10", "1", 22);
+      adh_ball a, b;
+      mpq_t L, P;
+      char as[ADH_STR_SIZE (16)], bs[ADH_STR_SIZE (16)];
+      int st;
+      mpq_inits (L, P, (mpq_ptr) 0);
+      mpq_set_ui (L, 3, 10);
+      adh_parse_rational (P, r.P2);
+      adh_ball_init (&a, 64);
+      adh_ball_init (&b, 64);
+      st = adh_strip_solve_inclined (&a, &b, NULL, s, L, P, 16);
+      if (st != ADH_OK)
+        test_fail ("inverse %s: %s", models[k], adh_message ());
+      else
+        {
+          adh_ball_get_str (as, &a, 16);
+          adh_ball_get_str (bs, &b, 16);
+          same ("inverse: a", as, "1.000000000000000e+00");
+          near ("inverse: b", atof (bs), atof (r.b), 1e-15);
+        }
+      mpq_set_si (P, -1, 1);
+      if (adh_strip_check_solve_inclined (s, L, P, 16) != ADH_ERANGE)
+        test_fail ("inverse %s: a negative load accepted", models[k]);
+      adh_ball_clear (&a);
+      adh_ball_clear (&b);
+      mpq_clears (L, P, (mpq_ptr) 0);
+      adh_strip_free (s);
+    }
+}
+
 /* 5. the refusals. */
 static void
 refuse (adh_strip *s, const char *L, const char *a, int digits, int want,
@@ -210,5 +250,6 @@ main (void)
   check_mirror ();
   check_sizes ();
   check_refusals ();
+  check_inverse ();
   return test_exit ();
 }
