@@ -163,9 +163,51 @@ converged (const mpfr_t d, const mpfr_t x, mpfr_prec_t p)
   return mpfr_get_exp (d) < mpfr_get_exp (x) - (mpfr_exp_t) p + 16;
 }
 
+/* The root first at 64 bits, where the iterations are cheap, then at p
+   from there (one or two steps). */
+#define HP_PILOT_PREC 64
+
+static int closed_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
+                        const mpfr_t L, mpfr_prec_t p, const mpfr_t start);
+static int static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
+                        const mpfr_t L, mpfr_prec_t p, const mpfr_t start);
+
+/* Either route: at 64 bits from its own start, then at p from there. */
+static int
+piloted (int (*route) (mpfr_t, mpfr_t, mpfr_t, const mpfr_t, const mpfr_t,
+                       mpfr_prec_t, const mpfr_t),
+         mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau, const mpfr_t L,
+         mpfr_prec_t p)
+{
+  mpfr_t b0;
+  int st;
+  if (p <= HP_PILOT_PREC + 16)
+    return route (beta, G, err, tau, L, p, NULL);
+  mpfr_init2 (b0, HP_PILOT_PREC);
+  st = route (b0, G, err, tau, L, HP_PILOT_PREC, NULL);
+  if (st == ADH_OK)
+    st = route (beta, G, err, tau, L, p, b0);
+  mpfr_clear (b0);
+  return st;
+}
+
 int
 _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
                      const mpfr_t L, mpfr_prec_t p)
+{
+  return piloted (closed_from, beta, G, err, tau, L, p);
+}
+
+int
+_adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
+                     const mpfr_t L, mpfr_prec_t p)
+{
+  return piloted (static_from, beta, G, err, tau, L, p);
+}
+
+static int
+closed_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
+             const mpfr_t L, mpfr_prec_t p, const mpfr_t start)
 {
   mpfr_t I[8], qerr, F, dF, ReL, t, d;
   hp_ctx c;
@@ -184,6 +226,8 @@ _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
   mpfr_ui_sub (beta, 1, beta, MPFR_RNDN);
   if (mpfr_cmp_d (beta, 0.25) < 0)
     mpfr_set_d (beta, 0.25, MPFR_RNDN);
+  if (start)
+    mpfr_set (beta, start, MPFR_RNDN);
   for (it = 0; it < HP_ITER_LIMIT; it++)
     {
       if ((st = integrate (I, qerr, closed_integrand, &c, p)) != ADH_OK)
@@ -204,7 +248,7 @@ _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
           st = ADH_EPREC;
           break;
         }
-      if (converged (d, beta, p))
+      if (converged (d, beta, p - 24))
         break;
     }
   if (st == ADH_OK && it == HP_ITER_LIMIT)
@@ -330,9 +374,9 @@ static_at (mpfr_t fval, mpfr_t ReQ, mpfr_t qerr, hp_ctx *c, const mpfr_t L,
   return st;
 }
 
-int
-_adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
-                     const mpfr_t L, mpfr_prec_t p)
+static int
+static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
+             const mpfr_t L, mpfr_prec_t p, const mpfr_t start)
 {
   mpfr_t b0, f0, f1, ReQ, qerr, d, t;
   hp_ctx c;
@@ -353,6 +397,13 @@ _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
     mpfr_set_d (beta, 1 - 1.0 / 256, MPFR_RNDN);
   if (mpfr_cmp_d (beta, 0.25) < 0)
     mpfr_set_d (beta, 0.25, MPFR_RNDN);
+  if (start)
+    {
+      /* from the pilot's root and a point 2^-48 beside it */
+      mpfr_set (b0, start, MPFR_RNDN);
+      mpfr_mul_2si (beta, start, -48, MPFR_RNDN);
+      mpfr_add (beta, beta, start, MPFR_RNDN);
+    }
   c.beta = b0;
   st = static_at (f0, ReQ, qerr, &c, L, p, NULL);
   c.beta = beta;
@@ -380,7 +431,7 @@ _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
           st = ADH_EPREC;
           break;
         }
-      if (converged (d, beta, p))
+      if (converged (d, beta, p - 24))
         break;
     }
   if (st == ADH_OK && it == HP_ITER_LIMIT)
