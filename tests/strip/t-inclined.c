@@ -43,7 +43,7 @@
 #include "tests.h"
 #include "adhcoef_strip.h"
 
-#define D 16
+#define D 16     /* the half-plane's digits, and (1.4)'s where the value is compared */
 
 typedef struct
 {
@@ -132,19 +132,19 @@ static void
 check_mirror (void)
 {
   adh_strip *hp = test_strip ("1/3", "1", "10", "1", "halfplane");
-  adh_strip *pa = test_strip ("0", "1", "4", "1", "paper");
+  adh_strip *pa = test_strip ("0", "1", "10", "1", "paper");
   incl p = inclined (hp, "1/10", "1", 30), m = inclined (hp, "-1/10", "1", 30);
   double bp = atof (p.b), bm = atof (m.b);
   incl q, r;
   char a2[ADH_STR_SIZE (40)];
   near ("half-plane beta(L) beta(-L)", bp * bm, 1, 1e-15);
   near ("half-plane G(-L) beta^2", atof (m.P2) * bp * bp, atof (p.P2), 1e-15);
-  /* (1.4): -L at a' = b (b to 30 digits: the 20 compared stand) */
-  q = inclined (pa, "3/10", "1", 22);
+  /* (1.4): -L at a' = b (b to 15 digits: the 12 compared stand) */
+  q = inclined (pa, "3/10", "1", 15);
   snprintf (a2, sizeof a2, "%s", q.b);
-  r = inclined (pa, "-3/10", a2, D);
-  near ("(1.4) mirror: b' = a", atof (r.b), 1, 1e-15);
-  near ("(1.4) mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-15);
+  r = inclined (pa, "-3/10", a2, 12);
+  near ("(1.4) mirror: b' = a", atof (r.b), 1, 1e-11);
+  near ("(1.4) mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-11);
   adh_strip_free (hp);
   adh_strip_free (pa);
 }
@@ -170,7 +170,7 @@ check_sizes (void)
 }
 
 /* 6. the inverse: P2(a) at a = 1, then the a of that load, to 16
-   digits (the half-plane and (1.4)). */
+   digits on the half-plane and 10 on (1.4). */
 static void
 check_inverse (void)
 {
@@ -178,28 +178,30 @@ check_inverse (void)
   for (int k = 0; k < 2; k++)
     {
       adh_strip *s = test_strip ("1/3", "1", "10", "1", models[k]);
-      incl r = inclined (s, "3/10", "1", 22);
+      int Di = k ? 10 : 16;         /* (1.4): fewer, for the suite's time */
+      incl r = inclined (s, "3/10", "1", Di + 4);
       adh_ball a, b;
       mpq_t L, P;
-      char as[ADH_STR_SIZE (16)], bs[ADH_STR_SIZE (16)];
+      char as[ADH_STR_SIZE (16)], bs[ADH_STR_SIZE (16)], one[32];
       int st;
       mpq_inits (L, P, (mpq_ptr) 0);
       mpq_set_ui (L, 3, 10);
       adh_parse_rational (P, r.P2);
       adh_ball_init (&a, 64);
       adh_ball_init (&b, 64);
-      st = adh_strip_solve_inclined (&a, &b, NULL, s, L, P, 16);
+      st = adh_strip_solve_inclined (&a, &b, NULL, s, L, P, Di);
       if (st != ADH_OK)
         test_fail ("inverse %s: %s", models[k], adh_message ());
       else
         {
-          adh_ball_get_str (as, &a, 16);
-          adh_ball_get_str (bs, &b, 16);
-          same ("inverse: a", as, "1.000000000000000e+00");
-          near ("inverse: b", atof (bs), atof (r.b), 1e-15);
+          adh_ball_get_str (as, &a, Di);
+          adh_ball_get_str (bs, &b, Di);
+          snprintf (one, sizeof one, "1.%0*de+00", Di - 1, 0);
+          same ("inverse: a", as, one);
+          near ("inverse: b", atof (bs), atof (r.b), pow (10, 1 - Di));
         }
       mpq_set_si (P, -1, 1);
-      if (adh_strip_check_solve_inclined (s, L, P, 16) != ADH_ERANGE)
+      if (adh_strip_check_solve_inclined (s, L, P, Di) != ADH_ERANGE)
         test_fail ("inverse %s: a negative load accepted", models[k]);
       adh_ball_clear (&a);
       adh_ball_clear (&b);

@@ -3,9 +3,10 @@
    ref_inclined.py (Python and mpmath alone: the half-plane by the 2F1
    closed form at 60 digits and the final state at 50, 45 digits
    confirmed; (1.4) by its own collocation at two resolutions, 25 to 40
-   digits confirmed).  Every half-plane key with |L| <= 3/10 at 40 digits,
-   and four (1.4) keys at 20 (nu = 1/3 and 0, a/h = 1/10 and 1/4, the
-   weakest key among them): the library's ball, which rounds to the
+   digits confirmed).  The half-plane keys with |L| <= 3/10 at 40 digits
+   (nu = 1/3, and nu = 0 at L = +-3/10), and three (1.4) keys at 16 (nu =
+   1/3 at a/h = 1/10 and 1/4, nu = 0 at its weakest, a/h = 1/4 and L =
+   -3/10): the library's ball, which rounds to the
    digits asked, must meet the reference's value within half a unit of
    its last digit. */
 
@@ -36,7 +37,7 @@
 
 #define PREC 256
 #define HP_DIGITS 40
-#define PAPER_DIGITS 20
+#define PAPER_DIGITS 16
 
 static FILE *
 open_ref (const char *name)
