@@ -529,7 +529,7 @@ def _fr_decimal(x, d):
 
 def load(nu=None, kappa=None, plane="strain", E=None, h=None, R=None,
          a=None, P=None, digits=16, order=1, model="paper", closed_form=0,
-         tau=None, approach=None):
+         tau=None, approach=None, shear=None):
     """The load of `adhcoef load` at one contact half-width a (or, with P,
     the a of that load, or with approach the a of that approach d): a dict
     of the CLI's columns, each a
@@ -541,6 +541,9 @@ def load(nu=None, kappa=None, plane="strain", E=None, h=None, R=None,
     if sum(v is not None for v in (a, P, approach)) != 1:
         raise ValueError("adhcoef: give exactly one of a, P and approach")
     _check(lib.adh_strip_check_order(_int(order, "order", _lib.LONG_MAX)))
+    if shear is not None:
+        return _load_shear(nu, kappa, plane, E, h, R, a, P, digits, model,
+                           closed_form, tau, approach, shear, order)
     beside_o2 = model == "order2" or order == 2
     s = Strip(nu=nu, kappa=kappa, plane=plane, E=E, h=h, R=R,
               model="paper" if model == "order2" else model,
@@ -597,6 +600,45 @@ def load(nu=None, kappa=None, plane="strain", E=None, h=None, R=None,
         st = lib.adh_strip_load(b.p, None, pp.p, 0, x.p, digits)
         out["P2_paper"] = b.decimal(digits) if st == _lib.ADH_OK else None
         out["paper_change"] = _change(b, balls["P2"]) if st == _lib.ADH_OK else None
+    return out
+
+
+def _load_shear(nu, kappa, plane, E, h, R, a, P, digits, model, closed_form,
+                tau, approach, shear, order):
+    """load(shear=L): the columns of `adhcoef load --shear L`."""
+    if approach is not None:
+        raise ValueError("adhcoef: load: --shear takes --a or --load, not "
+                         "--approach (the inclined load's approach is not "
+                         "solved yet)")
+    if order == 2:
+        raise ValueError("adhcoef: load: --shear takes no --order 2")
+    s = Strip(nu=nu, kappa=kappa, plane=plane, E=E, h=h, R=R, model=model,
+              closed_form=closed_form, tau=tau)
+    digits = _int(digits, "digits")
+    if P is not None:
+        q, x = _Rational(shear, "shear"), _Rational(P, "load")
+        _check(lib.adh_strip_check_solve_inclined(s.p, q.p, x.p, digits))
+        v = s.solve_inclined(P, shear, digits)
+        a = v["a"]
+        p2 = fractions.Fraction(_exact(P, "load").decode())
+        out = {"a": v["a"], "b": v["b"], "P2": _q_decimal(p2, digits),
+               "P1": _q_decimal(p2 * fractions.Fraction(
+                   _exact(shear, "shear").decode()), digits)}
+    else:
+        q, x = _Rational(shear, "shear"), _Rational(a, "a")
+        _check(lib.adh_strip_check_inclined(s.p, q.p, x.p, digits))
+        v = s.inclined(a, shear, digits)
+        out = {"a": _q_decimal(a, digits), "b": v["b"], "P1": v["P1"],
+               "P2": v["P2"]}
+    if model != "halfplane":
+        out["eta"] = _q_decimal(fractions.Fraction(str(a))
+                                / fractions.Fraction(_exact(h, "h").decode()),
+                                digits)
+        b, xa = _Ball(), _Rational(str(a), "a")   # both alive through the call
+        _check(lib.adh_strip_load(b.p, None, s.p, 3, xa.p, digits))
+        out["mu_a"] = b.decimal(digits)
+    out["method"] = "+".join(v["routes"])
+    out["basis"] = v["basis"]
     return out
 
 

@@ -53,7 +53,7 @@ static int
 run_case (char *line, char *msg, size_t n)
 {
   char *cmd = strtok (line, "|"), *want = strtok (NULL, "|");
-  char *kv = strtok (NULL, "\n"), *a = NULL, *load = NULL;
+  char *kv = strtok (NULL, "\n"), *a = NULL, *load = NULL, *shear = NULL;
   long digits, points = 101, order = 1;
   adh_strip *s;
   int st = ADH_OK, computing = 0;
@@ -75,6 +75,8 @@ run_case (char *line, char *msg, size_t n)
         a = eq + 1;
       else if (strcmp (p, "load") == 0)
         load = eq + 1;
+      else if (strcmp (p, "shear") == 0)
+        shear = eq + 1;
       else if (strcmp (p, "digits") == 0)
         digits = strtol (eq + 1, NULL, 10);
       else if (strcmp (p, "points") == 0)
@@ -88,10 +90,15 @@ run_case (char *line, char *msg, size_t n)
     st = adh_strip_check (s);
   if (st == ADH_OK)
     {
-      mpq_t x;
-      mpq_init (x);
+      mpq_t x, L;
+      mpq_inits (x, L, (mpq_ptr) 0);
       st = adh_parse_input (x, load ? "load" : "a", load ? load : a);
-      if (st == ADH_OK && strcmp (cmd, "stress") == 0)
+      if (st == ADH_OK && shear)
+        st = adh_parse_input (L, "shear", shear);
+      if (st == ADH_OK && shear)
+        st = load ? adh_strip_check_solve_inclined (s, L, x, (int) digits)
+          : adh_strip_check_inclined (s, L, x, (int) digits);
+      else if (st == ADH_OK && strcmp (cmd, "stress") == 0)
         st = adh_strip_check_stress (s, x, points, (int) digits);
       else if (st == ADH_OK && load)
         st = adh_strip_check_solve (s, ADH_STRIP_P2, x, (int) digits);
@@ -99,15 +106,24 @@ run_case (char *line, char *msg, size_t n)
         st = adh_strip_check_load (s, x, (int) digits);
       if (st == ADH_OK)
         {
-          adh_ball b;
+          adh_ball b, c, d;
           computing = 1;
           adh_ball_init (&b, 64);
-          st = load ? adh_strip_solve (&b, NULL, s, ADH_STRIP_P2, x,
-                                       (int) digits)
-            : adh_strip_load (&b, NULL, s, ADH_STRIP_P2, x, (int) digits);
+          adh_ball_init (&c, 64);
+          adh_ball_init (&d, 64);
+          if (shear)
+            st = load ? adh_strip_solve_inclined (&b, &c, NULL, s, L, x,
+                                                  (int) digits)
+              : adh_strip_inclined (&b, &c, &d, NULL, s, L, x, (int) digits);
+          else
+            st = load ? adh_strip_solve (&b, NULL, s, ADH_STRIP_P2, x,
+                                         (int) digits)
+              : adh_strip_load (&b, NULL, s, ADH_STRIP_P2, x, (int) digits);
           adh_ball_clear (&b);
+          adh_ball_clear (&c);
+          adh_ball_clear (&d);
         }
-      mpq_clear (x);
+      mpq_clears (x, L, (mpq_ptr) 0);
     }
   adh_strip_free (s);
   snprintf (msg, n, "%s", adh_message ());

@@ -314,6 +314,9 @@ def test_inclined():
     p, m = s.inclined(1, "3/10", 20), s.inclined(1, "-3/10", 20)
     assert abs(p["b"] * m["b"] - 1) < decimal.Decimal("1e-18")
     assert p["basis"] == "two routes"
+    row = adhcoef.load(nu="1/3", E=1, R=1, a=1, model="halfplane",
+                       shear="3/10", digits=20)
+    assert row["b"] == p["b"] and row["P1"] == p["P1"] and row["a"] == 1
     inv = s.solve_inclined(p["P2"], "3/10", 18)
     assert inv["a"] == 1 and abs(inv["b"] - p["b"]) < decimal.Decimal("1e-17")
     try:
