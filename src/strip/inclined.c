@@ -156,12 +156,18 @@ typedef struct
   mpfr_t *ti, *Ti;             /* t_i, T_k(u_i) at Ti[i N + k] */
   mpfr_t *x, *F;
   rule r;
+  mpfr_t *tab;                 /* T_k, [T_k], T_k' at node (i, j), or NULL */
 } colloc;
+
+/* The largest table of Chebyshev values kept (entries): N M 3N of them
+   are reused by every residual, beyond they are made at each node. */
+#define TAB_LIMIT 1500000L
 
 /* Scratch for one evaluation. */
 typedef struct
 {
   mpfr_t *Ts, *Dd, *Tp;        /* T_k(u), [T_k](u_i, u), T_k'(u) */
+  mpfr_t *ts, *dd, *tp;        /* the node's: these, or c's table */
   mpfr_t s, u, Vs, bs, DD, E, bi, bsg, mag, ph, cs, sn, kr, ki, brr, bri,
     er, t1, t2, ax, fx, one;
   double *Tsd, *Ddd;
@@ -244,10 +250,16 @@ colloc_clear (colloc *c)
     mpfr_clear (c->Ti[k]);
   for (long k = 0; k < c->nx; k++)
     mpfr_clears (c->x[k], c->F[k], (mpfr_ptr) 0);
+  if (c->tab)
+    for (long k = 0; k < 3 * c->N * c->N * c->r.M; k++)
+      mpfr_clear (c->tab[k]);
+  free (c->tab);
   free (c->ti), free (c->Ti), free (c->x), free (c->F);
   mpfr_clears (c->tau, c->L, c->eps, (mpfr_ptr) 0);
   rule_clear (&c->r);
 }
+
+static int tab_make (colloc *c);
 
 /* The points t_i = (1 + cos((2i + 1) pi/(2N)))/2, T_k(2 t_i - 1), the
    rule of step 1/steps, all at p. */
@@ -300,6 +312,62 @@ colloc_init (colloc *c, int sys, long N, mpfr_prec_t p, double steps,
         }
     }
   mpfr_clears (u, pi, (mpfr_ptr) 0);
+  return tab_make (c);
+}
+
+/* The node's values: s = t_i sigma_j, u = 2s - 1, and T_k(u), [T_k](u_i,
+   u), T_k'(u) into w (made, or pointed at in c's table). */
+static void
+node_at (scratch *w, const colloc *c, long i, long j, int deriv)
+{
+  long N = c->N;
+  mpfr_mul (w->s, c->ti[i], c->r.sg[j], MPFR_RNDN);
+  if (c->tab)
+    {
+      w->ts = c->tab + (i * c->r.M + j) * 3 * N;
+      w->dd = w->ts + N;
+      w->tp = w->dd + N;
+      return;
+    }
+  mpfr_mul_2ui (w->u, w->s, 1, MPFR_RNDN);
+  mpfr_sub_ui (w->u, w->u, 1, MPFR_RNDN);
+  mpfr_mul_2ui (w->ax, c->ti[i], 1, MPFR_RNDN);
+  mpfr_sub_ui (w->ax, w->ax, 1, MPFR_RNDN);
+  cheb_at (w, N, w->u, w->ax, deriv);
+  w->ts = w->Ts, w->dd = w->Dd, w->tp = w->Tp;
+}
+
+/* The table of c (NULL beyond TAB_LIMIT entries or out of memory: the
+   values are then made at each node). */
+static int
+tab_make (colloc *c)
+{
+  long N = c->N, M = c->r.M, n = 3 * N * N * M;
+  scratch w;
+  c->tab = NULL;
+  if (n > TAB_LIMIT || scratch_init (&w, N, c->p) != ADH_OK)
+    return ADH_OK;
+  if ((c->tab = malloc ((size_t) n * sizeof *c->tab)) == NULL)
+    {
+      scratch_clear (&w, N);
+      return ADH_OK;
+    }
+  for (long i = 0; i < N; i++)
+    for (long j = 0; j < M; j++)
+      {
+        mpfr_t *t = c->tab + (i * M + j) * 3 * N;
+        c->tab = NULL;                 /* node_at makes them */
+        node_at (&w, c, i, j, 1);
+        c->tab = t - (i * M + j) * 3 * N;
+        for (long k = 0; k < N; k++)
+          {
+            mpfr_init2 (t[k], c->p), mpfr_set (t[k], w.Ts[k], MPFR_RNDN);
+            mpfr_init2 (t[N + k], c->p), mpfr_set (t[N + k], w.Dd[k], MPFR_RNDN);
+            mpfr_init2 (t[2 * N + k], c->p),
+              mpfr_set (t[2 * N + k], w.Tp[k], MPFR_RNDN);
+          }
+      }
+  scratch_clear (&w, N);
   return ADH_OK;
 }
 
@@ -403,13 +471,10 @@ eval_increments (colloc *c, double *J)
       for (long j = 0; j < c->r.M; j++)
         {
           mpfr_srcptr sg = c->r.sg[j];
-          mpfr_mul (w.s, c->ti[i], sg, MPFR_RNDN);
-          mpfr_mul_2ui (w.u, w.s, 1, MPFR_RNDN);
-          mpfr_sub_ui (w.u, w.u, 1, MPFR_RNDN);
-          cheb_at (&w, N, w.u, w.ax, 0);
-          dot (w.Vs, V, w.Ts, N, w.t1);
-          dot (w.bs, B, w.Ts, N, w.t1);
-          dot (w.DD, B, w.Dd, N, w.t1);
+          node_at (&w, c, i, j, 0);
+          dot (w.Vs, V, w.ts, N, w.t1);
+          dot (w.bs, B, w.ts, N, w.t1);
+          dot (w.DD, B, w.dd, N, w.t1);
           mpfr_mul_2ui (w.DD, w.DD, 1, MPFR_RNDN);
           mpfr_fma (w.E, w.s, w.DD, w.bi, MPFR_RNDN);
           mpfr_add (w.bsg, w.bi, sg, MPFR_RNDN);
@@ -492,8 +557,8 @@ eval_increments (colloc *c, double *J)
               jn.kiL = mpfr_get_d (w.ki, MPFR_RNDN);
               for (long k = 0; k < N; k++)
                 {
-                  w.Tsd[k] = mpfr_get_d (w.Ts[k], MPFR_RNDN);
-                  w.Ddd[k] = mpfr_get_d (w.Dd[k], MPFR_RNDN);
+                  w.Tsd[k] = mpfr_get_d (w.ts[k], MPFR_RNDN);
+                  w.Ddd[k] = mpfr_get_d (w.dd[k], MPFR_RNDN);
                 }
               jac_add (rowR, rowL, &jn, &w, N);
             }
@@ -585,19 +650,16 @@ eval_final (colloc *c, double *J)
       for (long j = 0; j < c->r.M; j++)
         {
           mpfr_srcptr sg = c->r.sg[j];
-          mpfr_mul (w.s, c->ti[i], sg, MPFR_RNDN);
-          mpfr_mul_2ui (w.u, w.s, 1, MPFR_RNDN);
-          mpfr_sub_ui (w.u, w.u, 1, MPFR_RNDN);
-          cheb_at (&w, N, w.u, w.ax, 1);
-          dot (w.bs, B, w.Ts, N, w.t1);
-          dot (w.DD, B, w.Dd, N, w.t1);
+          node_at (&w, c, i, j, 1);
+          dot (w.bs, B, w.ts, N, w.t1);
+          dot (w.DD, B, w.dd, N, w.t1);
           mpfr_mul_2ui (w.DD, w.DD, 1, MPFR_RNDN);
           mpfr_fma (w.E, w.s, w.DD, w.bi, MPFR_RNDN);
-          dot (bp, B, w.Tp, N, w.t1);
+          dot (bp, B, w.tp, N, w.t1);
           mpfr_mul_2ui (bp, bp, 1, MPFR_RNDN);
           mpfr_fma (bp, w.s, bp, w.bs, MPFR_RNDN);     /* b'(s) */
-          dot (kp, Kp, w.Ts, N, w.t1);
-          dot (km, Km, w.Ts, N, w.t1);
+          dot (kp, Kp, w.ts, N, w.t1);
+          dot (km, Km, w.ts, N, w.t1);
           mpfr_fma (g, sg, w.bs, w.one, MPFR_RNDN);     /* 1 + sigma beta(s) */
           mpfr_add (w.bsg, w.bi, sg, MPFR_RNDN);
           if (mpfr_sgn (w.E) <= 0 || mpfr_sgn (g) <= 0 || mpfr_sgn (bp) <= 0)
@@ -629,7 +691,7 @@ eval_final (colloc *c, double *J)
           if (J)
             {
               for (long k = 0; k < N; k++)
-                w.Tsd[k] = mpfr_get_d (w.Ts[k], MPFR_RNDN);
+                w.Tsd[k] = mpfr_get_d (w.ts[k], MPFR_RNDN);
               jac_lin (J, c->nx, N, i, 0, mpfr_get_d (w.cs, MPFR_RNDN),
                        mpfr_get_d (w.sn, MPFR_RNDN),
                        mpfr_get_d (w.t2, MPFR_RNDN), Tpi, w.Tsd);
