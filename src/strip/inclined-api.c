@@ -41,6 +41,10 @@
 #include "strip/impl.h"
 
 #define INCL_ATTEMPTS 3
+/* The largest degree of the coarser collocation: its pair costs a few
+   seconds; a request that needs more is refused with the digits the
+   pair did confirm (nu = 0 and -1/2 at a/h near 2). */
+#define INCL_DEGREE_LIMIT 40
 #define INCL_SAFETY_BITS 8
 
 static int
@@ -237,7 +241,8 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
     goto out;
   for (int k = 0; k < INCL_ATTEMPTS; k++)
     {
-      long N1 = (long) N, N2 = N1 + (N1 / 5 > 4 ? N1 / 5 : 4);
+      long N1 = N < INCL_DEGREE_LIMIT ? (long) N : INCL_DEGREE_LIMIT;
+      long N2 = N1 + (N1 / 5 > 4 ? N1 / 5 : 4);
       double d;
       mpfr_prec_t p1 = bits + 32;
       /* the increments, and the final state at another discretisation;
@@ -271,6 +276,8 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
       {
         double f = 1.1 * (D + 3) / (d > 1 ? d : 1);
         f = f < 1.25 ? 1.25 : f > 3 ? 3 : f;
+        if (N1 == INCL_DEGREE_LIMIT)
+          break;                        /* the digits confirmed stand */
         N *= f;
         steps *= f;
       }
@@ -371,8 +378,10 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
                         res->digits, digits);
     }
   if (st == ADH_EPREC)
-    return _adh_fail (ADH_EPREC, "the inclined load: at %s no solution "
-                      "with both ends growing was found",
+    return _adh_fail (ADH_EPREC, "the inclined load: at %s the "
+                      "collocation found no solution with both ends growing "
+                      "(Newton's method did not converge; the solution need "
+                      "not be unique there, docs/math.md)",
                       _adh_strip_where (w, sizeof w, s, a));
   return _adh_fail (st, "the inclined load: %s", adh_strerror (st));
 }

@@ -1009,6 +1009,15 @@ solve_lo (colloc *c, double *J, long *piv, double *d, const double *hp,
   return st == ADH_OK ? newton_lo (c, J, piv, d) : st;
 }
 
+/* The Jacobian's quadrature step: finer for a higher degree, whose
+   polynomials the rule must still resolve. */
+static double
+jac_steps (int sys, long N)
+{
+  double st = sys == ADH_INCL_FINAL ? JAC_STEPS_FINAL : JAC_STEPS;
+  return (double) N / 4 > st ? (double) N / 4 : st;
+}
+
 /* rop = int_{-1}^1 T_n = 2/(1 - n^2) for even n, else 0. */
 static void
 int_T (mpfr_t rop, long n)
@@ -1048,11 +1057,13 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
   int st = ADH_ENOMEM;
 
   if (piv && J && d
-      && (st = colloc_init (&lo, sys, N, JAC_PREC, sys == ADH_INCL_FINAL
-                            ? JAC_STEPS_FINAL : JAC_STEPS, tau, L, eps))
-         == ADH_OK)
+      && (st = colloc_init (&lo, sys, N, JAC_PREC, jac_steps (sys, N), tau,
+                            L, eps)) == ADH_OK)
     {
-      st = solve_lo (&lo, J, piv, d, hp, 6);
+      /* halvings of mu a before giving up: a few (the final state's
+         Jacobian costs N + 1 residuals; where it fails, the increments
+         stand alone) */
+      st = solve_lo (&lo, J, piv, d, hp, sys == ADH_INCL_FINAL ? 2 : 3);
       if (st == ADH_OK
           && (st = colloc_init (&hi, sys, N, p, steps, tau, L, eps)) == ADH_OK)
         {
