@@ -447,12 +447,13 @@ row_shear (row_t *row, load_args *g, const mpq_t a_given)
   mpq_t a;
 
   memset (row, 0, sizeof *row);
+  /* exact values (a, P, L P) at the digits printed */
   adh_ball_init (&b, 64);
-  adh_ball_init (&P1, 64);
-  adh_ball_init (&P2, 64);
+  adh_ball_init (&P1, adh_digits_to_bits (D) + 32);
+  adh_ball_init (&P2, adh_digits_to_bits (D) + 32);
   adh_ball_init (&x, 64);
   adh_ball_init (&q, adh_digits_to_bits (D) + 32);
-  adh_ball_init (&ab, 64);
+  adh_ball_init (&ab, adh_digits_to_bits (D) + 32);
   mpq_init (a);
   if (g->load)
     {

@@ -104,13 +104,39 @@ tau_at (mpfr_t tau, const adh_material *m, int D)
   return st;
 }
 
-/* The half-plane's beta and G as balls rounding to D digits. */
+/* A route's (beta, G) at -L into those at L (the mirror x -> -x: beta(L)
+   = 1/beta(-L), G(L) = G(-L)/beta(-L)^2), err (bounding both errors)
+   carried: d(1/b) = db/b^2, d(G/b^2) = dG/b^2 + 2 G db/b^3, doubled. */
+static void
+mirror (mpfr_t beta, mpfr_t G, mpfr_t err)
+{
+  mpfr_t t;
+  mpfr_init2 (t, 64);
+  mpfr_div (t, G, beta, MPFR_RNDU);
+  mpfr_abs (t, t, MPFR_RNDU);
+  mpfr_mul_2ui (t, t, 1, MPFR_RNDU);
+  mpfr_add_ui (t, t, 1, MPFR_RNDU);
+  mpfr_mul (err, err, t, MPFR_RNDU);
+  mpfr_div (err, err, beta, MPFR_RNDU);
+  mpfr_div (err, err, beta, MPFR_RNDU);
+  mpfr_mul_2ui (err, err, 1, MPFR_RNDU);
+  mpfr_div (G, G, beta, MPFR_RNDN);
+  mpfr_div (G, G, beta, MPFR_RNDN);
+  mpfr_ui_div (beta, 1, beta, MPFR_RNDN);
+  mpfr_clear (t);
+}
+
+/* The half-plane's beta and G as balls rounding to D digits.  For L > 0
+   both routes solve the mirror problem at -L, whose root beta > 1 lies
+   far from the fold of the branch (at nu = -0.8 the branch turns back at
+   L = 0.42, beta = 0.55 at L = 0.3: the iterations from beta ~ 1 find no
+   root there, or the fold's other one). */
 static int
 halfplane (adh_ball *beta, adh_ball *G, const adh_material *m,
            const mpfr_t L, int D)
 {
   char *buf = malloc (ADH_STR_SIZE (D + 2));
-  mpfr_t tau, b1, G1, e1, b2, G2, e2;
+  mpfr_t tau, b1, G1, e1, b2, G2, e2, Lm;
   adh_ball x, y;
   adh_ziv z;
   mpfr_prec_t p0 = adh_target_bits_for_digits (D + 2) + 32;
@@ -130,13 +156,18 @@ halfplane (adh_ball *beta, adh_ball *G, const adh_material *m,
   adh_ball_init (&x, 64);
   adh_ball_init (&y, 64);
   mpfr_inits2 (64, tau, b1, G1, e1, b2, G2, e2, (mpfr_ptr) 0);
+  mpfr_init2 (Lm, mpfr_get_prec (L));
+  mpfr_abs (Lm, L, MPFR_RNDN);
+  mpfr_neg (Lm, Lm, MPFR_RNDN);                      /* -|L| */
   for (_adh_ziv_init (&z, p0, p0 / 2);;)
     {
       mpfr_set_prec (tau, z.prec);
       if ((st = tau_at (tau, m, D + 8)) != ADH_OK
-          || (st = _adh_incl_hp_closed (b1, G1, e1, tau, L, z.prec)) != ADH_OK
-          || (st = _adh_incl_hp_static (b2, G2, e2, tau, L, z.prec)) != ADH_OK)
+          || (st = _adh_incl_hp_closed (b1, G1, e1, tau, Lm, z.prec)) != ADH_OK
+          || (st = _adh_incl_hp_static (b2, G2, e2, tau, Lm, z.prec)) != ADH_OK)
         break;
+      if (mpfr_sgn (L) > 0)
+        mirror (b1, G1, e1), mirror (b2, G2, e2);
       mpfr_set_prec (x.mid, z.prec);
       mpfr_set_prec (y.mid, z.prec);
       adh_ball_set_fr_err (&x, b2, e2);
@@ -151,7 +182,7 @@ halfplane (adh_ball *beta, adh_ball *G, const adh_material *m,
       if (st != ADH_EROUND || !_adh_ziv_next (&z, 0))
         break;
     }
-  mpfr_clears (tau, b1, G1, e1, b2, G2, e2, (mpfr_ptr) 0);
+  mpfr_clears (tau, b1, G1, e1, b2, G2, e2, Lm, (mpfr_ptr) 0);
   adh_ball_clear (&x);
   adh_ball_clear (&y);
   free (buf);
@@ -172,6 +203,8 @@ agree (const mpfr_t a1, const mpfr_t a2, const mpfr_t b1, const mpfr_t b2)
   mpfr_div (d, d, b2, MPFR_RNDN);
   db = fabs (mpfr_get_d (d, MPFR_RNDN));
   mpfr_clear (d);
+  if (!isfinite (da) || !isfinite (db))
+    return 0;                   /* a NaN confirms nothing */
   da = da > db ? da : db;
   return da == 0 ? 1000 : -log10 (da);
 }
@@ -370,6 +403,14 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
       res->digits = digits;
       return ADH_OK;
     }
+  if (st == ADH_EROUND && s->model == ADH_STRIP_HALFPLANE)
+    return _adh_fail (ADH_EPREC, "the inclined load: at %s the half-plane's "
+                      "two routes were not decided within the precision cap",
+                      _adh_strip_where (w, sizeof w, s, a));
+  if (st == ADH_EPREC && s->model == ADH_STRIP_HALFPLANE)
+    return _adh_fail (ADH_EPREC, "the inclined load: at %s the half-plane's "
+                      "two routes found no common root (b/a)",
+                      _adh_strip_where (w, sizeof w, s, a));
   if (st == ADH_EROUND)
     {
       res->digits = reach < digits ? reach : digits - 1;
@@ -505,10 +546,8 @@ adh_strip_solve_inclined (adh_ball *a, adh_ball *b, adh_strip_result *res,
         mpfr_set_zero (dx, 1);
       f0 = f;
       mpfr_add (x, x, dx, MPFR_RNDN);
-      if (k >= 2 && !mpfr_zero_p (dx)
-          && fabs (mpfr_get_d (dx, MPFR_RNDN)) < pow (10, -(digits + 3)))
-        break;
-      if ((f == 0 || mpfr_zero_p (dx)) && k >= 2)
+      /* two evaluations at all the digits before the last step counts */
+      if (k >= 3 && fabs (mpfr_get_d (dx, MPFR_RNDN)) < pow (10, -(digits + 3)))
         break;
     }
   if (st == ADH_OK && k == 16)

@@ -478,7 +478,7 @@ eval_increments (colloc *c, double *J)
           mpfr_mul_2ui (w.DD, w.DD, 1, MPFR_RNDN);
           mpfr_fma (w.E, w.s, w.DD, w.bi, MPFR_RNDN);
           mpfr_add (w.bsg, w.bi, sg, MPFR_RNDN);
-          if (mpfr_sgn (w.E) <= 0)
+          if (mpfr_sgn (w.E) <= 0 || mpfr_sgn (w.bsg) <= 0)
             {
               st = ADH_EPREC;       /* b(s) not increasing: no solution here */
               break;
@@ -662,7 +662,8 @@ eval_final (colloc *c, double *J)
           dot (km, Km, w.ts, N, w.t1);
           mpfr_fma (g, sg, w.bs, w.one, MPFR_RNDN);     /* 1 + sigma beta(s) */
           mpfr_add (w.bsg, w.bi, sg, MPFR_RNDN);
-          if (mpfr_sgn (w.E) <= 0 || mpfr_sgn (g) <= 0 || mpfr_sgn (bp) <= 0)
+          if (mpfr_sgn (w.E) <= 0 || mpfr_sgn (g) <= 0 || mpfr_sgn (bp) <= 0
+              || mpfr_sgn (w.bsg) <= 0)
             {
               st = ADH_EPREC;
               break;
@@ -913,6 +914,8 @@ step (colloc *c, const double *J, const long *piv, double *d)
       xk = fabs (mpfr_get_d (c->x[k], MPFR_RNDN));
       big = xk > big ? xk : big;
       dx = fabs (d[k]) > dx ? fabs (d[k]) : dx;
+      if (!isfinite (d[k]) || !isfinite (xk))
+        dx = INFINITY;                 /* never a convergence */
     }
   mpfr_clear (t);
   dx = ldexp (dx, (int) (e < -100000 ? -100000 : e > 100000 ? 100000 : e));
@@ -960,6 +963,8 @@ newton_lo (colloc *c, double *J, long *piv, double *d)
       fresh = 1;
       r0 = r;
       dx = step (c, J, piv, d);
+      if (!isfinite (dx))
+        return ADH_EPREC;
       if (dx < 1e-14)
         return keep ? ADH_OK
           : eval (c, J) == ADH_OK && lu (J, piv, n) ? ADH_OK : ADH_EPREC;
@@ -1076,6 +1081,11 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
               if ((st = eval (&hi, NULL)) != ADH_OK)
                 break;
               dx = step (&hi, J, piv, d);
+              if (!(dx < 1))
+                {
+                  st = ADH_EPREC;      /* diverging, or not a number */
+                  break;
+                }
               /* to 24 bits below the working precision: its guard */
               if (dx < ldexp (1.0, -(int) p + 24))
                 break;

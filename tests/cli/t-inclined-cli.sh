@@ -80,6 +80,13 @@ p=$(awk -v x="$(col "$T/out" b)" -v y="$(col "$T/p" b)" 'BEGIN {
 [ -n "$p" ] && bad "$p"
 verdict "load --shear --load P2(1) gives a = 1 back (half-plane)"
 
+run load --nu 1/3 --E 1 --R 1 --model halfplane --load 1/10 --shear 1/10 --digits 25
+expect_rc 0
+[ "$(col "$T/out" P2)" = "1.000000000000000000000000e-01" ] || bad "P2 = '$(col "$T/out" P2)'"
+[ "$(col "$T/out" P1)" = "1.000000000000000000000000e-02" ] || bad "P1 = '$(col "$T/out" P1)'"
+[ -n "$(col "$T/out" a)" ] && [ -n "$(col "$T/out" b)" ] || bad "an empty a or b"
+verdict "load --shear --load at 25 digits: every cell printed"
+
 refuse ()
 {
   want_=$1

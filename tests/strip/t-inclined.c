@@ -15,7 +15,9 @@
       towards 1 and lowers P_2;
    5. the refusals: |L| beyond the limit, the models not solved, digits,
       a closed form K;
-   6. the inverse returns the a whose load it was given. */
+   6. the inverse returns the a whose load it was given;
+   7. the half-plane near the fold of its branch (nu = -4/5), against
+      mpmath. */
 
 
 /* Copyright 2026 The adhcoef authors.
@@ -210,6 +212,24 @@ check_inverse (void)
     }
 }
 
+/* 7. near the fold: at nu = -4/5 the half-plane's branch turns back at
+   L = 0.42, and at L = 3/10 beta = 0.547572059093651314640042122753, G =
+   1.16999758541386262771663628960 (tests/strip/ref/inclinedlib.py's
+   hp_hyp, mpmath at 40 digits from beta = 0.55, residual 6e-42; mirror
+   beta(-L) = 1.82624365760227711073, product 1). */
+static void
+check_fold (void)
+{
+  adh_strip *hp = test_strip ("-4/5", "1", "10", "1", "halfplane");
+  incl r = inclined (hp, "3/10", "1", D);
+  near ("nu = -4/5: beta", atof (r.b), 0.547572059093651314640042122753,
+        1e-15);
+  /* m a^2/(2R) = pi/(4 (1 - nu^2)) = pi/1.44 */
+  near ("nu = -4/5: G", atof (r.P2) * 1.44 / 3.14159265358979323846,
+        1.16999758541386262771663628960, 1e-15);
+  adh_strip_free (hp);
+}
+
 /* 5. the refusals. */
 static void
 refuse (adh_strip *s, const char *L, const char *a, int digits, int want,
@@ -253,5 +273,6 @@ main (void)
   check_sizes ();
   check_refusals ();
   check_inverse ();
+  check_fold ();
   return test_exit ();
 }
