@@ -123,6 +123,20 @@ check_tau_zero (void)
   adh_strip *p = test_strip ("1/2", "1", "4", "1", "paper");
   incl r = inclined (s, "3/10", "1", D), q = inclined (p, "3/10", "1", D);
   same ("tau = 0: b = a", r.b, "1.000000000000000e+00");
+  {
+    /* the shortcut at tau = 0 against the two routes just beside it
+       (nu = 0.4999, tau = 8e-5): b and P2 within O(tau) of b = a and of
+       the tau = 0 load, b < a (the shear pulls the right end in) */
+    adh_strip *n = test_strip ("4999/10000", "1", "4", "1", "halfplane");
+    incl c = inclined (n, "3/10", "1", D);
+    double bc = atof (c.b);
+    if (!(bc < 1 && bc > 1 - 1e-3))
+      test_fail ("nu = 0.4999: b = %s, expected just below a", c.b);
+    /* P2 scales with m = pi E/(2 (1 - nu^2)): compare G */
+    near ("nu = 0.4999: G against tau = 0's",
+          atof (c.P2) * (1 - 0.4999 * 0.4999) / 0.75, atof (r.P2), 1e-3);
+    adh_strip_free (n);
+  }
   if (!(fabs (atof (q.b) - 1) > 1e-3))
     test_fail ("(1.4) at tau = 0: b = %s, expected the tilt of mu P_1", q.b);
   adh_strip_free (s);
