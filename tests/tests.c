@@ -289,3 +289,18 @@ test_strip_load (char *buf, struct adh_strip *s, int q, const char *a,
   mpq_clear (x);
   return st;
 }
+
+FILE *
+test_open_ref (const char *name)
+{
+  const char *top = getenv ("top_srcdir");
+  char path[4096];
+  FILE *f;
+  snprintf (path, sizeof path, "%s/tests/strip/ref/%s", top ? top : ".", name);
+  if ((f = fopen (path, "r")) == NULL)
+    {
+      test_fail ("cannot read %s", path);
+      exit (test_exit ());
+    }
+  return f;
+}

@@ -93,6 +93,9 @@ struct adh_strip *test_strip (const char *nu, const char *E, const char *h,
 /* buf (ADH_STR_SIZE(digits)) = the load q (ADH_STRIP_P2, ...) at a
    (a string) to `digits` digits through the public API; its status, res
    (may be NULL) filled. */
+/* $top_srcdir/tests/strip/ref/NAME open for reading; a failure counted and
+   the test ended when it is not there. */
+FILE *test_open_ref (const char *name);
 int test_strip_load (char *buf, struct adh_strip *s, int q, const char *a,
                      int digits, void *res);
 

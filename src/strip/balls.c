@@ -59,6 +59,34 @@ _adh_strip_log_abs (const adh_ball *b)
   return log (fabs (m)) + (double) e * ADH_LN2;
 }
 
+/* -log10 |x/y - 1| (+inf for equal values, 0 for a NaN: it confirms
+   nothing). */
+double
+_adh_strip_agreement (const mpfr_t x, const mpfr_t y)
+{
+  mpfr_t d;
+  double r;
+  mpfr_prec_t p = mpfr_get_prec (x) > mpfr_get_prec (y) ? mpfr_get_prec (x)
+    : mpfr_get_prec (y);
+  mpfr_init2 (d, p);
+  /* (x - y)/y, exact to the working precision: equal values at 64 bits
+     may still differ */
+  mpfr_sub (d, x, y, MPFR_RNDN);
+  mpfr_div (d, d, y, MPFR_RNDN);
+  if (mpfr_nan_p (d))
+    r = 0;
+  else if (mpfr_zero_p (d))
+    r = INFINITY;
+  else
+    {
+      mpfr_abs (d, d, MPFR_RNDN);
+      mpfr_log10 (d, d, MPFR_RNDN);
+      r = -mpfr_get_d (d, MPFR_RNDN);
+    }
+  mpfr_clear (d);
+  return r;
+}
+
 const char *
 _adh_strip_model_words (adh_strip_model model)
 {

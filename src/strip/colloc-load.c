@@ -144,31 +144,6 @@ colloc_Gd (mpfr_t Gd, mpfr_t qerr, const adh_colloc *c,
   return st;
 }
 
-/* -log10 |x/y - 1| (+inf for equal values). */
-static double
-agreement (const mpfr_t x, const mpfr_t y)
-{
-  mpfr_t d;
-  double r;
-  mpfr_prec_t p = mpfr_get_prec (x) > mpfr_get_prec (y) ? mpfr_get_prec (x)
-    : mpfr_get_prec (y);
-  mpfr_init2 (d, p);
-  /* (x - y)/y, exact to the working precision: equal values at 64 bits
-     may still differ */
-  mpfr_sub (d, x, y, MPFR_RNDN);
-  mpfr_div (d, d, y, MPFR_RNDN);
-  if (mpfr_zero_p (d))
-    r = INFINITY;
-  else
-    {
-      mpfr_abs (d, d, MPFR_RNDN);
-      mpfr_log10 (d, d, MPFR_RNDN);
-      r = -mpfr_get_d (d, MPFR_RNDN);
-    }
-  mpfr_clear (d);
-  return r;
-}
-
 /* The finer degree of the pair for coarse degree J. */
 static long
 finer (long J)
@@ -218,7 +193,7 @@ _adh_colloc_pilot (int *reachable, const adh_material *m,
                    work_prec (32, 128));
   if (st == ADH_OK)
     {
-      d0 = agreement (G0, G1);
+      d0 = _adh_strip_agreement (G0, G1);
       if (isinf (d0))
         d0 = 96 * 0.30103;
     }
@@ -285,7 +260,7 @@ _adh_colloc_approach (adh_ball *G, adh_ball *Gd, int *reachable,
   if (st == ADH_OK)
     st = colloc_G (G1, keep, m, in, 32, ADH_COLLOC_NODES_SECOND,
                    work_prec (32, 128));
-  d0 = st == ADH_OK ? agreement (G0, G1) : 0;
+  d0 = st == ADH_OK ? _adh_strip_agreement (G0, G1) : 0;
   if (isinf (d0))
     d0 = 96 * 0.30103;   /* agreement to the pilot's precision */
   for (int attempt = 0; st == ADH_OK && attempt < 6; attempt++)
@@ -313,7 +288,7 @@ _adh_colloc_approach (adh_ball *G, adh_ball *Gd, int *reachable,
       if (st != ADH_OK)
         break;
       *degree = J1;
-      agreed = agreement (G0, G1);
+      agreed = _adh_strip_agreement (G0, G1);
       if (ap && agreed >= digits + 1)
         {
           /* the approach of each, at the same standard */
@@ -324,7 +299,7 @@ _adh_colloc_approach (adh_ball *G, adh_ball *Gd, int *reachable,
             st = colloc_Gd (D1, e1, keep, ap, tb);
           if (st != ADH_OK)
             break;
-          agreed = fmin (agreed, agreement (D0, D1));
+          agreed = fmin (agreed, _adh_strip_agreement (D0, D1));
         }
       if (agreed >= digits + 1)
         {

@@ -523,6 +523,9 @@ typedef struct
 int _adh_strip_overlap (const adh_ball *x, const adh_ball *y);
 int _adh_strip_digits_for (double l, int digits);
 double _adh_strip_log_abs (const adh_ball *b);
+/* -log10 |x/y - 1| at the larger precision: +inf for equal values, 0
+   for a NaN (balls.c; the collocations' agreement). */
+double _adh_strip_agreement (const mpfr_t x, const mpfr_t y);
 const char *_adh_strip_model_words (adh_strip_model model);
 
 /* Tanh-sinh nodes in double at t = j step, |j| <= jmax, into nd[j + jmax]

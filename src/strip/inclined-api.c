@@ -189,26 +189,6 @@ halfplane (adh_ball *beta, adh_ball *G, const adh_material *m,
   return st;
 }
 
-/* -log10 of the larger relative difference of two pairs. */
-static double
-agree (const mpfr_t a1, const mpfr_t a2, const mpfr_t b1, const mpfr_t b2)
-{
-  double da, db;
-  mpfr_t d;
-  mpfr_init2 (d, mpfr_get_prec (a2));
-  mpfr_sub (d, a1, a2, MPFR_RNDN);
-  mpfr_div (d, d, a2, MPFR_RNDN);
-  da = fabs (mpfr_get_d (d, MPFR_RNDN));
-  mpfr_sub (d, b1, b2, MPFR_RNDN);
-  mpfr_div (d, d, b2, MPFR_RNDN);
-  db = fabs (mpfr_get_d (d, MPFR_RNDN));
-  mpfr_clear (d);
-  if (!isfinite (da) || !isfinite (db))
-    return 0;                   /* a NaN confirms nothing */
-  da = da > db ? da : db;
-  return da == 0 ? 1000 : -log10 (da);
-}
-
 /* The finer value with radius 2 |difference| + 2 |rad mu a| into r. */
 static void
 ball_of (adh_ball *r, const mpfr_t fine, const mpfr_t coarse,
@@ -295,7 +275,8 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
         }
       if (st != ADH_OK)
         break;
-      d = agree (b1, b2, G1, G2);
+      d = fmin (_adh_strip_agreement (b1, b2),
+                _adh_strip_agreement (G1, G2));
       *reach = d - 2 < 0 ? 0 : d - 2 > D ? D : (int) (d - 2);
       *degree = N2;
       ball_of (beta, b2, b1, erad);

@@ -39,21 +39,6 @@
 #define HP_DIGITS 40
 #define PAPER_DIGITS 16
 
-static FILE *
-open_ref (const char *name)
-{
-  const char *top = getenv ("top_srcdir");
-  char path[4096];
-  FILE *f;
-  snprintf (path, sizeof path, "%s/tests/strip/ref/%s", top ? top : ".", name);
-  if ((f = fopen (path, "r")) == NULL)
-    {
-      test_fail ("cannot read %s", path);
-      exit (test_exit ());
-    }
-  return f;
-}
-
 /* Does the ball (mid, rad) meet the reference value ref given to `digits`
    significant digits (half a unit of its last one)? */
 static int
@@ -172,7 +157,7 @@ in_range (const char *L)
 int
 main (void)
 {
-  FILE *f = open_ref ("ref_inclined.txt");
+  FILE *f = test_open_ref ("ref_inclined.txt");
   char line[1024], prev[256] = "";
   mpfr_t beta, brad, G, grad;
   int nhp = 0, npa = 0, have = 0;

@@ -41,21 +41,6 @@
 
 #define PREC 256
 
-static FILE *
-open_ref (const char *name)
-{
-  const char *top = getenv ("top_srcdir");
-  char path[4096];
-  FILE *f;
-  snprintf (path, sizeof path, "%s/tests/strip/ref/%s", top ? top : ".", name);
-  if ((f = fopen (path, "r")) == NULL)
-    {
-      test_fail ("cannot read %s", path);
-      exit (test_exit ());
-    }
-  return f;
-}
-
 /* x = the rational s ("1/3", "-1/2", "9/10", "0") */
 static void
 set_q (mpfr_t x, const char *s)
@@ -164,7 +149,7 @@ check_inverse (const char *value, int digits)
 static int
 check_stresses (void)
 {
-  FILE *f = open_ref ("ref_stress.txt");
+  FILE *f = test_open_ref ("ref_stress.txt");
   char line[1024], xs[64], which[8], val[128];
   double u[64], ref1[64], ref2[64];
   int n = 0, ok = 0;
@@ -235,7 +220,7 @@ check_stresses (void)
 int
 main (void)
 {
-  FILE *f = open_ref ("ref_volterra.txt");
+  FILE *f = test_open_ref ("ref_volterra.txt");
   char line[1024], model[16], nu[32], eta[32], val[128];
   int n = 0, dg;
 
