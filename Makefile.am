@@ -46,7 +46,8 @@ STRIP_SOURCES = src/strip/impl.h src/strip/balls.c src/strip/ts-nodes.c src/stri
   src/strip/colloc.c src/strip/colloc-load.c src/strip/problem.c \
   src/strip/series-route.c src/strip/quantity.c src/strip/result.c \
   src/strip/stress-api.c src/strip/solve.c src/strip/approach-constants.c src/strip/approach.c \
-  src/strip/inclined-hp.c src/strip/inclined.c src/strip/inclined-api.c
+  src/strip/inclined-hp.c src/strip/inclined.c src/strip/inclined-api.c \
+  src/strip/inclined-stress.c
 # The long-double superposition solver (adhcoef_solver.h).
 SOLVER_SOURCES = src/solver/impl.h src/solver/solver.c \
   src/solver/solver-punch.c src/solver/solver-kernel.c \
@@ -144,8 +145,10 @@ check_PROGRAMS += tests/strip/t-approach
 tests_strip_t_approach_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-ref
 tests_strip_t_ref_LDADD = $(TESTLIBS)
-check_PROGRAMS += tests/strip/t-inclined tests/strip/t-ref-inclined
+check_PROGRAMS += tests/strip/t-inclined tests/strip/t-ref-inclined \
+  tests/strip/t-stress-inclined
 tests_strip_t_inclined_LDADD = $(TESTLIBS)
+tests_strip_t_stress_inclined_LDADD = $(TESTLIBS)
 tests_strip_t_ref_inclined_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread

@@ -350,6 +350,35 @@ int adh_strip_stress (double *Q1, double *Q2, int *d1, int *d2,
 int adh_strip_check_stress (const adh_strip *s, const mpq_t a, long points,
                             int digits);
 
+/* The stresses of the inclined load P_1 = L P_2 (adh_strip_inclined)
+   over its contact [-a, b], at the n points x_i = a X[i] with X[i] = -1 +
+   (1 + b/a)(u_i + 1)/2 for -1 <= u_i <= 1 (X may be NULL; u = 1 is x =
+   b): q(x_i) = scale (Q1[i] + i Q2[i]) as for adh_strip_stress (scale =
+   m a/R), and the stuck tangential slope phi'(x_i) = (a/R) Phi[i] (Phi
+   may be NULL: the slope of the surface there when the point entered
+   the contact, which it keeps; 0 at x = 0).  d1, d2, dphi (each may be
+   NULL): the digits of Q1, Q2, Phi that stand, at most `digits`.  Two
+   routes agree on every digit: the superposition of the increments (the
+   stick flat punch on [-a', b(a')] for each a' a point has been in
+   contact, with the increments' solution; phi' the slope outside the
+   contact until the point entered) and the solution formula (2.6) on
+   [-a, b] with phi' from the final state's stuck slopes (the
+   half-plane: the closed form and its final state), each by a rule at
+   two steps.  On each call: int q_2 = P_2, int q_1 = L P_2, and the
+   superposed normal slope is the stuck one, x/R.  Models, ranges and
+   statuses as adh_strip_inclined; ADH_ELIMIT for n outside
+   1..ADH_STRIP_POINTS_LIMIT or digits outside
+   1..ADH_STRIP_STRESS_DIGITS_LIMIT, or more digits than the routes
+   confirm (res->digits says how many). */
+int adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
+                               int *d1, int *d2, int *dphi,
+                               adh_strip_result *res, adh_strip *s,
+                               const mpq_t L, const mpq_t a, const double *u,
+                               long n, int digits);
+/* Its checks alone, for a grid of `points` points. */
+int adh_strip_check_stress_inclined (const adh_strip *s, const mpq_t L,
+                                     const mpq_t a, long points, int digits);
+
 /* The doors' grid: u[i] = -1 + 2 i/(points - 1), i < points (the last
    exactly 1), for 2 <= points <= ADH_STRIP_POINTS_LIMIT; u may be NULL
    (only the check, with its message). */
@@ -358,6 +387,10 @@ int adh_strip_stress_grid (double *u, long points);
 /* scale = m a/R (rounded to scale's precision); ADH_EOVERFLOW when it
    leaves MPFR's range. */
 int adh_strip_stress_scale (mpfr_t scale, adh_strip *s, const mpq_t a);
+
+/* scale = a/R (rounded to scale's precision), the scale of the slopes
+   (adh_strip_stress_inclined's Phi); ADH_EOVERFLOW beyond MPFR's range. */
+int adh_strip_slope_scale (mpfr_t scale, adh_strip *s, const mpq_t a);
 
 /* ---------------------------------------------------------------- */
 /* The constants of the material and of the kernels.                 */

@@ -87,6 +87,16 @@ _adh_strip_agreement (const mpfr_t x, const mpfr_t y)
   return r;
 }
 
+int
+_adh_strip_digits_at (double v, double e, int D)
+{
+  double d;
+  if (v == 0 || !(e > 0))
+    return e > 0 ? 0 : D;
+  d = floor (log10 (fabs (v) / e)) - 1;
+  return d <= 0 ? 0 : d >= D ? D : (int) d;
+}
+
 const char *
 _adh_strip_model_words (adh_strip_model model)
 {

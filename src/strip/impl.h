@@ -256,6 +256,30 @@ enum { ADH_INCL_INCREMENTS = 0, ADH_INCL_FINAL = 1 };
 int _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau,
                       const mpfr_t L, const mpfr_t eps, const double *hp,
                       int sys, long N, double steps, mpfr_prec_t p);
+/* The solution kept for the stresses (inclined-api.c): the degrees N1
+   (the increments) and N2 (the final state) and the coefficients in
+   double, final = 0 where the final state found none; N1 = N2 = 0 for
+   the half-plane, whose state is hp = (beta, G, k_+, k_-). */
+typedef struct
+{
+  long N1, N2;
+  double *inc, *fin;
+  int final;
+  double tau, eps, hp[4];
+} adh_incl_keep;
+void _adh_incl_keep_clear (adh_incl_keep *k);
+/* adh_strip_inclined, keeping the solution (keep may be NULL; zeroed by
+   the caller, cleared by _adh_incl_keep_clear). */
+int _adh_incl_solve (adh_ball *b, adh_ball *P1, adh_ball *P2,
+                     adh_strip_result *res, adh_strip *s, const mpq_t L,
+                     const mpq_t a, int digits, adh_incl_keep *keep);
+/* The same, and the solution's Chebyshev coefficients in double into
+   coef (2N of them, V then beta, for the increments; 4N, k_+, k_-, beta
+   then Pi, for the final state): the stresses' state. */
+int _adh_incl_colloc_coef (mpfr_t beta1, mpfr_t G, double *coef,
+                           const mpfr_t tau, const mpfr_t L, const mpfr_t eps,
+                           const double *hp, int sys, long N, double steps,
+                           mpfr_prec_t p);
 
 /* ---------------------------------------------------------------- */
 /* The strip and the punch by the series (series.c).                 */
@@ -526,6 +550,12 @@ double _adh_strip_log_abs (const adh_ball *b);
 /* -log10 |x/y - 1| at the larger precision: +inf for equal values, 0
    for a NaN (balls.c; the collocations' agreement). */
 double _adh_strip_agreement (const mpfr_t x, const mpfr_t y);
+/* The significant digits of v that an absolute error e leaves standing,
+   at most D (0: v is below what the routes resolve; the stresses). */
+int _adh_strip_digits_at (double v, double e, int D);
+/* The stresses' points: 1 <= n <= ADH_STRIP_POINTS_LIMIT, each u in
+   [-1, 1] (map says what u is in the message); ADH_OK or the status. */
+int _adh_strip_check_points (const double *u, long n, const char *map);
 const char *_adh_strip_model_words (adh_strip_model model);
 
 /* Tanh-sinh nodes in double at t = j step, |j| <= jmax, into nd[j + jmax]

@@ -38,6 +38,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include "strip/impl.h"
 
 #define INCL_ATTEMPTS 3
@@ -205,12 +206,32 @@ ball_of (adh_ball *r, const mpfr_t fine, const mpfr_t coarse,
   mpfr_clear (d);
 }
 
+static int
+keep_alloc (adh_incl_keep *k, long N1, long N2)
+{
+  free (k->inc);
+  free (k->fin);
+  k->N1 = N1;
+  k->N2 = N2;
+  k->inc = malloc ((size_t) (2 * N1) * sizeof *k->inc);
+  k->fin = malloc ((size_t) (4 * N2) * sizeof *k->fin);
+  return k->inc && k->fin ? ADH_OK : ADH_ENOMEM;
+}
+
+void
+_adh_incl_keep_clear (adh_incl_keep *k)
+{
+  free (k->inc);
+  free (k->fin);
+  memset (k, 0, sizeof *k);
+}
+
 /* (1.4)'s beta and G as balls rounding to D digits; *reach the digits
    the last pair confirmed, *routes2 whether the pair was the two systems
    (else the increments at two discretisations). */
 static int
 paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
-       adh_strip *s, const mpfr_t L, const mpq_t a, int D)
+       adh_strip *s, const mpfr_t L, const mpq_t a, int D, adh_incl_keep *keep)
 {
   mpfr_prec_t bits = adh_target_bits_for_digits (D + 4);
   mpfr_t tau, eps, erad, b1, G1, b2, G2, bh, Gh, he;
@@ -260,18 +281,29 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
       mpfr_prec_t p1 = bits + 32;
       /* the increments, and the final state at another discretisation;
          where the latter finds no solution, the increments again */
-      st = _adh_incl_colloc (b1, G1, tau, L, eps, hp, ADH_INCL_INCREMENTS,
-                             N1, steps, p1);
+      if (keep && (st = keep_alloc (keep, N1, N2)) != ADH_OK)
+        break;
+      st = _adh_incl_colloc_coef (b1, G1, keep ? keep->inc : NULL, tau, L,
+                                  eps, hp, ADH_INCL_INCREMENTS, N1, steps, p1);
       if (st != ADH_OK)
         break;
       *routes2 = 1;
-      st = _adh_incl_colloc (b2, G2, tau, L, eps, hp, ADH_INCL_FINAL, N2,
-                             steps * 1.25 + 2, p1 + 32);
+      st = _adh_incl_colloc_coef (b2, G2, keep ? keep->fin : NULL, tau, L,
+                                  eps, hp, ADH_INCL_FINAL, N2,
+                                  steps * 1.25 + 2, p1 + 32);
       if (st == ADH_EPREC)
         {
+          /* (the stresses then have the increments alone: fin unset) */
           *routes2 = 0;
           st = _adh_incl_colloc (b2, G2, tau, L, eps, hp, ADH_INCL_INCREMENTS,
                                  N2, steps * 1.25 + 2, p1 + 32);
+        }
+      if (keep)
+        {
+          keep->final = *routes2;
+          keep->eps = mpfr_get_d (eps, MPFR_RNDN);
+          keep->tau = mpfr_get_d (tau, MPFR_RNDN);
+          memcpy (keep->hp, hp, sizeof keep->hp);
         }
       if (st != ADH_OK)
         break;
@@ -331,10 +363,47 @@ results (adh_ball *b, adh_ball *P1, adh_ball *P2, const adh_ball *beta,
   return st;
 }
 
+/* The half-plane's state for the stresses: beta, G, k_+, k_- in
+   double (at tau = 0 the increments' slope outside is (1 - iL) times
+   the normal one: k = -L on both sides). */
+static int
+keep_halfplane (adh_incl_keep *k, const adh_ball *beta, const adh_ball *G,
+                const adh_material *m, const mpfr_t L)
+{
+  mpfr_t tau;
+  int st = ADH_OK;
+  k->N1 = k->N2 = 0;
+  k->final = 1;
+  k->eps = 0;
+  k->hp[0] = mpfr_get_d (beta->mid, MPFR_RNDN);
+  k->hp[1] = mpfr_get_d (G->mid, MPFR_RNDN);
+  mpfr_init2 (tau, 64);
+  if (adh_material_tau_is_zero (m))
+    {
+      k->tau = 0;
+      k->hp[2] = k->hp[3] = -mpfr_get_d (L, MPFR_RNDN);
+    }
+  else if ((st = tau_at (tau, m, 20)) == ADH_OK)
+    {
+      k->tau = mpfr_get_d (tau, MPFR_RNDN);
+      st = _adh_incl_hp_slopes (k->hp + 2, beta->mid, tau, L, 64);
+    }
+  mpfr_clear (tau);
+  return st;
+}
+
 int
 adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
                     adh_strip_result *res, adh_strip *s, const mpq_t L,
                     const mpq_t a, int digits)
+{
+  return _adh_incl_solve (b, P1, P2, res, s, L, a, digits, NULL);
+}
+
+int
+_adh_incl_solve (adh_ball *b, adh_ball *P1, adh_ball *P2,
+                 adh_strip_result *res, adh_strip *s, const mpq_t L,
+                 const mpq_t a, int digits, adh_incl_keep *keep)
 {
   adh_strip_result dummy;
   adh_ball beta, G;
@@ -356,9 +425,14 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
   for (int k = 0; k < 2; k++, D += 3)
     {
       if (s->model == ADH_STRIP_HALFPLANE)
-        st = halfplane (&beta, &G, &s->mat, Lf, D + 2);
+        {
+          st = halfplane (&beta, &G, &s->mat, Lf, D + 2);
+          if (st == ADH_OK && keep)
+            st = keep_halfplane (keep, &beta, &G, &s->mat, Lf);
+        }
       else
-        st = paper (&beta, &G, &degree, &reach, &routes2, s, Lf, a, D + 2);
+        st = paper (&beta, &G, &degree, &reach, &routes2, s, Lf, a, D + 2,
+                    keep);
       if (st == ADH_OK)
         st = results (b, P1, P2, &beta, &G, s, L, a, digits);
       if (st != ADH_EROUND || reach < D + 2)

@@ -1051,9 +1051,9 @@ moment (mpfr_t rop, long k, mpfr_t t)
 }
 
 int
-_adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
-                  const mpfr_t eps, const double *hp, int sys, long N,
-                  double steps, mpfr_prec_t p)
+_adh_incl_colloc_coef (mpfr_t beta1, mpfr_t G, double *coef, const mpfr_t tau,
+                       const mpfr_t L, const mpfr_t eps, const double *hp,
+                       int sys, long N, double steps, mpfr_prec_t p)
 {
   colloc lo, hi;
   long n2 = (sys == ADH_INCL_FINAL ? 4 : 2) * N, *piv = malloc ((size_t) n2 * sizeof *piv);
@@ -1116,6 +1116,8 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
                     mpfr_add (G, G, hi.x[3 * N + k], MPFR_RNDN);
                   }
               mpfr_mul_2ui (G, G, 1, MPFR_RNDN);
+              for (long k = 0; coef && k < n2; k++)
+                coef[k] = mpfr_get_d (hi.x[k], MPFR_RNDN);
               mpfr_clears (t, m, (mpfr_ptr) 0);
             }
           colloc_clear (&hi);
@@ -1124,4 +1126,13 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
     }
   free (piv), free (J), free (d);
   return st;
+}
+
+int
+_adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
+                  const mpfr_t eps, const double *hp, int sys, long N,
+                  double steps, mpfr_prec_t p)
+{
+  return _adh_incl_colloc_coef (beta1, G, NULL, tau, L, eps, hp, sys, N,
+                                steps, p);
 }

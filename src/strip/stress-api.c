@@ -185,18 +185,6 @@ route_solver (double complex *Q, double *err, double *G, adh_strip *s,
   return st;
 }
 
-/* The significant digits of v that an absolute error e leaves standing,
-   at most D (0: v is below what the routes resolve). */
-static int
-digits_at (double v, double e, int D)
-{
-  double d;
-  if (v == 0 || !(e > 0))
-    return e > 0 ? 0 : D;
-  d = floor (log10 (fabs (v) / e)) - 1;
-  return d <= 0 ? 0 : d >= D ? D : (int) d;
-}
-
 int
 adh_strip_stress (double *Q1, double *Q2, int *d1, int *d2,
                   adh_strip_result *res, adh_strip *s, const mpq_t a,
@@ -218,13 +206,8 @@ adh_strip_stress (double *Q1, double *Q2, int *d1, int *d2,
   if ((st = _adh_strip_check_call (s, "a", a, digits,
                                    ADH_STRIP_STRESS_DIGITS_LIMIT)) != ADH_OK)
     return st;
-  if (n < 1 || n > ADH_STRIP_POINTS_LIMIT)
-    return _adh_fail (ADH_ELIMIT, "points: %ld is beyond the limit (1 to %ld)",
-                      n, ADH_STRIP_POINTS_LIMIT);
-  for (long i = 0; i < n; i++)
-    if (!(u[i] >= -1 && u[i] <= 1))
-      return _adh_fail (ADH_ERANGE, "stress: the point u = %g is outside "
-                        "[-1, 1] (x = a u)", u[i]);
+  if ((st = _adh_strip_check_points (u, n, "x = a u")) != ADH_OK)
+    return st;
   uu = malloc ((size_t) N * sizeof *uu);
   eA = calloc ((size_t) N, sizeof *eA);
   QA = malloc ((size_t) N * sizeof *QA);
@@ -272,7 +255,7 @@ adh_strip_stress (double *Q1, double *Q2, int *d1, int *d2,
   if (s->K > 0)
     res->routes = ADH_STRIP_ROUTE_QUADRATURE | ADH_STRIP_ROUTE_CLOSED_FORM;
   res->basis = both ? ADH_STRIP_ROUTES : ADH_STRIP_DISCRETISATIONS;
-  res->digits = digits_at (qmax, E, digits);
+  res->digits = _adh_strip_digits_at (qmax, E, digits);
   if (res->digits < digits)
     {
       st = _adh_fail (ADH_ELIMIT, "stress at %s: the routes confirm %d digits "
@@ -305,8 +288,8 @@ adh_strip_stress (double *Q1, double *Q2, int *d1, int *d2,
   }
   for (long i = 0; i < n; i++)
     {
-      int k1 = digits_at (creal (Q[i]), E, digits);
-      int k2 = digits_at (cimag (Q[i]), E, digits);
+      int k1 = _adh_strip_digits_at (creal (Q[i]), E, digits);
+      int k2 = _adh_strip_digits_at (cimag (Q[i]), E, digits);
       /* below what the routes resolve a value is 0 (q_1 at x = 0 is 0 by
          symmetry, not 1e-19) */
       Q1[i] = k1 > 0 ? creal (Q[i]) : 0;
@@ -323,6 +306,19 @@ out:
   free (QA);
   free (QB);
   return st;
+}
+
+int
+_adh_strip_check_points (const double *u, long n, const char *map)
+{
+  if (n < 1 || n > ADH_STRIP_POINTS_LIMIT)
+    return _adh_fail (ADH_ELIMIT, "points: %ld is beyond the limit (1 to %ld)",
+                      n, ADH_STRIP_POINTS_LIMIT);
+  for (long i = 0; i < n; i++)
+    if (!(u[i] >= -1 && u[i] <= 1))
+      return _adh_fail (ADH_ERANGE, "stress: the point u = %g is outside "
+                        "[-1, 1] (%s)", u[i], map);
+  return ADH_OK;
 }
 
 int
@@ -363,5 +359,22 @@ adh_strip_stress_scale (mpfr_t scale, adh_strip *s, const mpq_t a)
   if (!mpfr_regular_p (scale))
     return _adh_fail (ADH_EOVERFLOW, "stress: the scale m a/R is out of "
                       "MPFR's range");
+  return ADH_OK;
+}
+
+int
+adh_strip_slope_scale (mpfr_t scale, adh_strip *s, const mpq_t a)
+{
+  mpq_t q;
+  int st;
+  if ((st = adh_strip_check (s)) != ADH_OK)
+    return st;
+  mpq_init (q);
+  mpq_div (q, a, s->R);
+  mpfr_set_q (scale, q, MPFR_RNDN);
+  mpq_clear (q);
+  if (!mpfr_regular_p (scale))
+    return _adh_fail (ADH_EOVERFLOW, "stress: the scale a/R of the slope is "
+                      "out of MPFR's range");
   return ADH_OK;
 }
