@@ -468,31 +468,41 @@ class Strip:
                                    x.p, digits))
         return b.decimal(digits)
 
-    def stress(self, a, points=101, digits=10):
+    def stress(self, a, points=101, digits=10, shear=None):
         """The contact stresses at `points` equally spaced x in [-a, a]: a
         list of dicts x, q1 (shear), q2 (pressure, > 0 in compression),
         each a Decimal of the digits two routes confirm there (0 below
-        what they resolve), in the units of E."""
+        what they resolve), in the units of E.  With shear=L, those of the
+        inclined load P1 = L P2 (`adhcoef stress --shear`): x from -a to
+        b, and phi, the tangential slope each point keeps from the time
+        it entered the contact."""
         x = _Rational(a, "a")
         n = _int(points, "points", _lib.LONG_MAX)
         digits = _int(digits, "digits")
-        _check(lib.adh_strip_check_stress(self.p, x.p, n, digits))
+        if shear is not None:
+            q = _Rational(shear, "shear")
+            _check(lib.adh_strip_check_stress_inclined(self.p, q.p, x.p, n,
+                                                       digits))
+        else:
+            _check(lib.adh_strip_check_stress(self.p, x.p, n, digits))
         U = (ctypes.c_double * n)()
         _check(lib.adh_strip_stress_grid(U, n))
-        u = list(U)
+        X = (ctypes.c_double * n)()
         Q1 = (ctypes.c_double * n)()
         Q2 = (ctypes.c_double * n)()
+        PH = (ctypes.c_double * n)()
         D1 = (ctypes.c_int * n)()
         D2 = (ctypes.c_int * n)()
-        _check(lib.adh_strip_stress(Q1, Q2, D1, D2, None, self.p, x.p, U, n,
-                                    digits))
-        sc = lib.adh_fr_new(128)
-        try:
-            _check(lib.adh_strip_stress_scale(sc, self.p, x.p))
-            man, ex = _mantissa_exponent(sc)
-        finally:
-            lib.adh_fr_free(sc)
-        scale = fractions.Fraction(man) * fractions.Fraction(2) ** ex
+        DP = (ctypes.c_int * n)()
+        if shear is not None:
+            _check(lib.adh_strip_stress_inclined(X, Q1, Q2, PH, D1, D2, DP,
+                                                 None, self.p, q.p, x.p, U,
+                                                 n, digits))
+        else:
+            _check(lib.adh_strip_stress(Q1, Q2, D1, D2, None, self.p, x.p, U,
+                                        n, digits))
+            X = U
+        scale = self._scale(lib.adh_strip_stress_scale, x)
         af = fractions.Fraction(_exact(a, "a").decode())
 
         def dec(f, d):
@@ -502,10 +512,26 @@ class Strip:
             return ctx.divide(decimal.Decimal(f.numerator),
                               decimal.Decimal(f.denominator))
 
-        return [{"x": dec(af * fractions.Fraction(u[i]), digits),
+        rows = [{"x": dec(af * fractions.Fraction(X[i]), digits),
                  "q1": dec(scale * fractions.Fraction(Q1[i]), D1[i]),
                  "q2": dec(scale * fractions.Fraction(Q2[i]), D2[i])}
-                for i in range(len(u))]
+                for i in range(n)]
+        if shear is not None:
+            sscale = self._scale(lib.adh_strip_slope_scale, x)
+            for i in range(n):
+                rows[i]["phi"] = dec(sscale * fractions.Fraction(PH[i]), DP[i])
+        return rows
+
+    def _scale(self, fn, x):
+        """A scale of the library's (m a/R, a/R) as an exact Fraction of its
+        128-bit value."""
+        sc = lib.adh_fr_new(128)
+        try:
+            _check(fn(sc, self.p, x.p))
+            man, ex = _mantissa_exponent(sc)
+        finally:
+            lib.adh_fr_free(sc)
+        return fractions.Fraction(man) * fractions.Fraction(2) ** ex
 
 
 def _change(x, y, digits=3):
@@ -661,14 +687,16 @@ def _estimate(s, which, x):
 
 def stress(nu=None, kappa=None, plane="strain", E=None, h=None, R=None,
            a=None, points=101, model="paper", closed_form=0, digits=10,
-           tau=None, order=1):
+           tau=None, order=1, shear=None):
     """The contact stresses of `adhcoef stress`: a list of dicts x, q1
     (shear), q2 (pressure, > 0 in compression) at `points` equally spaced
     x in [-a, a], each a decimal.Decimal of the digits two independent
     routes agree on there (docs/conventions.md), in the units of E.  order
-    2 is the O((a/h)^2) model's stresses (as model="order2")."""
+    2 is the O((a/h)^2) model's stresses (as model="order2").  shear=L:
+    the inclined load's (`adhcoef stress --shear L`), x from -a to b, and
+    phi, the slope each point keeps."""
     _check(lib.adh_strip_check_order(_int(order, "order", _lib.LONG_MAX)))
     s = Strip(nu=nu, kappa=kappa, plane=plane, E=E, h=h, R=R,
               model="order2" if order == 2 else model,
               closed_form=closed_form, tau=tau)
-    return s.stress(a, points, digits)
+    return s.stress(a, points, digits, shear)

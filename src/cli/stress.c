@@ -37,7 +37,8 @@ stress_usage (FILE *fp)
     "Usage: adhcoef stress (--nu X [--plane-stress] | --kappa K) --E E --h H --R R\n"
     "                      --a A [--points M] [--digits D]\n"
     "                      [--model halfplane|paper|order2|strip] [--order 1|2]\n"
-    "                      [--closed-form K] [--format csv|json]\n"
+    "                      [--closed-form K] [--shear L [--slope]]\n"
+    "                      [--format csv|json]\n"
     "                      [--plot FILE.svg] [-o FILE]\n"
     "\n"
     "The contact stresses under the punch of 'adhcoef load' at half-width a:\n"
@@ -55,6 +56,13 @@ stress_usage (FILE *fp)
     "  --a A             the contact half-width, 0 < A, a/h <= %d\n"
     "  --points M        2 <= M <= %ld (default 101)\n"
     "  --digits D        1 <= D <= %d (default %d)\n"
+    "  --shear L         the inclined load P1 = L P2 of 'adhcoef load --shear'\n"
+    "                    (models halfplane and paper): M points x from -a to\n"
+    "                    b, the right end; the routes: the superposed\n"
+    "                    increments and (2.6) on [-a, b] with the final\n"
+    "                    state's slopes; int q1 = P1 and int q2 = P2 checked\n"
+    "  --slope           with --shear: a column phi, the tangential slope\n"
+    "                    du/dx each point keeps from the time it entered\n"
     "  --format F        csv (default: lines x,q1,q2) or json\n"
     "  --plot FILE.svg   draw q_1 and q_2 against x\n"
     "  -o FILE           write FILE atomically instead of standard output\n",
@@ -65,10 +73,10 @@ stress_usage (FILE *fp)
 typedef struct
 {
   cli_strip s;
-  const char *a, *plot, *out;
+  const char *a, *plot, *out, *shear;
   long points, digits;
-  int format;
-  mpq_t qa;
+  int format, slope;
+  mpq_t qa, qL;
   adh_strip *pb;
   char desc[256];
 } stress_args;
@@ -81,8 +89,9 @@ typedef struct
 typedef struct
 {
   double *u, *Q1, *Q2;   /* Q at the points u in [-1, 1] */
-  int *d1, *d2;          /* their digits that stand */
-  mpfr_t scale;          /* m a/R */
+  double *X, *Phi;       /* x/a of each point; the slope (--shear) */
+  int *d1, *d2, *dp;     /* their digits that stand */
+  mpfr_t scale, sscale;  /* m a/R, a/R */
 } stress_table;
 
 /* Q at the M points and the scale; the library's messages. */
@@ -92,28 +101,38 @@ compute (stress_table *t, stress_args *g)
   int s;
 
   s = adh_strip_stress_grid (t->u, g->points);
-  if (s == ADH_OK)
-    s = adh_strip_stress (t->Q1, t->Q2, t->d1, t->d2, NULL, g->pb, g->qa, t->u,
-                        g->points, (int) g->digits);
+  if (s == ADH_OK && g->shear)
+    s = adh_strip_stress_inclined (t->X, t->Q1, t->Q2, t->Phi, t->d1, t->d2,
+                                   t->dp, NULL, g->pb, g->qL, g->qa, t->u,
+                                   g->points, (int) g->digits);
+  else if (s == ADH_OK)
+    {
+      s = adh_strip_stress (t->Q1, t->Q2, t->d1, t->d2, NULL, g->pb, g->qa,
+                            t->u, g->points, (int) g->digits);
+      memcpy (t->X, t->u, (size_t) g->points * sizeof *t->X);
+    }
   if (s == ADH_OK)
     s = adh_strip_stress_scale (t->scale, g->pb, g->qa);
+  if (s == ADH_OK)
+    s = adh_strip_slope_scale (t->sscale, g->pb, g->qa);
   if (s == ADH_OK)
     return CLI_OK;
   cli_library_error (s);
   return s == ADH_ERANGE || s == ADH_EPARSE ? CLI_USAGE : CLI_RUNTIME;
 }
 
-/* x, q1, q2 of point i: a u, scale Q1, scale Q2, each to 64 bits (an
-   exact zero stays +0). */
+/* x, q1, q2, phi of point i: a X, scale Q1, scale Q2, (a/R) Phi, each to
+   64 bits (an exact zero stays +0). */
 static void
-point_values (mpfr_t v[3], const stress_table *t, const stress_args *g,
+point_values (mpfr_t v[4], const stress_table *t, const stress_args *g,
               long i)
 {
-  mpfr_set_d (v[0], t->u[i], MPFR_RNDN);
+  mpfr_set_d (v[0], t->X[i], MPFR_RNDN);
   mpfr_mul_q (v[0], v[0], g->qa, MPFR_RNDN);
   mpfr_mul_d (v[1], t->scale, t->Q1[i], MPFR_RNDN);
   mpfr_mul_d (v[2], t->scale, t->Q2[i], MPFR_RNDN);
-  for (int k = 0; k < 3; k++)
+  mpfr_mul_d (v[3], t->sscale, g->shear ? t->Phi[i] : 0, MPFR_RNDN);
+  for (int k = 0; k < 4; k++)
     if (mpfr_zero_p (v[k]))
       mpfr_set_zero (v[k], 1);
 }
@@ -131,15 +150,20 @@ put (FILE *fp, const mpfr_t v, int d)
 static void
 write_table (FILE *fp, const stress_table *t, const stress_args *g)
 {
-  mpfr_t v[3];
+  mpfr_t v[4];
   int D = (int) g->digits;
 
-  mpfr_inits2 (64, v[0], v[1], v[2], (mpfr_ptr) 0);
+  mpfr_inits2 (64, v[0], v[1], v[2], v[3], (mpfr_ptr) 0);
   if (g->format == CLI_FMT_JSON)
-    fprintf (fp, "{\n  \"problem\": \"%s\", \"a\": \"%s\",\n"
-             "  \"digits\": %d,\n  \"rows\": [\n", g->desc, cli_echo (g->a), D);
+    {
+      fprintf (fp, "{\n  \"problem\": \"%s\", \"a\": \"%s\",\n",
+               g->desc, cli_echo (g->a));
+      if (g->shear)
+        fprintf (fp, "  \"shear\": \"%s\",\n", cli_echo (g->shear));
+      fprintf (fp, "  \"digits\": %d,\n  \"rows\": [\n", D);
+    }
   else
-    fputs ("x,q1,q2\n", fp);
+    fputs (g->slope ? "x,q1,q2,phi\n" : "x,q1,q2\n", fp);
   for (long i = 0; i < g->points; i++)
     {
       point_values (v, t, g, i);
@@ -150,6 +174,11 @@ write_table (FILE *fp, const stress_table *t, const stress_args *g)
       put (fp, v[1], t->d1[i]);
       fputs (g->format == CLI_FMT_JSON ? "\", \"q2\": \"" : ",", fp);
       put (fp, v[2], t->d2[i]);
+      if (g->slope)
+        {
+          fputs (g->format == CLI_FMT_JSON ? "\", \"phi\": \"" : ",", fp);
+          put (fp, v[3], t->dp[i]);
+        }
       if (g->format == CLI_FMT_JSON)
         fprintf (fp, "\"}%s\n", i + 1 < g->points ? "," : "");
       else
@@ -157,7 +186,7 @@ write_table (FILE *fp, const stress_table *t, const stress_args *g)
     }
   if (g->format == CLI_FMT_JSON)
     fputs ("  ]\n}\n", fp);
-  mpfr_clears (v[0], v[1], v[2], (mpfr_ptr) 0);
+  mpfr_clears (v[0], v[1], v[2], v[3], (mpfr_ptr) 0);
 }
 
 /* The plot's curves in double; CLI_RUNTIME (one line) if a value is
@@ -166,10 +195,10 @@ static int
 plot_data (double *x, double *q1, double *q2, const stress_table *t,
            const stress_args *g)
 {
-  mpfr_t v[3];
+  mpfr_t v[4];
   int ok = 1;
 
-  mpfr_inits2 (64, v[0], v[1], v[2], (mpfr_ptr) 0);
+  mpfr_inits2 (64, v[0], v[1], v[2], v[3], (mpfr_ptr) 0);
   for (long i = 0; i < g->points && ok; i++)
     {
       double *d[3] = { &x[i], &q1[i], &q2[i] };
@@ -181,7 +210,7 @@ plot_data (double *x, double *q1, double *q2, const stress_table *t,
             ok = 0;
         }
     }
-  mpfr_clears (v[0], v[1], v[2], (mpfr_ptr) 0);
+  mpfr_clears (v[0], v[1], v[2], v[3], (mpfr_ptr) 0);
   if (!ok)
     {
       cli_error ("--plot: x or the stresses are beyond the range of a double "
@@ -206,9 +235,13 @@ run (stress_args *g)
   t.Q2 = malloc (n * sizeof *t.Q2);
   t.d1 = malloc (n * sizeof *t.d1);
   t.d2 = malloc (n * sizeof *t.d2);
-  mpfr_init2 (t.scale, 64);
+  t.X = malloc (n * sizeof *t.X);
+  t.Phi = malloc (n * sizeof *t.Phi);
+  t.dp = malloc (n * sizeof *t.dp);
+  mpfr_inits2 (64, t.scale, t.sscale, (mpfr_ptr) 0);
   if (x == NULL || q1 == NULL || q2 == NULL || t.u == NULL || t.Q1 == NULL
-      || t.Q2 == NULL || t.d1 == NULL || t.d2 == NULL)
+      || t.Q2 == NULL || t.d1 == NULL || t.d2 == NULL || t.X == NULL
+      || t.Phi == NULL || t.dp == NULL)
     {
       cli_error ("out of memory");
       st = CLI_RUNTIME;
@@ -239,7 +272,10 @@ run (stress_args *g)
     }
   st = cli_out_commit2 (&o, g->plot ? &op : NULL);
 out:
-  mpfr_clear (t.scale);
+  mpfr_clears (t.scale, t.sscale, (mpfr_ptr) 0);
+  free (t.X);
+  free (t.Phi);
+  free (t.dp);
   free (t.u);
   free (t.Q1);
   free (t.Q2);
@@ -261,6 +297,8 @@ cli_stress (int argc, char **argv)
     {"digits", required_argument, NULL, 'd'},
     {"format", required_argument, NULL, 'f'},
     {"plot", required_argument, NULL, 'p'},
+    {"shear", required_argument, NULL, 'S' + 256},
+    {"slope", no_argument, NULL, 'P' + 256},
     {"help", no_argument, NULL, '?' + 256},
     {NULL, 0, NULL, 0}
   };
@@ -273,7 +311,7 @@ cli_stress (int argc, char **argv)
   g.digits = ADH_STRIP_STRESS_DIGITS;
   g.s.order = 1;
   g.format = CLI_FMT_CSV;
-  mpq_init (g.qa);
+  mpq_inits (g.qa, g.qL, (mpq_ptr) 0);
   optind = 1;
   cli_once_init (&once, "stress", opts, NULL);
   opterr = 0;
@@ -287,6 +325,8 @@ cli_stress (int argc, char **argv)
         case 'a': g.a = optarg; break;
         case 'o': g.out = optarg; break;
         case 'p': g.plot = optarg; break;
+        case 'S' + 256: g.shear = optarg; break;
+        case 'P' + 256: g.slope = 1; break;
         case 'M':
           /* the syntax here; the range is the library's (below) */
           st = cli_parse_long (&g.points, "--points", optarg, 0, LONG_MAX);
@@ -339,8 +379,22 @@ cli_stress (int argc, char **argv)
     }
   if (st == CLI_OK)
     st = cli_parse_number (g.qa, "a", g.a);
-  if (st == CLI_OK && (s = adh_strip_check_stress (g.pb, g.qa, g.points,
-                                                   (int) g.digits)) != ADH_OK)
+  if (st == CLI_OK && g.slope && !g.shear)
+    {
+      cli_error ("stress: --slope goes with --shear (the symmetric punch's "
+                 "slope is psi, adhcoef load's)");
+      st = CLI_USAGE;
+    }
+  if (st == CLI_OK && g.shear)
+    st = cli_parse_number (g.qL, "shear", g.shear);
+  if (st == CLI_OK && g.shear)
+    {
+      if ((s = adh_strip_check_stress_inclined (g.pb, g.qL, g.qa, g.points,
+                                                (int) g.digits)) != ADH_OK)
+        st = cli_library_error (s);
+    }
+  else if (st == CLI_OK && (s = adh_strip_check_stress (g.pb, g.qa, g.points,
+                                                        (int) g.digits)) != ADH_OK)
     st = cli_library_error (s);
   if (st == CLI_OK && cli_same_output (g.out, g.plot))
     {
@@ -353,7 +407,7 @@ cli_stress (int argc, char **argv)
       st = run (&g);
     }
 out:
-  mpq_clear (g.qa);
+  mpq_clears (g.qa, g.qL, (mpq_ptr) 0);
   adh_strip_free (g.pb);
   return st;
 }

@@ -95,7 +95,9 @@ run_case (char *line, char *msg, size_t n)
       st = adh_parse_input (x, load ? "load" : "a", load ? load : a);
       if (st == ADH_OK && shear)
         st = adh_parse_input (L, "shear", shear);
-      if (st == ADH_OK && shear)
+      if (st == ADH_OK && shear && strcmp (cmd, "stress") == 0)
+        st = adh_strip_check_stress_inclined (s, L, x, points, (int) digits);
+      else if (st == ADH_OK && shear)
         st = load ? adh_strip_check_solve_inclined (s, L, x, (int) digits)
           : adh_strip_check_inclined (s, L, x, (int) digits);
       else if (st == ADH_OK && strcmp (cmd, "stress") == 0)

@@ -4,14 +4,9 @@
 # E and the lengths, the half-plane's mirror b(L) b(-L) = a^2), L = 0 is
 # the symmetric load, and bad requests get one line and exit 2.
 # The digits themselves are checked in tests/strip/t-inclined.
-#     stiffness (a load per length over a length, in E units) times 2/2;
-#     E scales P2 and the stiffness, never d;
-#   - --approach d(a) gives a back to the digits asked;
-#   - the curve plot: reproducible, well-formed SVG;
-#   - refusals: the half-plane (no approach), a negative approach, two
-#     of --a/--load/--approach, --plot-kind without --plot or unknown,
-#     an approach beyond (1.4)'s reach.
-# The digits of d themselves are checked in tests/strip/t-approach.
+# stress --shear: the first row at x = -a, the last at x = b (load's b),
+# zero stresses there, the scaling q ~ E a/R, x ~ a, phi ~ a/R, and the
+# refusals; its digits are checked in tests/strip/t-stress-inclined.
 
 # Copyright 2026 The adhcoef authors.
 #
@@ -87,6 +82,21 @@ expect_rc 0
 [ -n "$(col "$T/out" a)" ] && [ -n "$(col "$T/out" b)" ] || bad "an empty a or b"
 verdict "load --shear --load at 25 digits: every cell printed"
 
+run stress --nu 1/3 --E 1 --R 1 --a 1 --model halfplane --shear 3/10 --points 5 --slope
+expect_rc 0
+cp "$T/out" "$T/sp"
+run stress --nu 1/3 --E 7 --R 2 --a 2 --model halfplane --shear 3/10 --points 5 --slope
+expect_rc 0
+cp "$T/out" "$T/ss"
+[ "$(sed -n 1p "$T/sp")" = "x,q1,q2,phi" ] || bad "header '$(sed -n 1p "$T/sp")'"
+p=$(paste -d, "$T/sp" "$T/ss" | awk -F, -v b="$(col "$T/p" b)" 'NR == 1 { next }
+    function off(x, y) { return y == 0 ? x != 0 : (x / y - 1 > 1e-9 || 1 - x / y > 1e-9) }
+    NR == 2 && ($1 != -1 || $2 != 0 || $3 != 0) { print "first row " $0 }
+    NR == 6 && (off($1, b) || $2 != 0 || $3 != 0) { print "last row " $0 " (b = " b ")" }
+    off($5, 2 * $1) || off($6, 7 * $2) || off($7, 7 * $3) || off($8, $4) { print "scaling " $0 }')
+[ -n "$p" ] && bad "$(printf '%s' "$p" | tr '\n' ';')"
+verdict "stress --shear (half-plane): x from -a to b, zero ends, the scaling"
+
 refuse ()
 {
   want_=$1
@@ -104,6 +114,11 @@ refuse "must be positive" load --nu 1/3 --E 1 --h 10 --R 1 --load -1 --shear 1/1
 refuse "no --plot" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --plot "$T/x.svg"
 refuse "shear" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear x
 refuse "digits" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --digits 51
+
+refuse "beyond the range" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 31/100
+refuse "not yet for the strip" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --model strip
+refuse "--slope goes with --shear" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --slope
+refuse "digits" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --digits 13
 
 echo "t-inclined-cli.sh: $npass passed, $nfail failed"
 [ "$nfail" -eq 0 ]

@@ -325,6 +325,23 @@ def test_inclined():
         assert "beyond the range checked (|L| <= 3/10" in str(e)
     else:
         raise AssertionError("L = 2 accepted")
+    # the stresses at tau = 0 in closed form: b = a, q = (L + i) Hertz, the
+    # stuck slope phi' = -L x/R
+    rows = adhcoef.stress(nu="1/2", E=1, R=1, a=1, model="halfplane",
+                          shear="3/10", points=11, digits=10)
+    tol = decimal.Decimal("1e-9")
+    assert rows[0]["x"] == -1 and rows[-1]["x"] == 1
+    assert rows[0]["q2"] == 0 and rows[-1]["q1"] == 0
+    for r in rows[1:-1]:
+        assert abs(r["q1"] / r["q2"] - decimal.Decimal("0.3")) < tol, r
+        assert abs(r["phi"] + decimal.Decimal("0.3") * r["x"]) < tol, r
+    try:
+        adhcoef.stress(nu="1/3", E=1, h=10, R=1, a=1, shear="1/10",
+                       model="strip")
+    except ValueError as e:
+        assert "not yet for the strip" in str(e)
+    else:
+        raise AssertionError("the strip's inclined stresses accepted")
 
 
 for t in (test_inclined, test_values, test_exact, test_value, test_constants, test_errors,
