@@ -942,34 +942,84 @@ newton_lo (colloc *c, double *J, long *piv, double *d)
   double r0 = INFINITY;
   /* the final state's Jacobian costs N + 1 residuals: it is kept while
      each step gains a factor 20 (chord steps), and remade otherwise */
-  int keep = c->sys == ADH_INCL_FINAL, fresh = 0;
+  int keep = c->sys == ADH_INCL_FINAL, fresh = 0, stale = 0, halvings = 0;
+  int st = ADH_EPREC;
+  mpfr_t *x0 = malloc ((size_t) (2 * n) * sizeof *x0), *dl = x0 + n;
+  if (x0 == NULL)
+    return ADH_ENOMEM;
+  for (long k = 0; k < 2 * n; k++)
+    mpfr_init2 (x0[k], c->p);
   for (int it = 0; it < NEWTON_LIMIT; it++)
     {
       int remake = !keep || !fresh;
-      int st = eval (c, remake ? J : NULL);
-      double r = max_abs_F (c), dx;
-      if (st != ADH_OK)
-        return st;
+      double r, dx;
+      st = eval (c, remake ? J : NULL);
+      r = st == ADH_OK ? max_abs_F (c) : INFINITY;
+      if (st == ADH_ENOMEM)
+        break;
       if (!(r < 2 * r0))
-        return ADH_EPREC;              /* diverging: the caller continues */
+        {
+          /* a step that left the domain (b(s) no longer increasing) or
+             made things worse: from its start again with a fresh
+             Jacobian if it was a chord step, else half the step */
+          st = ADH_EPREC;
+          if (it == 0 || halvings == 8)
+            break;
+          for (long k = 0; k < n; k++)
+            {
+              if (!stale)
+                mpfr_div_2ui (dl[k], dl[k], 1, MPFR_RNDN);
+              mpfr_sub (c->x[k], x0[k], dl[k], MPFR_RNDN);
+            }
+          if (stale)
+            {
+              for (long k = 0; k < n; k++)
+                mpfr_set (c->x[k], x0[k], MPFR_RNDN);
+              fresh = stale = 0;
+            }
+          else
+            halvings++;
+          continue;
+        }
+      halvings = 0;
       if (keep && fresh && !(r < r0 / 20))
         {
           if ((st = eval (c, J)) != ADH_OK)
-            return st;
+            break;
           remake = 1;
         }
+      st = ADH_EPREC;
       if (remake && !lu (J, piv, n))
-        return ADH_EPREC;
+        break;
+      /* at 64 bits the residual stops at its rounding while the steps
+         of an ill-conditioned system do not: that floor is the start
+         the working precision's chord steps need */
+      if (r < 1e-16 && !(r < r0 / 4) && remake)
+        {
+          st = ADH_OK;
+          break;
+        }
       fresh = 1;
+      stale = !remake;
       r0 = r;
+      for (long k = 0; k < n; k++)
+        mpfr_set (x0[k], c->x[k], MPFR_RNDN);
       dx = step (c, J, piv, d);
+      for (long k = 0; k < n; k++)
+        mpfr_sub (dl[k], x0[k], c->x[k], MPFR_RNDN);
       if (!isfinite (dx))
-        return ADH_EPREC;
+        break;
       if (dx < 1e-14)
-        return keep ? ADH_OK
-          : eval (c, J) == ADH_OK && lu (J, piv, n) ? ADH_OK : ADH_EPREC;
+        {
+          st = keep ? ADH_OK
+            : eval (c, J) == ADH_OK && lu (J, piv, n) ? ADH_OK : ADH_EPREC;
+          break;
+        }
     }
-  return ADH_EPREC;
+  for (long k = 0; k < 2 * n; k++)
+    mpfr_clear (x0[k]);
+  free (x0);
+  return st;
 }
 
 /* The start: the half-plane's constant solution hp = (beta, G, k_+,
