@@ -46,7 +46,8 @@ STRIP_SOURCES = src/strip/impl.h src/strip/balls.c src/strip/ts-nodes.c src/stri
   src/strip/colloc.c src/strip/colloc-load.c src/strip/problem.c \
   src/strip/series-route.c src/strip/quantity.c src/strip/result.c \
   src/strip/stress-api.c src/strip/solve.c src/strip/approach-constants.c src/strip/approach.c \
-  src/strip/inclined-hp.c src/strip/inclined.c src/strip/inclined-api.c
+  src/strip/inclined-hp.c src/strip/inclined.c src/strip/inclined-api.c \
+  src/strip/inclined-law.c
 # The long-double superposition solver (adhcoef_solver.h).
 SOLVER_SOURCES = src/solver/impl.h src/solver/solver.c \
   src/solver/solver-punch.c src/solver/solver-kernel.c \

@@ -308,6 +308,46 @@ int adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
 int adh_strip_check_inclined (const adh_strip *s, const mpq_t L,
                               const mpq_t a, int digits);
 
+/* A general loading law P_1 = N(P_2): the punch pushed along a path
+   that need not be a straight line (docs/math.md, "The inclined load").
+   The law is a C function with its derivative: it sets N = N(P2) and
+   dN = N'(P2) to the precision of N and dN (the library's working
+   precision: the law is trusted to a few ulps there) and returns 0, or
+   a nonzero value of its own when it cannot (which the library returns
+   as it is).  P2 is in the units of the load (E times length): the law
+   is dimensional, and the scale a matters.  It is called from the
+   calling thread only, at every node of the collocations (thousands of
+   times); data is passed through. */
+typedef int (*adh_strip_law) (mpfr_t N, mpfr_t dN, const mpfr_t P2,
+                              void *data);
+
+/* b, P1, P2 as adh_strip_inclined for P_1 = N(P_2), every point
+   sticking from the time it enters.  Each increment dP = (N'(P_2) + i)
+   dP_2 carries the law's slope at its own time, so that the half-plane
+   is no longer self-similar: both models are solved by the two
+   collocations of (1.4) (the half-plane at mu a = 0), the increments
+   using N' alone and the final state N alone; P1 is the increments'
+   int N'(P_2) dP_2 and the final state's N(P_2), agreeing like b and P2
+   (ADH_STRIP_ROUTES; where the final state finds no solution, the
+   increments at two discretisations, ADH_STRIP_DISCRETISATIONS).  At
+   tau = 0 on the half-plane b = a and P2 = m a^2/(2R) exactly (the law
+   drops out) and P1 = N(P2), the law at P2 (ADH_STRIP_PROOF for b and
+   P2).  A linear law N = L P_2 gives the digits of adh_strip_inclined.
+   Beside adh_strip_inclined's statuses, ADH_ERANGE when N(0) != 0
+   exactly (no shear without contact), when |N'(P_2)| >
+   ADH_STRIP_SHEAR_LIMIT at a node of the solution's loading path, or
+   when the law returns a NaN or an infinity; the law's own nonzero
+   value when it fails; each with adh_message naming the P_2 at fault. */
+int adh_strip_inclined_law (adh_ball *b, adh_ball *P1, adh_ball *P2,
+                            adh_strip_result *res, adh_strip *s,
+                            adh_strip_law law, void *data, const mpq_t a,
+                            int digits);
+/* Its checks before the collocations: those of adh_strip_check_inclined
+   but L's, and the law at P_2 = 0 (N(0) = 0 exactly, |N'(0)| within the
+   limit, the law's status, finite values). */
+int adh_strip_check_inclined_law (const adh_strip *s, adh_strip_law law,
+                                  void *data, const mpq_t a, int digits);
+
 /* The inverse: a (the left end) and b at which P_2 = P > 0 for P_1 = L
    P_2 (P_1 = L P exactly), balls that round to `digits` digits; the
    secants in ln a converge on the forward call's values, the radius of

@@ -253,9 +253,40 @@ int _adh_incl_hp_slopes (double *k, const mpfr_t beta, const mpfr_t tau,
    precision p.  Newton starts from the half-plane's hp = (beta, G, k_+,
    k_-).  ADH_EPREC when it does not converge. */
 enum { ADH_INCL_INCREMENTS = 0, ADH_INCL_FINAL = 1 };
+/* A general loading law P_1 = N(P_2) for _adh_incl_colloc (NULL there:
+   P_1 = L P_2).  P_2 = S p in the collocation's scaled load p (G =
+   p(1)), S = m A^2/(2R) given at the working precision or more.  Out:
+   P1 = P_1(A)/S by the system's own route (the increments: 2 int_0^1
+   N'(P_2(s)) s V(s) ds, which never calls N itself; the final state:
+   N(S G)/S), and the largest |N'| met by the last residual (at the
+   solution) with the P_2 where it was (worst, at; wdN that |N'| at
+   the law's precision).  A law that fails or
+   returns a NaN or an infinity makes the collocation return
+   ADH_INCL_LAW_FAILED with st (the law's own value, or ADH_ERANGE) and
+   adh_message set: no halving of mu a nor another route is tried then. */
+typedef struct
+{
+  adh_strip_law f;
+  void *data;
+  mpfr_t S;
+  mpfr_t P1, at, wdN;
+  double worst;
+  int st;
+} _adh_incl_law;
+#define ADH_INCL_LAW_FAILED (-1)
+/* N(P2), N'(P2) at the precision of N, dN through the law, checked
+   finite; ADH_OK or ADH_INCL_LAW_FAILED (law->st and the message set). */
+int _adh_incl_law_at (mpfr_t N, mpfr_t dN, const mpfr_t P2,
+                      _adh_incl_law *law);
+/* ADH_OK, or ADH_INCL_LAW_FAILED (law->st = ADH_ERANGE, the message)
+   when |dN| > ADH_STRIP_SHEAR_LIMIT by more than dN's rounding, P2
+   where it was. */
+int _adh_incl_law_slope (_adh_incl_law *law, const mpfr_t dN,
+                         const mpfr_t P2);
 int _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau,
                       const mpfr_t L, const mpfr_t eps, const double *hp,
-                      int sys, long N, double steps, mpfr_prec_t p);
+                      int sys, long N, double steps, mpfr_prec_t p,
+                      _adh_incl_law *law);
 
 /* ---------------------------------------------------------------- */
 /* The strip and the punch by the series (series.c).                 */

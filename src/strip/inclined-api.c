@@ -205,43 +205,76 @@ ball_of (adh_ball *r, const mpfr_t fine, const mpfr_t coarse,
   mpfr_clear (d);
 }
 
-/* (1.4)'s beta and G as balls rounding to D digits; *reach the digits
-   the last pair confirmed, *routes2 whether the pair was the two systems
-   (else the increments at two discretisations). */
+/* One collocation with the law's judgement of its path: the P1 of its
+   route into P1 (law only). */
 static int
-paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
-       adh_strip *s, const mpfr_t L, const mpq_t a, int D)
+colloc_law (mpfr_t b, mpfr_t G, mpfr_t P1, const mpfr_t tau, const mpfr_t L,
+            const mpfr_t eps, const double *hp, int sys, long N, double steps,
+            mpfr_prec_t p, _adh_incl_law *law)
+{
+  int st = _adh_incl_colloc (b, G, tau, L, eps, hp, sys, N, steps, p, law);
+  if (st == ADH_OK && law)
+    {
+      st = _adh_incl_law_slope (law, law->wdN, law->at);
+      mpfr_set_prec (P1, mpfr_get_prec (law->P1));
+      mpfr_set (P1, law->P1, MPFR_RNDN);
+    }
+  return st;
+}
+
+/* (1.4)'s beta and G (and with a law P1/(m a^2/(2R)) in P1s) as balls
+   rounding to D digits; *reach the digits the last pair confirmed,
+   *routes2 whether the pair was the two systems (else the increments at
+   two discretisations).  With a law the half-plane is (1.4) at mu a =
+   0. */
+static int
+paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
+       int *routes2, adh_strip *s, const mpfr_t L, _adh_incl_law *law,
+       const mpq_t a, int D)
 {
   mpfr_prec_t bits = adh_target_bits_for_digits (D + 4);
-  mpfr_t tau, eps, erad, b1, G1, b2, G2, bh, Gh, he;
+  mpfr_t tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, Q1, Q2;
   char *buf = malloc (ADH_STR_SIZE (D));
-  double eta = mpq_get_d (a) / mpq_get_d (s->h), td = adh_material_tau_d (&s->mat);
+  int hp0 = s->model == ADH_STRIP_HALFPLANE;
+  double eta = hp0 ? 0 : mpq_get_d (a) / mpq_get_d (s->h);
+  double td = adh_material_tau_d (&s->mat);
   /* digits a term, measured: 2.4/(1 + 0.9 a/h) at nu = 1/3 (tau =
      0.163), 1.53/(1 + 1.79 a/h) at nu = 0 (tau = 0.350), interpolated in
      tau (a first guess: the retries scale N by what the pair missed) */
   double r0 = 3.14 - 4.55 * td, c = 0.9 + 4.76 * (td - 0.163);
   double rate = (r0 < 0.4 ? 0.4 : r0) / (1 + (c < 0.5 ? 0.5 : c) * eta);
-  double N = (D + 4) / rate + 2, steps = D / 2.25 + 1, hp[4];
+  double N, steps = D / 2.25 + 1, hp[4];
   int st;
 
+  /* a law's slope varies along the path, and the history with it: about
+     1.3 digits a term were measured (nu = 1/3, N = 0.1 P + 0.05 P^2,
+     the half-plane), where a constant slope gives the constant solution
+     at mu a = 0 */
+  if (law && rate > 1.25)
+    rate = 1.25;
+  N = (D + 4) / rate + 2;
   *reach = 0;
   if (buf == NULL)
     return ADH_ENOMEM;
-  if ((st = _adh_strip_series_state (s, bits + 16, D + 4)) != ADH_OK)
+  if (!hp0 && (st = _adh_strip_series_state (s, bits + 16, D + 4)) != ADH_OK)
     {
       free (buf);
       return st;
     }
-  mpfr_inits2 (bits + 64, tau, eps, b1, G1, b2, G2, bh, Gh, (mpfr_ptr) 0);
+  mpfr_inits2 (bits + 64, tau, eps, b1, G1, b2, G2, bh, Gh, Q1, Q2,
+               (mpfr_ptr) 0);
   mpfr_inits2 (64, erad, he, (mpfr_ptr) 0);
-  mpfr_mul_q (eps, s->ser->mu.mid, a, MPFR_RNDN);
-  {
-    adh_ball e;
-    adh_ball_init (&e, mpfr_get_prec (s->ser->mu.mid) + 32);
-    adh_ball_mul_q (&e, &s->ser->mu, a);
-    adh_ball_get_rad (erad, &e);
-    adh_ball_clear (&e);
-  }
+  if (hp0)
+    mpfr_set_zero (eps, 1), mpfr_set_zero (erad, 1);
+  else
+    {
+      adh_ball e;
+      mpfr_mul_q (eps, s->ser->mu.mid, a, MPFR_RNDN);
+      adh_ball_init (&e, mpfr_get_prec (s->ser->mu.mid) + 32);
+      adh_ball_mul_q (&e, &s->ser->mu, a);
+      adh_ball_get_rad (erad, &e);
+      adh_ball_clear (&e);
+    }
   if ((st = tau_at (tau, &s->mat, D + 8)) == ADH_OK)
     st = _adh_incl_hp_closed (bh, Gh, he, tau, L, 64);
   if (st == ADH_OK)
@@ -260,29 +293,34 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
       mpfr_prec_t p1 = bits + 32;
       /* the increments, and the final state at another discretisation;
          where the latter finds no solution, the increments again */
-      st = _adh_incl_colloc (b1, G1, tau, L, eps, hp, ADH_INCL_INCREMENTS,
-                             N1, steps, p1);
+      st = colloc_law (b1, G1, Q1, tau, L, eps, hp, ADH_INCL_INCREMENTS,
+                       N1, steps, p1, law);
       if (st != ADH_OK)
         break;
       *routes2 = 1;
-      st = _adh_incl_colloc (b2, G2, tau, L, eps, hp, ADH_INCL_FINAL, N2,
-                             steps * 1.25 + 2, p1 + 32);
+      st = colloc_law (b2, G2, Q2, tau, L, eps, hp, ADH_INCL_FINAL, N2,
+                       steps * 1.25 + 2, p1 + 32, law);
       if (st == ADH_EPREC)
         {
           *routes2 = 0;
-          st = _adh_incl_colloc (b2, G2, tau, L, eps, hp, ADH_INCL_INCREMENTS,
-                                 N2, steps * 1.25 + 2, p1 + 32);
+          st = colloc_law (b2, G2, Q2, tau, L, eps, hp, ADH_INCL_INCREMENTS,
+                           N2, steps * 1.25 + 2, p1 + 32, law);
         }
       if (st != ADH_OK)
         break;
       d = fmin (_adh_strip_agreement (b1, b2),
                 _adh_strip_agreement (G1, G2));
+      if (law)
+        d = fmin (d, _adh_strip_agreement (Q1, Q2));
       *reach = d - 2 < 0 ? 0 : d - 2 > D ? D : (int) (d - 2);
       *degree = N2;
       ball_of (beta, b2, b1, erad);
       ball_of (G, G2, G1, erad);
+      if (law)
+        ball_of (P1s, Q2, Q1, erad);
       if (adh_ball_get_str (buf, beta, D) == ADH_OK
-          && adh_ball_get_str (buf, G, D) == ADH_OK)
+          && adh_ball_get_str (buf, G, D) == ADH_OK
+          && (law == NULL || adh_ball_get_str (buf, P1s, D) == ADH_OK))
         break;
       st = ADH_EROUND;
       /* the digits grow about linearly in N and in 1/step: both scaled
@@ -297,16 +335,19 @@ paper (adh_ball *beta, adh_ball *G, long *degree, int *reach, int *routes2,
       }
     }
 out:
-  mpfr_clears (tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, (mpfr_ptr) 0);
+  mpfr_clears (tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, Q1, Q2,
+               (mpfr_ptr) 0);
   free (buf);
   return st;
 }
 
-/* b = beta a, P2 = G m a^2/(2R), P1 = L P2 into the caller's balls;
-   ADH_EROUND when one of them does not round to D digits. */
+/* b = beta a, P2 = G m a^2/(2R), P1 = L P2 (with a law P1s m a^2/(2R))
+   into the caller's balls; ADH_EROUND when one of them does not round
+   to D digits. */
 static int
 results (adh_ball *b, adh_ball *P1, adh_ball *P2, const adh_ball *beta,
-         const adh_ball *G, adh_strip *s, const mpq_t L, const mpq_t a, int D)
+         const adh_ball *G, const adh_ball *P1s, adh_strip *s, const mpq_t L,
+         const mpq_t a, int D)
 {
   char *buf = malloc (ADH_STR_SIZE (D));
   adh_ball f;
@@ -319,76 +360,178 @@ results (adh_ball *b, adh_ball *P1, adh_ball *P2, const adh_ball *beta,
   mpfr_set_prec (P2->mid, p);
   adh_ball_mul (P2, G, &f);
   mpfr_set_prec (P1->mid, p);
-  adh_ball_mul_q (P1, P2, L);
+  if (P1s)
+    adh_ball_mul (P1, P1s, &f);
+  else
+    adh_ball_mul_q (P1, P2, L);
   mpfr_set_prec (b->mid, p);
   adh_ball_mul_q (b, beta, a);
   if (adh_ball_get_str (buf, b, D) != ADH_OK
       || adh_ball_get_str (buf, P2, D) != ADH_OK
-      || (mpq_sgn (L) != 0 && adh_ball_get_str (buf, P1, D) != ADH_OK))
+      || ((P1s ? !mpfr_zero_p (P1s->mid) : mpq_sgn (L) != 0)
+          && adh_ball_get_str (buf, P1, D) != ADH_OK))
     st = ADH_EROUND;
   adh_ball_clear (&f);
   free (buf);
   return st;
 }
 
-int
-adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
-                    adh_strip_result *res, adh_strip *s, const mpq_t L,
-                    const mpq_t a, int digits)
+/* The law's P1/(m a^2/(2R)) at tau = 0 on the half-plane, where b = a
+   and P2 = m a^2/(2R) whatever the law (the kernel is real, and the
+   slope N' multiplies only an imaginary part there): N at P2's midpoint,
+   its radius the law's rounding (2^8 ulps) and P2's through |N'| and
+   |N/P2|, each at most the limit. */
+static int
+law_tau_zero (adh_ball *P1s, const adh_ball *S, _adh_incl_law *law)
+{
+  mpfr_prec_t p = mpfr_get_prec (law->S);
+  mpfr_t N, dN, r, t;
+  int st;
+  mpfr_inits2 (p, N, dN, (mpfr_ptr) 0);
+  mpfr_inits2 (64, r, t, (mpfr_ptr) 0);
+  if ((st = _adh_incl_law_at (N, dN, S->mid, law)) == ADH_OK
+      && (st = _adh_incl_law_slope (law, dN, S->mid)) == ADH_OK)
+    {
+      mpfr_set_prec (P1s->mid, p);
+      mpfr_div (P1s->mid, N, S->mid, MPFR_RNDN);
+      mpfr_abs (r, P1s->mid, MPFR_RNDU);
+      mpfr_mul_2si (r, r, 8 - (long) p, MPFR_RNDU);
+      adh_ball_get_rad (t, S);
+      mpfr_div (t, t, S->mid, MPFR_RNDU);
+      mpfr_abs (t, t, MPFR_RNDU);
+      mpfr_mul_2ui (t, t, 1, MPFR_RNDU);
+      mpfr_add (r, r, t, MPFR_RNDU);
+      adh_ball_set_fr_err (P1s, P1s->mid, r);
+    }
+  mpfr_clears (N, dN, r, t, (mpfr_ptr) 0);
+  return st;
+}
+
+/* Newton's start for a law: the half-plane's constant solution at the
+   secant slope N(P)/P of the law, P the half-plane's load at N'(0) (the
+   mean of N' over the path, which a constant solution stands for). */
+static int
+law_start (mpfr_t Ls, _adh_incl_law *law, const adh_material *m, int D)
+{
+  mpfr_t N, dN, x, tau, b, G, e;
+  int st;
+  mpfr_inits2 (64, N, dN, x, tau, b, G, e, (mpfr_ptr) 0);
+  mpfr_set_zero (x, 1);
+  if ((st = _adh_incl_law_at (N, dN, x, law)) != ADH_OK
+      || (st = tau_at (tau, m, D)) != ADH_OK)
+    goto out;
+  if (mpfr_cmp_d (dN, 0.3) > 0)
+    mpfr_set_d (dN, 0.3, MPFR_RNDN);
+  if (mpfr_cmp_d (dN, -0.3) < 0)
+    mpfr_set_d (dN, -0.3, MPFR_RNDN);
+  if (_adh_incl_hp_closed (b, G, e, tau, dN, 64) != ADH_OK)
+    mpfr_set_ui (G, 1, MPFR_RNDN);
+  mpfr_mul (x, G, law->S, MPFR_RNDN);
+  if ((st = _adh_incl_law_at (N, dN, x, law)) != ADH_OK)
+    goto out;
+  mpfr_div (Ls, N, x, MPFR_RNDN);
+  if (!mpfr_number_p (Ls) || mpfr_cmp_d (Ls, 0.3) > 0)
+    mpfr_set_d (Ls, mpfr_number_p (Ls) ? 0.3 : 0, MPFR_RNDN);
+  if (mpfr_cmp_d (Ls, -0.3) < 0)
+    mpfr_set_d (Ls, -0.3, MPFR_RNDN);
+out:
+  mpfr_clears (N, dN, x, tau, b, G, e, (mpfr_ptr) 0);
+  return st;
+}
+
+/* The inclined load for P_1 = L P_2 (f NULL) or P_1 = N(P_2). */
+static int
+inclined (adh_ball *b, adh_ball *P1, adh_ball *P2, adh_strip_result *res,
+          adh_strip *s, const mpq_t L, adh_strip_law f, void *data,
+          const mpq_t a, int digits)
 {
   adh_strip_result dummy;
-  adh_ball beta, G;
+  adh_ball beta, G, P1s, S;
+  _adh_incl_law lw, *law = f ? &lw : NULL;
   mpfr_t Lf;
   long degree = 0;
   int st, reach = digits, D = digits, routes2 = 0;
+  int hp = s->model == ADH_STRIP_HALFPLANE;
+  int closed = hp && !law, tau0 = adh_material_tau_is_zero (&s->mat);
   char w[96];
 
   if (res == NULL)
     res = &dummy;
   *res = (adh_strip_result) { 0, 0, 0, 0, 0, 0 };
-  if ((st = adh_strip_check_inclined (s, L, a, digits)) != ADH_OK)
+  st = law ? adh_strip_check_inclined_law (s, f, data, a, digits)
+    : adh_strip_check_inclined (s, L, a, digits);
+  if (st != ADH_OK)
     return st;
   adh_ball_init (&beta, 64);
   adh_ball_init (&G, 64);
+  adh_ball_init (&P1s, 64);
+  adh_ball_init (&S, 64);
   mpfr_init2 (Lf, adh_target_bits_for_digits (D + 4) + 96);
-  mpfr_set_q (Lf, L, MPFR_RNDN);
-  /* two more digits than asked, so that the products still round */
-  for (int k = 0; k < 2; k++, D += 3)
+  if (law)
     {
-      if (s->model == ADH_STRIP_HALFPLANE)
+      /* the law is dimensional: P_2 = S p, S = m a^2/(2R) */
+      mpfr_prec_t ps = adh_target_bits_for_digits (digits + 12) + 160;
+      lw.f = f, lw.data = data, lw.st = ADH_OK, lw.worst = 0;
+      mpfr_inits2 (ps, lw.S, lw.P1, lw.at, lw.wdN, (mpfr_ptr) 0);
+      _adh_strip_scale (&S, s, a, ps);
+      mpfr_set (lw.S, S.mid, MPFR_RNDN);
+      st = hp && tau0 ? ADH_OK : law_start (Lf, law, &s->mat, D + 8);
+    }
+  else
+    mpfr_set_q (Lf, L, MPFR_RNDN);
+  /* two more digits than asked, so that the products still round */
+  for (int k = 0; k < 2 && st == ADH_OK; k++, D += 3)
+    {
+      if (closed)
         st = halfplane (&beta, &G, &s->mat, Lf, D + 2);
+      else if (hp && tau0)
+        {
+          mpfr_set_prec (beta.mid, mpfr_get_prec (lw.S));
+          mpfr_set_prec (G.mid, mpfr_get_prec (lw.S));
+          adh_ball_set_si (&beta, 1);
+          adh_ball_set_si (&G, 1);
+          st = law_tau_zero (&P1s, &S, law);
+        }
       else
-        st = paper (&beta, &G, &degree, &reach, &routes2, s, Lf, a, D + 2);
+        st = paper (&beta, &G, &P1s, &degree, &reach, &routes2, s, Lf, law,
+                    a, D + 2);
       if (st == ADH_OK)
-        st = results (b, P1, P2, &beta, &G, s, L, a, digits);
+        st = results (b, P1, P2, &beta, &G, law ? &P1s : NULL, s, L, a,
+                      digits);
       if (st != ADH_EROUND || reach < D + 2)
         break;
     }
-  if (s->model != ADH_STRIP_HALFPLANE)
+  if (hp && tau0)
+    res->basis = ADH_STRIP_PROOF, res->routes = ADH_STRIP_ROUTE_CLOSED;
+  else if (!closed)
     {
       res->basis = routes2 ? ADH_STRIP_ROUTES : ADH_STRIP_DISCRETISATIONS;
       res->routes = ADH_STRIP_ROUTE_COLLOCATION
         | (routes2 ? ADH_STRIP_ROUTE_FINAL_STATE : 0);
     }
-  else if (adh_material_tau_is_zero (&s->mat))
-    res->basis = ADH_STRIP_PROOF, res->routes = ADH_STRIP_ROUTE_CLOSED;
   else
     res->basis = ADH_STRIP_ROUTES,
       res->routes = ADH_STRIP_ROUTE_CLOSED | ADH_STRIP_ROUTE_FINAL_STATE;
   res->degree = degree;
   adh_ball_clear (&beta);
   adh_ball_clear (&G);
+  adh_ball_clear (&P1s);
+  adh_ball_clear (&S);
   mpfr_clear (Lf);
+  if (law)
+    mpfr_clears (lw.S, lw.P1, lw.at, lw.wdN, (mpfr_ptr) 0);
   if (st == ADH_OK)
     {
       res->digits = digits;
       return ADH_OK;
     }
-  if (st == ADH_EROUND && s->model == ADH_STRIP_HALFPLANE)
+  if (st == ADH_INCL_LAW_FAILED)
+    return lw.st;                       /* the message is the law's */
+  if (st == ADH_EROUND && closed)
     return _adh_fail (ADH_EPREC, "the inclined load: at %s the half-plane's "
                       "two routes were not decided within the precision cap",
                       _adh_strip_where (w, sizeof w, s, a));
-  if (st == ADH_EPREC && s->model == ADH_STRIP_HALFPLANE)
+  if (st == ADH_EPREC && closed)
     return _adh_fail (ADH_EPREC, "the inclined load: at %s the half-plane's "
                       "two routes found no common root (b/a)",
                       _adh_strip_where (w, sizeof w, s, a));
@@ -406,6 +549,30 @@ adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
                       "not be unique there, docs/math.md)",
                       _adh_strip_where (w, sizeof w, s, a));
   return _adh_fail (st, "the inclined load: %s", adh_strerror (st));
+}
+
+int
+adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
+                    adh_strip_result *res, adh_strip *s, const mpq_t L,
+                    const mpq_t a, int digits)
+{
+  return inclined (b, P1, P2, res, s, L, NULL, NULL, a, digits);
+}
+
+int
+adh_strip_inclined_law (adh_ball *b, adh_ball *P1, adh_ball *P2,
+                        adh_strip_result *res, adh_strip *s,
+                        adh_strip_law law, void *data, const mpq_t a,
+                        int digits)
+{
+  mpq_t zero;
+  int st;
+  mpq_init (zero);
+  st = law == NULL
+    ? _adh_fail (ADH_ERANGE, "the loading law: none given")
+    : inclined (b, P1, P2, res, s, zero, law, data, a, digits);
+  mpq_clear (zero);
+  return st;
 }
 
 /* ---------------------------------------------------------------- */

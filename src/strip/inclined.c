@@ -29,6 +29,16 @@
    method; the Jacobian is computed at 64 bits (and reused: chord steps)
    while the residual is made at the working precision.
 
+   A general law P_1 = N(P_2) (inclined-law.c) changes one factor in
+   each system.  In (R) and (L) the increment at s carries its own time's
+   slope, (1 - i N'(P_2(s))) for (1 - iL), P_2(s) = S p(s) with p = 2
+   int_0^s sigma V the Chebyshev antiderivative (degree N + 1, its two top
+   terms by the recurrence at each node); the Jacobian gains the slope's
+   change with V through p, N'' by a difference of the law at 64 bits.
+   In the final state's resultant (L + i) Pi becomes N(P_2)/(2 S t^2) + i
+   Pi, P_2 = 2 S t^2 Pi.  So the increments use N' alone and the final
+   state N alone, and P_1 is each route's own: int N' dP_2 and N(P_2).
+
    The value is not a proof: inclined-api.c compares two collocations
    that differ in N, in the quadrature's step and in the precision. */
 
@@ -157,6 +167,9 @@ typedef struct
   mpfr_t *x, *F;
   rule r;
   mpfr_t *tab;                 /* T_k, [T_k], T_k' at node (i, j), or NULL */
+  _adh_incl_law *law;          /* NULL: P_1 = L P_2 */
+  mpfr_t S;                    /* the law's scale at p */
+  mpfr_t *Pa, *Pc;             /* with a law: (1 + u) V and p(s), N + 2 each */
 } colloc;
 
 /* The largest table of Chebyshev values kept (entries): N M 3N of them
@@ -169,13 +182,13 @@ typedef struct
   mpfr_t *Ts, *Dd, *Tp;        /* T_k(u), [T_k](u_i, u), T_k'(u) */
   mpfr_t *ts, *dd, *tp;        /* the node's: these, or c's table */
   mpfr_t s, u, Vs, bs, DD, E, bi, bsg, mag, ph, cs, sn, kr, ki, brr, bri,
-    er, t1, t2, ax, fx, one;
-  double *Tsd, *Ddd;
+    er, t1, t2, ax, fx, one, ell, lN, P2n, pv, lu, lt0, lt1, lh;
+  double *Tsd, *Ddd, *Qd, *Td;
 } scratch;
 
 #define SCR_FIELDS(c) c.s, c.u, c.Vs, c.bs, c.DD, c.E, c.bi, c.bsg, c.mag, \
     c.ph, c.cs, c.sn, c.kr, c.ki, c.brr, c.bri, c.er, c.t1, c.t2, c.ax, c.fx, \
-    c.one
+    c.one, c.ell, c.lN, c.P2n, c.pv, c.lu, c.lt0, c.lt1, c.lh
 
 static int
 scratch_init (scratch *w, long N, mpfr_prec_t p)
@@ -185,9 +198,12 @@ scratch_init (scratch *w, long N, mpfr_prec_t p)
   w->Tp = malloc ((size_t) N * sizeof *w->Tp);
   w->Tsd = malloc ((size_t) N * sizeof *w->Tsd);
   w->Ddd = malloc ((size_t) N * sizeof *w->Ddd);
-  if (!w->Ts || !w->Dd || !w->Tp || !w->Tsd || !w->Ddd)
+  w->Qd = malloc ((size_t) (N + 1) * sizeof *w->Qd);
+  w->Td = malloc ((size_t) (N + 2) * sizeof *w->Td);
+  if (!w->Ts || !w->Dd || !w->Tp || !w->Tsd || !w->Ddd || !w->Qd || !w->Td)
     {
       free (w->Ts), free (w->Dd), free (w->Tp), free (w->Tsd), free (w->Ddd);
+      free (w->Qd), free (w->Td);
       return ADH_ENOMEM;
     }
   for (long k = 0; k < N; k++)
@@ -204,6 +220,7 @@ scratch_clear (scratch *w, long N)
     mpfr_clears (w->Ts[k], w->Dd[k], w->Tp[k], (mpfr_ptr) 0);
   mpfr_clears (SCR_FIELDS ((*w)), (mpfr_ptr) 0);
   free (w->Ts), free (w->Dd), free (w->Tp), free (w->Tsd), free (w->Ddd);
+  free (w->Qd), free (w->Td);
 }
 
 /* T_k(u) and the divided differences [T_k](u_i, u) for k < N; with
@@ -255,7 +272,11 @@ colloc_clear (colloc *c)
       mpfr_clear (c->tab[k]);
   free (c->tab);
   free (c->ti), free (c->Ti), free (c->x), free (c->F);
-  mpfr_clears (c->tau, c->L, c->eps, (mpfr_ptr) 0);
+  mpfr_clears (c->tau, c->L, c->eps, c->S, (mpfr_ptr) 0);
+  if (c->Pa)
+    for (long k = 0; k < c->N + 2; k++)
+      mpfr_clears (c->Pa[k], c->Pc[k], (mpfr_ptr) 0);
+  free (c->Pa), free (c->Pc);
   rule_clear (&c->r);
 }
 
@@ -265,10 +286,13 @@ static int tab_make (colloc *c);
    rule of step 1/steps, all at p. */
 static int
 colloc_init (colloc *c, int sys, long N, mpfr_prec_t p, double steps,
-             const mpfr_t tau, const mpfr_t L, const mpfr_t eps)
+             const mpfr_t tau, const mpfr_t L, const mpfr_t eps,
+             _adh_incl_law *law)
 {
   mpfr_t u, pi;
   c->sys = sys;
+  c->law = law;
+  c->Pa = c->Pc = NULL;
   c->N = N;
   c->nx = sys == ADH_INCL_FINAL ? 4 * N : 2 * N;
   c->p = p;
@@ -282,7 +306,23 @@ colloc_init (colloc *c, int sys, long N, mpfr_prec_t p, double steps,
       free (c->ti), free (c->Ti), free (c->x), free (c->F);
       return ADH_ENOMEM;
     }
-  mpfr_inits2 (p, c->tau, c->L, c->eps, (mpfr_ptr) 0);
+  if (law)
+    {
+      c->Pa = malloc ((size_t) (N + 2) * sizeof *c->Pa);
+      c->Pc = malloc ((size_t) (N + 2) * sizeof *c->Pc);
+      if (!c->Pa || !c->Pc)
+        {
+          free (c->Pa), free (c->Pc);
+          free (c->ti), free (c->Ti), free (c->x), free (c->F);
+          rule_clear (&c->r);
+          return ADH_ENOMEM;
+        }
+      for (long k = 0; k < N + 2; k++)
+        mpfr_inits2 (p, c->Pa[k], c->Pc[k], (mpfr_ptr) 0);
+    }
+  mpfr_inits2 (p, c->tau, c->L, c->eps, c->S, (mpfr_ptr) 0);
+  if (law)
+    mpfr_set (c->S, law->S, MPFR_RNDN);
   mpfr_set (c->tau, tau, MPFR_RNDN);
   mpfr_set (c->L, L, MPFR_RNDN);
   mpfr_set (c->eps, eps, MPFR_RNDN);
@@ -383,14 +423,15 @@ dot (mpfr_t rop, mpfr_t *c, mpfr_t *T, long N, mpfr_t tmp)
     }
 }
 
-/* (kr, ki) = sign (1 - iL) mag e^(i ph) and the real part of its product
-   with (brr + i bri) into re (w->cs, w->sn hold cos, sin ph). */
+/* (kr, ki) = sign (1 - i ell) mag e^(i ph) and the real part of its
+   product with (brr + i bri) into re (w->cs, w->sn hold cos, sin ph);
+   ell = L, or the law's N' at the increment's own time. */
 static void
-kernel (scratch *w, const colloc *c, int sign, mpfr_t re)
+kernel (scratch *w, int sign, mpfr_t re)
 {
   mpfr_sin_cos (w->sn, w->cs, w->ph, MPFR_RNDN);
-  mpfr_fma (w->kr, c->L, w->sn, w->cs, MPFR_RNDN);
-  mpfr_fms (w->ki, c->L, w->cs, w->sn, MPFR_RNDN);
+  mpfr_fma (w->kr, w->ell, w->sn, w->cs, MPFR_RNDN);
+  mpfr_fms (w->ki, w->ell, w->cs, w->sn, MPFR_RNDN);
   mpfr_neg (w->ki, w->ki, MPFR_RNDN);
   mpfr_mul (w->kr, w->kr, w->mag, MPFR_RNDN);
   mpfr_mul (w->ki, w->ki, w->mag, MPFR_RNDN);
@@ -410,6 +451,131 @@ kernel_im (const scratch *w)
 {
   return mpfr_get_d (w->kr, MPFR_RNDN) * mpfr_get_d (w->bri, MPFR_RNDN)
     + mpfr_get_d (w->ki, MPFR_RNDN) * mpfr_get_d (w->brr, MPFR_RNDN);
+}
+
+/* d/d ell of the same real part, Re(-i Z) = Im Z for Z the product
+   without its (1 - i ell), in double. */
+static double
+kernel_imz (const scratch *w, int sign)
+{
+  double m = mpfr_get_d (w->mag, MPFR_RNDN);
+  return sign * m * (mpfr_get_d (w->sn, MPFR_RNDN)
+                     * mpfr_get_d (w->brr, MPFR_RNDN)
+                     + mpfr_get_d (w->cs, MPFR_RNDN)
+                     * mpfr_get_d (w->bri, MPFR_RNDN));
+}
+
+/* ---------------------------------------------------------------- */
+/* A general law: the load p(s) = 2 int_0^s sigma V = P_2(A s)/S at
+   each node, where the law is called.                               */
+
+/* c->Pc = the Chebyshev coefficients of p (degree N + 1, in u = 2s - 1)
+   from V's: p = (1/2) int_-1^u (1 + u) V, with (1 + u) T_k = T_k +
+   (T_k+1 + T_|k-1|)/2 and int T_k = T_k+1/(2(k+1)) - T_k-1/(2(k-1)),
+   the constant making p(-1) = 0.  *p1 = p(1) = G in double. */
+static void
+load_coefs (colloc *c, double *p1)
+{
+  long N = c->N;
+  mpfr_t *a = c->Pa, *b = c->Pc, *V = c->x;
+  for (long k = 0; k < N + 2; k++)
+    mpfr_set_zero (a[k], 1);
+  for (long k = 0; k < N; k++)
+    {
+      mpfr_add (a[k], a[k], V[k], MPFR_RNDN);
+      mpfr_div_2ui (b[0], V[k], 1, MPFR_RNDN);
+      mpfr_add (a[k + 1], a[k + 1], b[0], MPFR_RNDN);
+      mpfr_add (a[k ? k - 1 : 1], a[k ? k - 1 : 1], b[0], MPFR_RNDN);
+    }
+  /* b_1 = a_0 - a_2/2, b_k = (a_k-1 - a_k+1)/(2k), a_N+1 = 0 */
+  mpfr_div_2ui (b[1], a[2], 1, MPFR_RNDN);
+  mpfr_sub (b[1], a[0], b[1], MPFR_RNDN);
+  for (long k = 2; k < N + 2; k++)
+    {
+      mpfr_sub (b[k], a[k - 1], a[k + 1 < N + 2 ? k + 1 : N + 1], MPFR_RNDN);
+      mpfr_div_ui (b[k], b[k], (unsigned long) (2 * k), MPFR_RNDN);
+    }
+  mpfr_set_zero (b[0], 1);
+  for (long k = 1; k < N + 2; k++)
+    if (k % 2)
+      mpfr_add (b[0], b[0], b[k], MPFR_RNDN);
+    else
+      mpfr_sub (b[0], b[0], b[k], MPFR_RNDN);
+  for (long k = 0; k < N + 2; k++)
+    mpfr_div_2ui (b[k], b[k], 1, MPFR_RNDN);
+  *p1 = 0;
+  for (long k = 0; k < N + 2; k++)
+    *p1 += mpfr_get_d (b[k], MPFR_RNDN);
+}
+
+/* w->pv = p(s) at the node (w->s, and T_k(u) for k < N in w->ts): the
+   two top terms by the recurrence. */
+static void
+load_at (scratch *w, const colloc *c)
+{
+  long N = c->N;
+  mpfr_mul_2ui (w->lu, w->s, 1, MPFR_RNDN);
+  mpfr_sub_ui (w->lu, w->lu, 1, MPFR_RNDN);
+  dot (w->pv, c->Pc, w->ts, N, w->lh);
+  /* lt0 = T_N, lt1 = T_N+1 */
+  if (N == 1)
+    mpfr_set (w->lt0, w->lu, MPFR_RNDN);
+  else
+    {
+      mpfr_mul (w->lt0, w->lu, w->ts[N - 1], MPFR_RNDN);
+      mpfr_mul_2ui (w->lt0, w->lt0, 1, MPFR_RNDN);
+      mpfr_sub (w->lt0, w->lt0, w->ts[N - 2], MPFR_RNDN);
+    }
+  mpfr_mul (w->lt1, w->lu, w->lt0, MPFR_RNDN);
+  mpfr_mul_2ui (w->lt1, w->lt1, 1, MPFR_RNDN);
+  mpfr_sub (w->lt1, w->lt1, w->ts[N - 1], MPFR_RNDN);
+  mpfr_fma (w->pv, c->Pc[N], w->lt0, w->pv, MPFR_RNDN);
+  mpfr_fma (w->pv, c->Pc[N + 1], w->lt1, w->pv, MPFR_RNDN);
+}
+
+/* The law at P_2 = S x: w->lN, w->ell = N, N'; with track, the largest
+   |N'| of the path kept. */
+static int
+law_node (scratch *w, colloc *c, const mpfr_t x, int track)
+{
+  _adh_incl_law *l = c->law;
+  int st;
+  mpfr_mul (w->P2n, c->S, x, MPFR_RNDN);
+  if ((st = _adh_incl_law_at (w->lN, w->ell, w->P2n, l)) != ADH_OK)
+    return st;
+  if (track)
+    {
+      double d = fabs (mpfr_get_d (w->ell, MPFR_RNDN));
+      if (d >= l->worst)
+        {
+          l->worst = d;
+          mpfr_set (l->at, w->P2n, MPFR_RNDN);
+          /* at the law's precision, which judges its rounding */
+          mpfr_set_prec (l->wdN, mpfr_get_prec (w->ell));
+          mpfr_abs (l->wdN, w->ell, MPFR_RNDN);
+        }
+    }
+  return ADH_OK;
+}
+
+/* Q[k] = d p(s)/dV_k = (1/2) int_-1^u (1 + u) T_k for k < N, in double,
+   from A_j = int_-1^u T_j (T up to N + 1 in w->Td). */
+static void
+load_basis_d (scratch *w, long N, double u)
+{
+  double *T = w->Td, *Q = w->Qd, A[3];
+  T[0] = 1, T[1] = u;
+  for (long k = 2; k < N + 2; k++)
+    T[k] = 2 * u * T[k - 1] - T[k - 2];
+#define A_OF(j) ((j) == 0 ? u + 1 : (j) == 1 ? (T[2] - 1) / 4 \
+                 : (T[(j) + 1] / ((j) + 1) - T[(j) - 1] / ((j) - 1)) / 2 \
+                 - ((j) % 2 ? 1.0 : -1.0) * (1.0 / ((j) + 1) - 1.0 / ((j) - 1)) / 2)
+  for (long k = 0; k < N; k++)
+    {
+      A[0] = A_OF (k), A[1] = A_OF (k + 1), A[2] = A_OF (k ? k - 1 : 1);
+      Q[k] = (A[0] + (A[1] + A[2]) / 2) / 2;
+    }
+#undef A_OF
 }
 
 /* The Jacobian's share of node (i, j), in double: rows R and L of J
@@ -448,14 +614,22 @@ eval_increments (colloc *c, double *J)
   long N = c->N, n2 = 2 * N;
   mpfr_t *V = c->x, *B = c->x + N;
   scratch w;
+  double p1 = 0;
   int st = scratch_init (&w, N, c->p);
   if (st != ADH_OK)
     return st;
   if (J)
     memset (J, 0, (size_t) (n2 * n2) * sizeof *J);
+  mpfr_set (w.ell, c->L, MPFR_RNDN);
+  if (c->law)
+    {
+      load_coefs (c, &p1);
+      c->law->worst = 0;
+    }
   for (long i = 0; i < N; i++)
     {
       mpfr_t *Ti = c->Ti + i * N, accR, accL, et;
+      double nd = 0, imzR = 0;
       jac_node jn;
       double *rowR = J ? J + i * n2 : NULL, *rowL = J ? J + (N + i) * n2 : NULL;
       mpfr_inits2 (c->p, accR, accL, et, (mpfr_ptr) 0);
@@ -483,6 +657,27 @@ eval_increments (colloc *c, double *J)
               st = ADH_EPREC;       /* b(s) not increasing: no solution here */
               break;
             }
+          if (c->law)
+            {
+              /* the increment at s carries N'(P_2(s)); the Jacobian its
+                 change with V through P_2 (N'' by a difference at a step
+                 far above 64 bits' noise, far below p's variation) */
+              load_at (&w, c);
+              if ((st = law_node (&w, c, w.pv, 1)) != ADH_OK)
+                break;
+              if (J)
+                {
+                  double H = ldexp (p1 > 0 ? p1 : 1, -20);
+                  mpfr_set (w.lh, w.ell, MPFR_RNDN);
+                  mpfr_add_d (w.pv, w.pv, H, MPFR_RNDN);
+                  if ((st = law_node (&w, c, w.pv, 0)) != ADH_OK)
+                    break;
+                  nd = (mpfr_get_d (w.ell, MPFR_RNDN)
+                        - mpfr_get_d (w.lh, MPFR_RNDN)) / H;
+                  mpfr_set (w.ell, w.lh, MPFR_RNDN);
+                  load_basis_d (&w, N, 2 * mpfr_get_d (w.s, MPFR_RNDN) - 1);
+                }
+            }
           /* f = weight sigma V(s) */
           mpfr_mul (w.fx, c->r.wt[j], sg, MPFR_RNDN);
           mpfr_mul (w.t2, w.fx, w.Vs, MPFR_RNDN);
@@ -509,8 +704,10 @@ eval_increments (colloc *c, double *J)
           mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
           mpfr_sub (w.bri, w.bri, w.bi, MPFR_RNDN);
           mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
-          kernel (&w, c, 1, w.er);
+          kernel (&w, 1, w.er);
           mpfr_fma (accR, w.t2, w.er, accR, MPFR_RNDN);
+          if (J && c->law)
+            imzR = kernel_imz (&w, 1);
           if (J)
             {
               jn.f = mpfr_get_d (w.t2, MPFR_RNDN);
@@ -546,7 +743,7 @@ eval_increments (colloc *c, double *J)
           mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
           mpfr_add_ui (w.bri, w.bri, 1, MPFR_RNDN);
           mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
-          kernel (&w, c, -1, w.er);
+          kernel (&w, -1, w.er);
           mpfr_mul (w.t2, w.fx, w.Vs, MPFR_RNDN);
           mpfr_fma (accL, w.t2, w.er, accL, MPFR_RNDN);
           if (J)
@@ -561,6 +758,15 @@ eval_increments (colloc *c, double *J)
                   w.Ddd[k] = mpfr_get_d (w.dd[k], MPFR_RNDN);
                 }
               jac_add (rowR, rowL, &jn, &w, N);
+              if (c->law)
+                {
+                  double fR = jn.f * imzR * nd, fL = jn.f * kernel_imz (&w, -1) * nd;
+                  for (long k = 0; k < N; k++)
+                    {
+                      rowR[k] += fR * w.Qd[k];
+                      rowL[k] += fL * w.Qd[k];
+                    }
+                }
             }
         }
       mpfr_sub (c->F[i], accR, w.bi, MPFR_RNDN);
@@ -637,9 +843,12 @@ eval_final (colloc *c, double *J)
   Tpi = mpfr_get_d (T, MPFR_RNDN) / mpfr_get_d (pi, MPFR_RNDN);
   if (J)
     memset (J, 0, (size_t) (c->nx * c->nx) * sizeof *J);
+  if (c->law)
+    c->law->worst = 0;
   for (long i = 0; i < N && st == ADH_OK; i++)
     {
       mpfr_t *Ti = c->Ti + i * N;
+      double Ld = mpfr_get_d (c->L, MPFR_RNDN);
       mpfr_set_zero (J1r, 1), mpfr_set_zero (J1i, 1);
       mpfr_set_zero (J2r, 1), mpfr_set_zero (J2i, 1);
       mpfr_mul (et, c->eps, c->ti[i], MPFR_RNDN);
@@ -727,8 +936,21 @@ eval_final (colloc *c, double *J)
         }
       if (st != ADH_OK)
         break;
-      /* (L + i) Pi */
-      mpfr_mul (zr, c->L, Pi, MPFR_RNDN);
+      /* (L + i) Pi; with a law N(P_2)/(2 S t^2) + i Pi, P_2 = 2 S t^2 Pi
+         (and L = N' in the Jacobian) */
+      if (c->law)
+        {
+          mpfr_sqr (w.t2, c->ti[i], MPFR_RNDN);
+          mpfr_mul_2ui (w.t2, w.t2, 1, MPFR_RNDN);
+          mpfr_mul (w.t1, w.t2, c->S, MPFR_RNDN);      /* 2 S t^2 */
+          mpfr_mul (w.t2, w.t2, Pi, MPFR_RNDN);        /* P_2/S */
+          if ((st = law_node (&w, c, w.t2, 1)) != ADH_OK)
+            break;
+          mpfr_div (zr, w.lN, w.t1, MPFR_RNDN);
+          Ld = mpfr_get_d (w.ell, MPFR_RNDN);
+        }
+      else
+        mpfr_mul (zr, c->L, Pi, MPFR_RNDN);
       mpfr_set (zi, Pi, MPFR_RNDN);
       /* S1 = J1 + eps t (pi/T) (L + i) Pi */
       mpfr_mul (w.t1, et, pi, MPFR_RNDN);
@@ -758,7 +980,6 @@ eval_final (colloc *c, double *J)
         {
           /* d/dPi: S1 eps t (pi/T) (L + i), S2 -(L + i) br */
           long n = c->nx;
-          double Ld = mpfr_get_d (c->L, MPFR_RNDN);
           double e1 = mpfr_get_d (et, MPFR_RNDN) / Tpi;
           double br = 1 + mpfr_get_d (et, MPFR_RNDN) * mpfr_get_d (c->tau, MPFR_RNDN)
             * (mpfr_get_d (w.bi, MPFR_RNDN) + 1) / 2;
@@ -1001,8 +1222,9 @@ solve_lo (colloc *c, double *J, long *piv, double *d, const double *hp,
   mpfr_t e;
   int st;
   start (c, hp);
-  if (newton_lo (c, J, piv, d) == ADH_OK)
-    return ADH_OK;
+  /* a law that fails stops everything: no smaller mu a would help */
+  if ((st = newton_lo (c, J, piv, d)) == ADH_OK || st == ADH_INCL_LAW_FAILED)
+    return st;
   if (depth == 0)
     return ADH_EPREC;
   mpfr_init2 (e, c->p);
@@ -1050,10 +1272,54 @@ moment (mpfr_t rop, long k, mpfr_t t)
   mpfr_div_2ui (rop, rop, 2, MPFR_RNDN);
 }
 
+/* law->P1 by c's own route at its solution, G = p(1): the increments'
+   2 int_0^1 N'(P_2(s)) s V(s) ds on c's rule (the law's N never
+   called), the final state's N(S G)/S. */
+static int
+law_P1 (colloc *c, const mpfr_t G)
+{
+  _adh_incl_law *l = c->law;
+  long N = c->N;
+  double p1;
+  scratch w;
+  int st = scratch_init (&w, N, c->p);
+  if (st != ADH_OK)
+    return st;
+  mpfr_set_prec (l->P1, c->p);
+  if (c->sys == ADH_INCL_FINAL)
+    {
+      if ((st = law_node (&w, c, G, 1)) == ADH_OK)
+        mpfr_div (l->P1, w.lN, c->S, MPFR_RNDN);
+    }
+  else
+    {
+      load_coefs (c, &p1);
+      mpfr_set_zero (l->P1, 1);
+      for (long j = 0; j < c->r.M; j++)
+        {
+          mpfr_set (w.s, c->r.sg[j], MPFR_RNDN);
+          mpfr_mul_2ui (w.u, w.s, 1, MPFR_RNDN);
+          mpfr_sub_ui (w.u, w.u, 1, MPFR_RNDN);
+          cheb_at (&w, N, w.u, w.u, 0);
+          w.ts = w.Ts;
+          load_at (&w, c);
+          if ((st = law_node (&w, c, w.pv, 1)) != ADH_OK)
+            break;
+          dot (w.Vs, c->x, w.ts, N, w.t1);
+          mpfr_mul (w.t1, w.Vs, w.s, MPFR_RNDN);
+          mpfr_mul (w.t1, w.t1, c->r.wt[j], MPFR_RNDN);
+          mpfr_fma (l->P1, w.t1, w.ell, l->P1, MPFR_RNDN);
+        }
+      mpfr_mul_2ui (l->P1, l->P1, 1, MPFR_RNDN);
+    }
+  scratch_clear (&w, N);
+  return st;
+}
+
 int
 _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
                   const mpfr_t eps, const double *hp, int sys, long N,
-                  double steps, mpfr_prec_t p)
+                  double steps, mpfr_prec_t p, _adh_incl_law *law)
 {
   colloc lo, hi;
   long n2 = (sys == ADH_INCL_FINAL ? 4 : 2) * N, *piv = malloc ((size_t) n2 * sizeof *piv);
@@ -1063,14 +1329,15 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
 
   if (piv && J && d
       && (st = colloc_init (&lo, sys, N, JAC_PREC, jac_steps (sys, N), tau,
-                            L, eps)) == ADH_OK)
+                            L, eps, law)) == ADH_OK)
     {
       /* halvings of mu a before giving up: a few (the final state's
          Jacobian costs N + 1 residuals; where it fails, the increments
          stand alone) */
       st = solve_lo (&lo, J, piv, d, hp, sys == ADH_INCL_FINAL ? 2 : 3);
       if (st == ADH_OK
-          && (st = colloc_init (&hi, sys, N, p, steps, tau, L, eps)) == ADH_OK)
+          && (st = colloc_init (&hi, sys, N, p, steps, tau, L, eps,
+                                law)) == ADH_OK)
         {
           int it;
           for (long k = 0; k < n2; k++)
@@ -1117,6 +1384,8 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
                   }
               mpfr_mul_2ui (G, G, 1, MPFR_RNDN);
               mpfr_clears (t, m, (mpfr_ptr) 0);
+              if (law)
+                st = law_P1 (&hi, G);
             }
           colloc_clear (&hi);
         }
