@@ -268,6 +268,39 @@ def value(q, n, nu=None, kappa=None, tau=None, plane="strain", prec=53,
         return mpmath.mpf((man, exp))
 
 
+# The status a law returns when the Python callable raised (any nonzero
+# value is the law's own to choose; the library returns it as it is).
+_LAW_RAISED = 100
+
+
+def _set_fr(rop, v, name):
+    """rop (an mpfr_t of the library) = v, rounded to its precision once:
+    a float as the binary value it is (a NaN or an infinity too, which
+    the library then refuses), anything exact through its Fraction."""
+    if isinstance(v, float):
+        _lib.mpfr.mpfr_set_d(rop, v, 0)
+        return
+    if isinstance(v, bool) or not isinstance(
+            v, (int, fractions.Fraction, decimal.Decimal, str)):
+        raise TypeError("the law's %s must be a number, not a %s"
+                        % (name, type(v).__name__))
+    if isinstance(v, decimal.Decimal) and not v.is_finite():
+        _lib.mpfr.mpfr_set_d(rop, float(v), 0)
+        return
+    q = fractions.Fraction(v)
+    num, den = q.numerator, q.denominator
+    # num and den exactly at their bit lengths, one rounding in the division
+    a = lib.adh_fr_new(max(abs(num).bit_length(), 2))
+    b = lib.adh_fr_new(max(den.bit_length(), 2))
+    try:
+        _lib.mpfr.mpfr_set_str(a, ("%x" % num).encode(), 16, 0)
+        _lib.mpfr.mpfr_set_str(b, ("%x" % den).encode(), 16, 0)
+        _lib.mpfr.mpfr_div(rop, a, b, 0)
+    finally:
+        lib.adh_fr_free(a)
+        lib.adh_fr_free(b)
+
+
 def _mantissa_exponent(x):
     """x = man 2^exp exactly (MPFR's binary digits)."""
     if _lib.mpfr.mpfr_zero_p(x):
@@ -434,6 +467,55 @@ class Strip:
         out["b"] = bb.decimal(digits)
         out["P1"] = (b1.decimal(digits) if fractions.Fraction(str(L)) != 0
                      else decimal.Decimal(0))
+        out["P2"] = b2.decimal(digits)
+        return out
+
+    def inclined_law(self, a, law, digits=16):
+        """The inclined load under a general loading law P1 = N(P2)
+        (adh_strip_inclined_law): law(P2) is called with P2 as an exact
+        fractions.Fraction (the library's binary value, in the units of
+        the load) and returns (N, dN), N(P2) and its derivative, as
+        exact numbers (int, Fraction, Decimal, str) or floats (taken as
+        the binary values they are: the two routes then agree to about
+        16 digits at most).  N(0) must be 0 and |N'| at most 3/10 along
+        the path; the library checks both.  An exception in law stops
+        the computation: it is raised again with the library's message
+        (the P2 where it happened), chained.  A dict as inclined's."""
+        x = _Rational(a, "a")
+        digits = _int(digits, "digits")
+        if not callable(law):
+            raise TypeError("adhcoef: law must be a callable P2 -> (N, dN)")
+        caught = []
+
+        def trampoline(N, dN, P2, data):
+            try:
+                man, exp = _mantissa_exponent(P2)
+                v = law(fractions.Fraction(man) * fractions.Fraction(2) ** exp)
+                n, dn = v
+                _set_fr(N, n, "N")
+                _set_fr(dN, dn, "dN")
+                return 0
+            except BaseException as e:  # noqa: B902 -- carried back
+                caught.append(e)
+                return _LAW_RAISED
+
+        fn = _lib.LAW_FN(trampoline)
+        bb, b1, b2 = _Ball(), _Ball(), _Ball()
+        r = lib.adh_strip_result_new()
+        try:
+            st = lib.adh_strip_inclined_law(bb.p, b1.p, b2.p, r, self.p, fn,
+                                            None, x.p, digits)
+            if st != _lib.ADH_OK:
+                if caught:
+                    msg = lib.adh_message().decode()
+                    raise ValueError("adhcoef: %s: %s: %s" % (
+                        msg, type(caught[0]).__name__, caught[0])) from caught[0]
+                _raise(st)
+            out = self._result(r, digits)
+        finally:
+            lib.adh_strip_result_free(r)
+        out["b"] = bb.decimal(digits)
+        out["P1"] = b1.decimal(digits)
         out["P2"] = b2.decimal(digits)
         return out
 

@@ -111,6 +111,9 @@ L = ctypes.c_long
 D = ctypes.POINTER(ctypes.c_double)
 IP = ctypes.POINTER(ctypes.c_int)
 ROW_STR_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p)
+# adh_strip_law: (mpfr_t N, mpfr_t dN, const mpfr_t P2, void *data)
+LAW_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p,
+                          ctypes.c_void_p, ctypes.c_void_p)
 
 
 def _sig(f, res, *args):
@@ -158,6 +161,8 @@ for name, res, args in [
         ("adh_strip_check_inclined", I, [P, P, P, I]),
         ("adh_strip_solve_inclined", I, [P, P, P, P, P, P, I]),
         ("adh_strip_check_solve_inclined", I, [P, P, P, I]),
+        ("adh_strip_inclined_law", I, [P, P, P, P, P, LAW_FN, P, P, I]),
+        ("adh_strip_check_inclined_law", I, [P, LAW_FN, P, P, I]),
         ("adh_strip_check_load", I, [P, P, I]),
         ("adh_strip_check_solve", I, [P, I, P, I]),
         ("adh_strip_check_order", I, [L]),
@@ -179,3 +184,7 @@ _sig(mpfr.mpfr_get_str, ctypes.c_void_p, S, ctypes.POINTER(ctypes.c_long),
 _sig(mpfr.mpfr_free_str, None, ctypes.c_void_p)
 _sig(mpfr.mpfr_zero_p, I, P)
 _sig(mpfr.mpfr_get_d, ctypes.c_double, P, I)
+_sig(mpfr.mpfr_set_str, I, P, S, I, I)
+_sig(mpfr.mpfr_set_d, I, P, ctypes.c_double, I)
+_sig(mpfr.mpfr_div, I, P, P, P, I)
+_sig(mpfr.mpfr_get_prec, L, P)

@@ -327,7 +327,42 @@ def test_inclined():
         raise AssertionError("L = 2 accepted")
 
 
-for t in (test_inclined, test_values, test_exact, test_value, test_constants, test_errors,
+def test_inclined_law():
+    """A general loading law: a linear one gives the proportional digits;
+    each bad law gets the library's one message (N(0) != 0, |N'| beyond
+    3/10 at 0 and on the path, an exception in the law, chained, a NaN)."""
+    F = fractions.Fraction
+    s = adhcoef.Strip(nu="1/3", E=1, R=1, model="halfplane")
+    r = s.inclined_law(1, lambda P: (F(1, 10) * P, F(1, 10)), 10)
+    p = s.inclined(1, "1/10", 10)
+    assert (r["b"], r["P1"], r["P2"]) == (p["b"], p["P1"], p["P2"]), (r, p)
+    assert r["basis"] == "two routes"
+
+    def bad(P):
+        raise ZeroDivisionError("no law here")
+    for law, words in (
+            (lambda P: (P / 10 + 1, F(1, 10)), "N(0) = 1, not 0"),
+            (lambda P: (P / 2, F(1, 2)), "N'(P2) = 0.5 at P2 = 0"),
+            (lambda P: (P / 5 + P * P / 10, F(1, 5) + P / 5),
+             "beyond the range checked (|N'| <= 3/10"),
+            (bad, "the loading law failed at P2 = 0 (its status 100): "
+                  "ZeroDivisionError: no law here"),
+            (lambda P: (float("nan"), 0.1) if P else (0, 0.1),
+             "the loading law returned NaN at P2 = ")):
+        try:
+            s.inclined_law(1, law, 8)
+        except ValueError as e:
+            if words not in str(e) or "\n" in str(e):
+                fail("inclined_law: %r, expected %r" % (str(e), words))
+            if law is bad and not isinstance(e.__cause__, ZeroDivisionError):
+                fail("inclined_law: the law's exception not chained")
+        except Exception as e:
+            fail("inclined_law: expected ValueError, got %r" % e)
+        else:
+            fail("inclined_law: %r accepted" % words)
+
+
+for t in (test_inclined, test_inclined_law, test_values, test_exact, test_value, test_constants, test_errors,
           test_load_stress, test_approach):
     t()
 print("%s: %d failure(s)" % ("FAIL" if failures else "ok", failures))
