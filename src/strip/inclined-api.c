@@ -147,7 +147,10 @@ halfplane (adh_ball *beta, adh_ball *G, const adh_material *m,
   if (adh_material_tau_is_zero (m))
     {
       /* tau = 0: the kernel is even in x, so b = a and G = 1 (Hertz)
-         exactly, whatever L; the final state's (2.7) is then singular */
+         exactly, whatever L; the final state's (2.7) is then singular.
+         At p0 bits: results() multiplies at G's precision */
+      mpfr_set_prec (beta->mid, p0);
+      mpfr_set_prec (G->mid, p0);
       adh_ball_set_si (beta, 1);
       adh_ball_set_si (G, 1);
       free (buf);

@@ -124,6 +124,13 @@ check_tau_zero (void)
   incl r = inclined (s, "3/10", "1", D), q = inclined (p, "3/10", "1", D);
   same ("tau = 0: b = a", r.b, "1.000000000000000e+00");
   {
+    /* beyond the 19 digits of a 64-bit ball: the exact shortcut at the
+       precision asked */
+    incl t = inclined (s, "3/10", "1", 25);
+    same ("tau = 0 at 25 digits: b = a", t.b,
+          "1.000000000000000000000000e+00");
+  }
+  {
     /* the shortcut at tau = 0 against the two routes just beside it
        (nu = 0.4999, tau = 8e-5): b and P2 within O(tau) of b = a and of
        the tau = 0 load, b < a (the shear pulls the right end in) */
