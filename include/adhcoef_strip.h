@@ -335,8 +335,9 @@ typedef int (*adh_strip_law) (mpfr_t N, mpfr_t dN, const mpfr_t P2,
    P2).  A linear law N = L P_2 gives the digits of adh_strip_inclined.
    Beside adh_strip_inclined's statuses, ADH_ERANGE when N(0) != 0
    exactly (no shear without contact), when |N'(P_2)| >
-   ADH_STRIP_SHEAR_LIMIT at a node of the solution's loading path, or
-   when the law returns a NaN or an infinity; the law's own nonzero
+   ADH_STRIP_SHEAR_LIMIT at a node of the solution's loading path (or,
+   where no solution is found, at the half-plane's estimate of the load
+   reached), or when the law returns a NaN or an infinity; the law's own nonzero
    value when it fails; each with adh_message naming the P_2 at fault. */
 int adh_strip_inclined_law (adh_ball *b, adh_ball *P1, adh_ball *P2,
                             adh_strip_result *res, adh_strip *s,

@@ -412,9 +412,11 @@ law_tau_zero (adh_ball *P1s, const adh_ball *S, _adh_incl_law *law)
 
 /* Newton's start for a law: the half-plane's constant solution at the
    secant slope N(P)/P of the law, P the half-plane's load at N'(0) (the
-   mean of N' over the path, which a constant solution stands for). */
+   mean of N' over the path, which a constant solution stands for); P
+   and N'(P) into eP, edN, for a refusal where no solution is found. */
 static int
-law_start (mpfr_t Ls, _adh_incl_law *law, const adh_material *m, int D)
+law_start (mpfr_t Ls, mpfr_t eP, mpfr_t edN, _adh_incl_law *law,
+           const adh_material *m, int D)
 {
   mpfr_t N, dN, x, tau, b, G, e;
   int st;
@@ -432,6 +434,8 @@ law_start (mpfr_t Ls, _adh_incl_law *law, const adh_material *m, int D)
   mpfr_mul (x, G, law->S, MPFR_RNDN);
   if ((st = _adh_incl_law_at (N, dN, x, law)) != ADH_OK)
     goto out;
+  mpfr_set (eP, x, MPFR_RNDN);
+  mpfr_set (edN, dN, MPFR_RNDN);
   mpfr_div (Ls, N, x, MPFR_RNDN);
   if (!mpfr_number_p (Ls) || mpfr_cmp_d (Ls, 0.3) > 0)
     mpfr_set_d (Ls, mpfr_number_p (Ls) ? 0.3 : 0, MPFR_RNDN);
@@ -451,7 +455,7 @@ inclined (adh_ball *b, adh_ball *P1, adh_ball *P2, adh_strip_result *res,
   adh_strip_result dummy;
   adh_ball beta, G, P1s, S;
   _adh_incl_law lw, *law = f ? &lw : NULL;
-  mpfr_t Lf;
+  mpfr_t Lf, eP, edN;
   long degree = 0;
   int st, reach = digits, D = digits, routes2 = 0;
   int hp = s->model == ADH_STRIP_HALFPLANE;
@@ -470,6 +474,8 @@ inclined (adh_ball *b, adh_ball *P1, adh_ball *P2, adh_strip_result *res,
   adh_ball_init (&P1s, 64);
   adh_ball_init (&S, 64);
   mpfr_init2 (Lf, adh_target_bits_for_digits (D + 4) + 96);
+  mpfr_inits2 (64, eP, edN, (mpfr_ptr) 0);
+  mpfr_set_zero (eP, 1), mpfr_set_zero (edN, 1);
   if (law)
     {
       /* the law is dimensional: P_2 = S p, S = m a^2/(2R) */
@@ -478,7 +484,7 @@ inclined (adh_ball *b, adh_ball *P1, adh_ball *P2, adh_strip_result *res,
       mpfr_inits2 (ps, lw.S, lw.P1, lw.at, lw.wdN, (mpfr_ptr) 0);
       _adh_strip_scale (&S, s, a, ps);
       mpfr_set (lw.S, S.mid, MPFR_RNDN);
-      st = hp && tau0 ? ADH_OK : law_start (Lf, law, &s->mat, D + 8);
+      st = hp && tau0 ? ADH_OK : law_start (Lf, eP, edN, law, &s->mat, D + 8);
     }
   else
     mpfr_set_q (Lf, L, MPFR_RNDN);
@@ -521,8 +527,14 @@ inclined (adh_ball *b, adh_ball *P1, adh_ball *P2, adh_strip_result *res,
   adh_ball_clear (&P1s);
   adh_ball_clear (&S);
   mpfr_clear (Lf);
+  /* no solution, and the law already too steep where the load is about
+     to be: that is what to say */
+  if (law && st == ADH_EPREC
+      && _adh_incl_law_slope (&lw, edN, eP) == ADH_INCL_LAW_FAILED)
+    st = ADH_INCL_LAW_FAILED;
   if (law)
     mpfr_clears (lw.S, lw.P1, lw.at, lw.wdN, (mpfr_ptr) 0);
+  mpfr_clears (eP, edN, (mpfr_ptr) 0);
   if (st == ADH_OK)
     {
       res->digits = digits;
