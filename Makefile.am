@@ -145,8 +145,10 @@ check_PROGRAMS += tests/strip/t-approach
 tests_strip_t_approach_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-ref
 tests_strip_t_ref_LDADD = $(TESTLIBS)
-check_PROGRAMS += tests/strip/t-inclined tests/strip/t-ref-inclined
+check_PROGRAMS += tests/strip/t-inclined tests/strip/t-ref-inclined \
+  tests/strip/t-inclined-law
 tests_strip_t_inclined_LDADD = $(TESTLIBS)
+tests_strip_t_inclined_law_LDADD = $(TESTLIBS)
 tests_strip_t_ref_inclined_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
@@ -402,7 +404,8 @@ EXTRA_DIST += tests/strip/ref/refsolver.py tests/strip/ref/ref_stress.py \
   tests/strip/ref/ref_stress.txt tests/strip/ref/ref_volterra.py \
   tests/strip/ref/ref_volterra.txt tests/strip/ref/ref_inclined.py \
   tests/strip/ref/inclinedlib.py tests/strip/ref/approachlib.py \
-  tests/strip/ref/ref_inclined.txt
+  tests/strip/ref/ref_inclined.txt tests/strip/ref/ref_inclined_law.py \
+  tests/strip/ref/ref_inclined_law.txt
 # The README's synopses are the commands' --help (tests/dist/t-readme-help.sh).
 CLI_TESTS += tests/dist/t-readme-help.sh
 # Every path a comment, document or build file names exists
