@@ -47,7 +47,7 @@ STRIP_SOURCES = src/strip/impl.h src/strip/balls.c src/strip/ts-nodes.c src/stri
   src/strip/series-route.c src/strip/quantity.c src/strip/result.c \
   src/strip/stress-api.c src/strip/solve.c src/strip/approach-constants.c src/strip/approach.c \
   src/strip/inclined-hp.c src/strip/inclined.c src/strip/inclined-api.c \
-  src/strip/inclined-stress.c
+  src/strip/inclined-stress.c src/strip/inclined-law.c
 # The long-double superposition solver (adhcoef_solver.h).
 SOLVER_SOURCES = src/solver/impl.h src/solver/solver.c \
   src/solver/solver-punch.c src/solver/solver-kernel.c \
@@ -146,9 +146,10 @@ tests_strip_t_approach_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-ref
 tests_strip_t_ref_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-inclined tests/strip/t-ref-inclined \
-  tests/strip/t-stress-inclined
+  tests/strip/t-stress-inclined tests/strip/t-inclined-law
 tests_strip_t_inclined_LDADD = $(TESTLIBS)
 tests_strip_t_stress_inclined_LDADD = $(TESTLIBS)
+tests_strip_t_inclined_law_LDADD = $(TESTLIBS)
 tests_strip_t_ref_inclined_LDADD = $(TESTLIBS)
 tests_core_t_engine_api_CFLAGS = $(AM_CFLAGS) -pthread
 tests_core_t_engine_api_LDADD = $(TESTLIBS) -lpthread
@@ -404,7 +405,8 @@ EXTRA_DIST += tests/strip/ref/refsolver.py tests/strip/ref/ref_stress.py \
   tests/strip/ref/ref_stress.txt tests/strip/ref/ref_volterra.py \
   tests/strip/ref/ref_volterra.txt tests/strip/ref/ref_inclined.py \
   tests/strip/ref/inclinedlib.py tests/strip/ref/approachlib.py \
-  tests/strip/ref/ref_inclined.txt
+  tests/strip/ref/ref_inclined.txt tests/strip/ref/ref_inclined_law.py \
+  tests/strip/ref/ref_inclined_law.txt
 # The README's synopses are the commands' --help (tests/dist/t-readme-help.sh).
 CLI_TESTS += tests/dist/t-readme-help.sh
 # Every path a comment, document or build file names exists
