@@ -14,7 +14,7 @@
 # (1000, 100) <= 1.5, (10000, 1000) <= 0.6, (1000, 10000) <= 0.9,
 # (1000000, 100) <= 0.6.  Then bench/solver (the strip load by
 # superposition, a/h = 0.1, 1, 2, target 5 s), the inclined load (load
-# --shear: the half-plane, (1.4) at a/h = 0.1 and 0.25) and bench/gamma0 (gamma_0
+# --shear: the half-plane, (1.4) at a/h = 0.1 and 0.25; stress --shear) and bench/gamma0 (gamma_0
 # to 10^5 digits, term by term against blocks), when built.
 #
 # Environment: top_builddir (default .) holds src/adhcoef and bench/plain;
@@ -237,6 +237,10 @@ printf '  load --shear, (1.4), a/h = 0.1, 20 digits %6.3f s  %s\n' "$r_wall" \
   "$(awk -v t="$r_wall" 'BEGIN { print (t <= 2) ? "PASS" : "MISS" }')"
 run "$adh_lt" /dev/null "$adh" load --nu 1/3 --E 1 --h 4 --R 1 --a 1 --shear 3/10 --digits 20
 printf '  load --shear, (1.4), a/h = 0.25, 20 digits %6.3f s\n' "$r_wall"
+run "$adh_lt" /dev/null "$adh" stress --nu 1/3 --E 1 --R 1 --a 1 --model halfplane --shear 3/10 --points 101 --slope
+printf '  stress --shear --slope, half-plane, 101 points %6.3f s\n' "$r_wall"
+run "$adh_lt" /dev/null "$adh" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 3/10 --points 101 --slope
+printf '  stress --shear --slope, (1.4), a/h = 0.1, 101 points %6.3f s\n' "$r_wall"
 
 # bench_program NAME WHAT: run bench/NAME, a program of its own that
 # prints its figures, or say that it is not built.
