@@ -269,7 +269,7 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
   double r0 = 3.14 - 4.55 * td, c = 0.9 + 4.76 * (td - 0.163);
   double rate = (r0 < 0.4 ? 0.4 : r0) / (1 + (c < 0.5 ? 0.5 : c) * eta);
   double N, steps = D / 2.25 + 1, hp[4];
-  int st;
+  int st, shrunk = 0, best = 0;
 
   /* a law's slope varies along the path, and the history with it: about
      1.3 digits a term were measured (nu = 1/3, N = 0.1 P + 0.05 P^2,
@@ -359,6 +359,22 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
           && (law == NULL || adh_ball_get_str (buf, P1s, D) == ADH_OK))
         break;
       st = ADH_EROUND;
+      best = *reach > best ? *reach : best;
+      if (shrunk)
+        break;
+      if (d < 0.5 * (D + 3))
+        {
+          /* far below the rate measured for nu >= 0: for nu < 0 the
+             collocations stop converging as the degree grows (nu =
+             -1/4, L = 0.1: 4 digits at N = 25, 10 at N = 15), so a
+             larger pair costs seconds to minutes for nothing; one
+             smaller pair says how many digits can be had */
+          if (N1 <= 12)
+            break;
+          N = 0.6 * N1;
+          shrunk = 1;
+          continue;
+        }
       /* the digits grow about linearly in N and in 1/step: both scaled
          by what the pair missed */
       {
@@ -370,6 +386,8 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
         steps *= f;
       }
     }
+  if (st == ADH_EROUND && best > *reach)
+    *reach = best;
 out:
   mpfr_clears (tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, Q1, Q2,
                (mpfr_ptr) 0);
