@@ -106,6 +106,17 @@ cheb (const double *c, long N, double s, double s0, double *fp, double *dd)
   double x = 2 * s - 1, x0 = 2 * s0 - 1;
   double t0 = 1, t1 = x, p0 = 0, p1 = 1, d0 = 0, d1 = 1;
   double f = c[0], df = 0, D = 0;
+  if (!fp && !dd)
+    {
+      /* the value alone (most calls): Clenshaw's recurrence */
+      double b1 = 0, b2 = 0;
+      for (long k = N - 1; k >= 1; k--)
+        {
+          double b0 = c[k] + 2 * x * b1 - b2;
+          b2 = b1, b1 = b0;
+        }
+      return c[0] + x * b1 - b2;
+    }
   if (N > 1)
     f += c[1] * x, df += c[1], D += c[1];
   for (long k = 1; k + 1 < N; k++)

@@ -116,7 +116,7 @@ load_of (double *beta1, double *G, double *eps, adh_strip *s, const mpq_t L,
   mpfr_t sc;
   adh_ball_init (&b, 64), adh_ball_init (&P1, 64), adh_ball_init (&P2, 64);
   mpfr_init2 (sc, 64);
-  if (adh_strip_inclined (&b, &P1, &P2, NULL, s, L, a, 16) != ADH_OK)
+  if (adh_strip_inclined (&b, &P1, &P2, NULL, s, L, a, 12) != ADH_OK)
     test_fail ("inclined: %s", adh_message ());
   *beta1 = mpfr_get_d (b.mid, MPFR_RNDN) / mpq_get_d (a);
   adh_strip_stress_scale (sc, s, a);               /* m a/R */
@@ -127,7 +127,7 @@ load_of (double *beta1, double *G, double *eps, adh_strip *s, const mpq_t L,
     {
       for (int i = 0; i < ADH_STRIP_CONST_N; i++)
         adh_ball_init (&c[i], 64);
-      adh_strip_constants (c, adh_strip_get_material (s), 16);
+      adh_strip_constants (c, adh_strip_get_material (s), 12);
       *eps = mpfr_get_d (c[ADH_STRIP_CHI_C12].mid, MPFR_RNDN) * mpq_get_d (a)
         / atof (h);
       for (int i = 0; i < ADH_STRIP_CONST_N; i++)
