@@ -272,8 +272,8 @@ int adh_strip_change (mpfr_t rop, const adh_ball *x, const adh_ball *y,
    loading; q_1 = tau_xy, P_1 = int q_1, the signs of (1.1)): the contact
    [-a, b] grows at both ends, b(a) unknown, the punch translates without
    rotating and every point sticks from the time it enters (docs/math.md,
-   "The inclined load").  The half-plane and (1.4) (models halfplane and
-   paper); the O((a/h)^2) model and the strip are not solved yet
+   "The inclined load").  The half-plane, (1.4) and the O((a/h)^2) model
+   (models halfplane, paper and order2); the strip is not solved yet
    (ADH_ERANGE). */
 
 /* Largest digits of the inclined load, and the largest |L| (an exact
@@ -293,9 +293,11 @@ int adh_strip_change (mpfr_t rop, const adh_ball *x, const adh_ball *y,
    entering ends' Volterra equations and, at another discretisation, of
    the final state's (2.7) and resultant with the stuck slopes as the
    unknowns (ADH_STRIP_ROUTES; where the second finds no solution, the
-   first at two discretisations, ADH_STRIP_DISCRETISATIONS).  L = 0 is
-   the symmetric load (b = a).
-   ADH_ERANGE: a model other than those two, |L| > ADH_STRIP_SHEAR_LIMIT,
+   first at two discretisations, ADH_STRIP_DISCRETISATIONS); the
+   O((a/h)^2) model by the collocation of its entering ends' equations
+   at two discretisations (ADH_STRIP_DISCRETISATIONS).  L = 0 is the
+   symmetric load (b = a).
+   ADH_ERANGE: the strip, |L| > ADH_STRIP_SHEAR_LIMIT,
    a <= 0 or a/h beyond ADH_STRIP_ETA_LIMIT; ADH_ELIMIT: digits outside
    1..ADH_STRIP_INCLINED_DIGITS_LIMIT, or more than the discretisations
    confirm (res->digits says how many they do); ADH_EPREC: no solution

@@ -718,9 +718,9 @@ def _load_shear(nu, kappa, plane, E, h, R, a, P, digits, model, closed_form,
         raise ValueError("adhcoef: load: --shear takes --a or --load, not "
                          "--approach (the inclined load's approach is not "
                          "solved yet)")
-    if order == 2:
-        raise ValueError("adhcoef: load: --shear takes no --order 2")
-    s = Strip(nu=nu, kappa=kappa, plane=plane, E=E, h=h, R=R, model=model,
+    # --order 2 with --shear is the O((a/h)^2) model's inclined load
+    s = Strip(nu=nu, kappa=kappa, plane=plane, E=E, h=h, R=R,
+              model="order2" if order == 2 else model,
               closed_form=closed_form, tau=tau)
     digits = _int(digits, "digits")
     if P is not None:

@@ -126,7 +126,9 @@ load_usage (FILE *fp)
     "                    method, basis; the half-plane (closed form in 2F1\n"
     "                    and the final state's (2.7), two routes) and (1.4)\n"
     "                    (the increments' and the final state's equations,\n"
-    "                    each by collocation: two routes), D <= %d\n"
+    "                    each by collocation: two routes); with --order 2\n"
+    "                    the O((a/h)^2) model's (its increments at two\n"
+    "                    discretisations), D <= %d\n"
     "  --digits D        1 <= D <= %d (default 16)\n"
     "  --format F        csv (default) or json (numbers as strings)\n"
     "  --plot FILE.svg   draw P2/P2_halfplane against a/h, or with\n"
@@ -237,7 +239,8 @@ columns (load_args *g)
   g->ncol = n;
 }
 
-/* --shear L: with --a only, no plot, no model beside. */
+/* --shear L: with --a only, no plot, no model beside (--order 2 is the
+   O((a/h)^2) model's inclined load itself). */
 static int
 validate_shear (load_args *g)
 {
@@ -250,9 +253,9 @@ validate_shear (load_args *g)
                  "inclined load's approach is not solved yet)");
       return CLI_USAGE;
     }
-  if (g->plot || g->s.order == 2)
+  if (g->plot)
     {
-      cli_error ("load: --shear takes no %s", g->plot ? "--plot" : "--order 2");
+      cli_error ("load: --shear takes no --plot");
       return CLI_USAGE;
     }
   return CLI_OK;
@@ -305,7 +308,14 @@ validate (load_args *g)
       cli_error ("load: -o and --plot name the same file");
       return CLI_USAGE;
     }
-  if (g->s.order == 2 || (g->s.model && strcmp (g->s.model, "order2") == 0))
+  if ((g->s.order == 2 || (g->s.model && strcmp (g->s.model, "order2") == 0))
+      && g->shear)
+    {
+      if ((s = adh_strip_set_model (g->pb, ADH_STRIP_ORDER2)) != ADH_OK)
+        return cli_library_error (s);
+    }
+  else if (g->s.order == 2
+           || (g->s.model && strcmp (g->s.model, "order2") == 0))
     if ((st = cli_strip_with_model (&g->o2, g->pb, ADH_STRIP_ORDER2)) != CLI_OK)
       return st;
   if (adh_strip_get_model (g->pb) == ADH_STRIP_STRIP

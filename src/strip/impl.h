@@ -306,11 +306,14 @@ int _adh_incl_solve (adh_ball *b, adh_ball *P1, adh_ball *P2,
                      const mpq_t a, int digits, adh_incl_keep *keep);
 /* The same, and the solution's Chebyshev coefficients in double into
    coef (2N of them, V then beta, for the increments; 4N, k_+, k_-, beta
-   then Pi, for the final state): the stresses' state. */
+   then Pi, for the final state): the stresses' state; eb (NULL for
+   (1.4)) = beta_1 A^2, beta_2 A^2 of the O((a/h)^2) model (the
+   increments only). */
 int _adh_incl_colloc_coef (mpfr_t beta1, mpfr_t G, double *coef,
                            const mpfr_t tau, const mpfr_t L, const mpfr_t eps,
                            const double *hp, int sys, long N, double steps,
-                           mpfr_prec_t p, _adh_incl_law *law);
+                           mpfr_prec_t p, _adh_incl_law *law,
+                           const mpfr_t *eb);
 
 /* ---------------------------------------------------------------- */
 /* The strip and the punch by the series (series.c).                 */

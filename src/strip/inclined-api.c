@@ -78,10 +78,10 @@ adh_strip_check_inclined (const adh_strip *s, const mpq_t L, const mpq_t a,
                                   ADH_STRIP_INCLINED_DIGITS_LIMIT);
   if (st != ADH_OK)
     return st;
-  if (s->model != ADH_STRIP_HALFPLANE && s->model != ADH_STRIP_PAPER)
+  if (s->model == ADH_STRIP_STRIP)
     return _adh_fail (ADH_ERANGE, "the inclined load: solved for the "
-                      "half-plane and (1.4), not yet for %s",
-                      _adh_strip_model_words (s->model));
+                      "half-plane, (1.4) and the O((a/h)^2) model, not yet "
+                      "for %s", _adh_strip_model_words (s->model));
   if (s->K != 0)
     return _adh_fail (ADH_ERANGE, "the inclined load: the closed form "
                       "(2.22) is the symmetric punch's; give no K");
@@ -214,10 +214,11 @@ ball_of (adh_ball *r, const mpfr_t fine, const mpfr_t coarse,
 static int
 colloc_law (mpfr_t b, mpfr_t G, mpfr_t P1, double *coef, const mpfr_t tau,
             const mpfr_t L, const mpfr_t eps, const double *hp, int sys,
-            long N, double steps, mpfr_prec_t p, _adh_incl_law *law)
+            long N, double steps, mpfr_prec_t p, _adh_incl_law *law,
+            const mpfr_t *eb)
 {
   int st = _adh_incl_colloc_coef (b, G, coef, tau, L, eps, hp, sys, N, steps,
-                                  p, law);
+                                  p, law, eb);
   if (st == ADH_OK && law)
     {
       st = _adh_incl_law_slope (law, law->wdN, law->at);
@@ -247,6 +248,34 @@ _adh_incl_keep_clear (adh_incl_keep *k)
   memset (k, 0, sizeof *k);
 }
 
+/* The O((a/h)^2) model's beta_j A^2 = 2 b_j (a/h)^2 into eb, their
+   radii added to erad (|dG/d e_j| below 2, as for mu a). */
+static int
+order2_terms (mpfr_t *eb, mpfr_t erad, const adh_strip *s, const mpq_t a)
+{
+  mpq_t eta2;
+  adh_ball e;
+  mpfr_t r;
+  const adh_ball *bx[2] = { &s->ser->b1x, &s->ser->b2x };
+  mpq_init (eta2);
+  mpq_div (eta2, a, s->h);
+  mpq_mul (eta2, eta2, eta2);
+  mpq_mul_2exp (eta2, eta2, 1);
+  mpfr_init2 (r, 64);
+  for (int j = 0; j < 2; j++)
+    {
+      adh_ball_init (&e, mpfr_get_prec (bx[j]->mid) + 32);
+      adh_ball_mul_q (&e, bx[j], eta2);
+      mpfr_set (eb[j], e.mid, MPFR_RNDN);
+      adh_ball_get_rad (r, &e);
+      mpfr_add (erad, erad, r, MPFR_RNDU);
+      adh_ball_clear (&e);
+    }
+  mpfr_clear (r);
+  mpq_clear (eta2);
+  return ADH_OK;
+}
+
 /* (1.4)'s beta and G (and with a law P1/(m a^2/(2R)) in P1s) as balls
    rounding to D digits; *reach the digits the last pair confirmed,
    *routes2 whether the pair was the two systems (else the increments at
@@ -258,9 +287,10 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
        const mpq_t a, int D, adh_incl_keep *keep)
 {
   mpfr_prec_t bits = adh_target_bits_for_digits (D + 4);
-  mpfr_t tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, Q1, Q2;
+  mpfr_t tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, Q1, Q2, eb[2];
   char *buf = malloc (ADH_STR_SIZE (D));
   int hp0 = s->model == ADH_STRIP_HALFPLANE;
+  int o2 = s->model == ADH_STRIP_ORDER2;
   double eta = hp0 ? 0 : mpq_get_d (a) / mpq_get_d (s->h);
   double td = adh_material_tau_d (&s->mat);
   /* digits a term, measured: 2.4/(1 + 0.9 a/h) at nu = 1/3 (tau =
@@ -286,8 +316,8 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
       free (buf);
       return st;
     }
-  mpfr_inits2 (bits + 64, tau, eps, b1, G1, b2, G2, bh, Gh, Q1, Q2,
-               (mpfr_ptr) 0);
+  mpfr_inits2 (bits + 64, tau, eps, b1, G1, b2, G2, bh, Gh, Q1, Q2, eb[0],
+               eb[1], (mpfr_ptr) 0);
   mpfr_inits2 (64, erad, he, (mpfr_ptr) 0);
   if (hp0)
     mpfr_set_zero (eps, 1), mpfr_set_zero (erad, 1);
@@ -300,6 +330,8 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
       adh_ball_get_rad (erad, &e);
       adh_ball_clear (&e);
     }
+  if (o2 && (st = order2_terms (eb, erad, s, a)) != ADH_OK)
+    goto out;
   if ((st = tau_at (tau, &s->mat, D + 8)) == ADH_OK)
     st = _adh_incl_hp_closed (bh, Gh, he, tau, L, 64);
   if (st == ADH_OK)
@@ -321,19 +353,24 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
       if (keep && (st = keep_alloc (keep, N1, N2)) != ADH_OK)
         break;
       st = colloc_law (b1, G1, Q1, keep ? keep->inc : NULL, tau, L, eps, hp,
-                       ADH_INCL_INCREMENTS, N1, steps, p1, law);
+                       ADH_INCL_INCREMENTS, N1, steps, p1, law,
+                       o2 ? (const mpfr_t *) eb : NULL);
       if (st != ADH_OK)
         break;
-      *routes2 = 1;
-      st = colloc_law (b2, G2, Q2, keep ? keep->fin : NULL, tau, L, eps, hp,
-                       ADH_INCL_FINAL, N2, steps * 1.25 + 2, p1 + 32, law);
+      /* the O((a/h)^2) model has the increments alone (at two
+         discretisations) */
+      *routes2 = !o2;
+      st = o2 ? ADH_EPREC
+        : colloc_law (b2, G2, Q2, keep ? keep->fin : NULL, tau, L, eps, hp,
+                      ADH_INCL_FINAL, N2, steps * 1.25 + 2, p1 + 32, law,
+                      NULL);
       if (st == ADH_EPREC)
         {
           /* (the stresses then have the increments alone: fin unset) */
           *routes2 = 0;
           st = colloc_law (b2, G2, Q2, NULL, tau, L, eps, hp,
                            ADH_INCL_INCREMENTS, N2, steps * 1.25 + 2, p1 + 32,
-                           law);
+                           law, o2 ? (const mpfr_t *) eb : NULL);
         }
       if (keep)
         {
@@ -389,8 +426,8 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
   if (st == ADH_EROUND && best > *reach)
     *reach = best;
 out:
-  mpfr_clears (tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, Q1, Q2,
-               (mpfr_ptr) 0);
+  mpfr_clears (tau, eps, erad, b1, G1, b2, G2, bh, Gh, he, Q1, Q2, eb[0],
+               eb[1], (mpfr_ptr) 0);
   free (buf);
   return st;
 }

@@ -170,11 +170,15 @@ typedef struct
   _adh_incl_law *law;          /* NULL: P_1 = L P_2 */
   mpfr_t S;                    /* the law's scale at p */
   mpfr_t *Pa, *Pc;             /* with a law: (1 + u) V and p(s), N + 2 each */
+  int order2;                  /* the O((a/h)^2) model: e1, e2 */
+  mpfr_t e1, e2;               /* beta_1 A^2, beta_2 A^2 */
 } colloc;
 
 /* The largest table of Chebyshev values kept (entries): N M 3N of them
    are reused by every residual, beyond they are made at each node. */
 #define TAB_LIMIT 1500000L
+
+#define O2_TEMPS 40
 
 /* Scratch for one evaluation. */
 typedef struct
@@ -184,6 +188,7 @@ typedef struct
   mpfr_t s, u, Vs, bs, DD, E, bi, bsg, mag, ph, cs, sn, kr, ki, brr, bri,
     er, t1, t2, ax, fx, one, ell, lN, P2n, pv, lu, lt0, lt1, lh;
   double *Tsd, *Ddd, *Qd, *Td;
+  mpfr_t o[O2_TEMPS];          /* bracket2's */
 } scratch;
 
 #define SCR_FIELDS(c) c.s, c.u, c.Vs, c.bs, c.DD, c.E, c.bi, c.bsg, c.mag, \
@@ -209,6 +214,8 @@ scratch_init (scratch *w, long N, mpfr_prec_t p)
   for (long k = 0; k < N; k++)
     mpfr_inits2 (p, w->Ts[k], w->Dd[k], w->Tp[k], (mpfr_ptr) 0);
   mpfr_inits2 (p, SCR_FIELDS ((*w)), (mpfr_ptr) 0);
+  for (int k = 0; k < O2_TEMPS; k++)
+    mpfr_init2 (w->o[k], p);
   mpfr_set_ui (w->one, 1, MPFR_RNDN);
   return ADH_OK;
 }
@@ -219,6 +226,8 @@ scratch_clear (scratch *w, long N)
   for (long k = 0; k < N; k++)
     mpfr_clears (w->Ts[k], w->Dd[k], w->Tp[k], (mpfr_ptr) 0);
   mpfr_clears (SCR_FIELDS ((*w)), (mpfr_ptr) 0);
+  for (int k = 0; k < O2_TEMPS; k++)
+    mpfr_clear (w->o[k]);
   free (w->Ts), free (w->Dd), free (w->Tp), free (w->Tsd), free (w->Ddd);
   free (w->Qd), free (w->Td);
 }
@@ -272,7 +281,7 @@ colloc_clear (colloc *c)
       mpfr_clear (c->tab[k]);
   free (c->tab);
   free (c->ti), free (c->Ti), free (c->x), free (c->F);
-  mpfr_clears (c->tau, c->L, c->eps, c->S, (mpfr_ptr) 0);
+  mpfr_clears (c->tau, c->L, c->eps, c->S, c->e1, c->e2, (mpfr_ptr) 0);
   if (c->Pa)
     for (long k = 0; k < c->N + 2; k++)
       mpfr_clears (c->Pa[k], c->Pc[k], (mpfr_ptr) 0);
@@ -287,7 +296,7 @@ static int tab_make (colloc *c);
 static int
 colloc_init (colloc *c, int sys, long N, mpfr_prec_t p, double steps,
              const mpfr_t tau, const mpfr_t L, const mpfr_t eps,
-             _adh_incl_law *law)
+             _adh_incl_law *law, const mpfr_t *eb)
 {
   mpfr_t u, pi;
   c->sys = sys;
@@ -320,7 +329,10 @@ colloc_init (colloc *c, int sys, long N, mpfr_prec_t p, double steps,
       for (long k = 0; k < N + 2; k++)
         mpfr_inits2 (p, c->Pa[k], c->Pc[k], (mpfr_ptr) 0);
     }
-  mpfr_inits2 (p, c->tau, c->L, c->eps, c->S, (mpfr_ptr) 0);
+  mpfr_inits2 (p, c->tau, c->L, c->eps, c->S, c->e1, c->e2, (mpfr_ptr) 0);
+  c->order2 = eb != NULL;
+  if (eb)
+    mpfr_set (c->e1, eb[0], MPFR_RNDN), mpfr_set (c->e2, eb[1], MPFR_RNDN);
   if (law)
     mpfr_set (c->S, law->S, MPFR_RNDN);
   mpfr_set (c->tau, tau, MPFR_RNDN);
@@ -606,6 +618,159 @@ jac_add (double *rowR, double *rowL, jac_node *n, const scratch *w, long N)
     }
 }
 
+static void cmul (mpfr_t re, mpfr_t im, const mpfr_t a, const mpfr_t b,
+                  const mpfr_t c, const mpfr_t d);
+
+/* The O((a/h)^2) model's bracket (docs/math.md, "The inclined load"):
+   the increment on [-s, s beta(s)] is W p with p quadratic,
+     p/((T/pi) dP) = p0 + p1 x + p2 x^2,  dP = (ell + i) dP_2,
+     p2 = -i dD/dP, dD = (e2 - i e1 ell) dP_2,
+     p1 = -i (eps + dC/dP) - p2 m1,  p0 = 1 - p1 m1 - p2 m2,
+   m_k the moments of W/int W (x = -s + (s + b) t, t ~ Beta(a, 1 - a),
+   a = (1 - i tau)/2), and dC = -e2 dM_2 + i e1 dM_1 from the
+   increment's own moment dM = dP [m1 + p1 v + p2 (m3 - m1 m2)], v = m2 -
+   m1^2: a real 2 x 2 system.  Its value at x = u into brr + i bri (at
+   e1 = e2 = 0 the (1.4) bracket 1 + eps tau l - i eps (u - x_c)). */
+static void
+bracket2 (scratch *w, const colloc *c, mpfr_srcptr u)
+{
+  mpfr_t *o = w->o;
+  /* complex values at o[2k], o[2k + 1] */
+  enum { A_ = 0, E2 = 2, E3 = 4, M1 = 6, M2 = 8, M3 = 10, V = 12, W3 = 14,
+         P2 = 16, Z = 18, DC = 20, P1 = 22, P0 = 24, T = 26, T2 = 28,
+         LS = 30, S2 = 31, X1 = 32, X2 = 33, DE = 34, Q = 35 };
+  mpfr_srcptr sv = w->s, ell = w->ell;
+  /* a, E2 = a(a + 1)/2, E3 = E2 (a + 2)/3 */
+  mpfr_set_d (o[A_], 0.5, MPFR_RNDN);
+  mpfr_div_2ui (o[A_ + 1], c->tau, 1, MPFR_RNDN);
+  mpfr_neg (o[A_ + 1], o[A_ + 1], MPFR_RNDN);
+  mpfr_add_ui (o[T], o[A_], 1, MPFR_RNDN);
+  cmul (o[E2], o[E2 + 1], o[A_], o[A_ + 1], o[T], o[A_ + 1]);
+  mpfr_div_2ui (o[E2], o[E2], 1, MPFR_RNDN);
+  mpfr_div_2ui (o[E2 + 1], o[E2 + 1], 1, MPFR_RNDN);
+  mpfr_add_ui (o[T], o[A_], 2, MPFR_RNDN);
+  cmul (o[E3], o[E3 + 1], o[E2], o[E2 + 1], o[T], o[A_ + 1]);
+  mpfr_div_ui (o[E3], o[E3], 3, MPFR_RNDN);
+  mpfr_div_ui (o[E3 + 1], o[E3 + 1], 3, MPFR_RNDN);
+  /* LS = s (1 + beta(s)), the contact's length */
+  mpfr_add_ui (o[LS], w->bs, 1, MPFR_RNDN);
+  mpfr_mul (o[LS], o[LS], sv, MPFR_RNDN);
+  /* m1 = -s + LS a */
+  mpfr_mul (o[M1], o[LS], o[A_], MPFR_RNDN);
+  mpfr_sub (o[M1], o[M1], sv, MPFR_RNDN);
+  mpfr_mul (o[M1 + 1], o[LS], o[A_ + 1], MPFR_RNDN);
+  /* m2 = s^2 - 2 s LS a + LS^2 E2 */
+  mpfr_mul (o[S2], o[LS], o[LS], MPFR_RNDN);             /* LS^2 */
+  mpfr_mul (o[X1], sv, o[LS], MPFR_RNDN);                /* s LS */
+  mpfr_mul (o[M2], o[S2], o[E2], MPFR_RNDN);
+  mpfr_mul (o[T], o[X1], o[A_], MPFR_RNDN);
+  mpfr_mul_2ui (o[T], o[T], 1, MPFR_RNDN);
+  mpfr_sub (o[M2], o[M2], o[T], MPFR_RNDN);
+  mpfr_sqr (o[T], sv, MPFR_RNDN);
+  mpfr_add (o[M2], o[M2], o[T], MPFR_RNDN);
+  mpfr_mul (o[M2 + 1], o[S2], o[E2 + 1], MPFR_RNDN);
+  mpfr_mul (o[T], o[X1], o[A_ + 1], MPFR_RNDN);
+  mpfr_mul_2ui (o[T], o[T], 1, MPFR_RNDN);
+  mpfr_sub (o[M2 + 1], o[M2 + 1], o[T], MPFR_RNDN);
+  /* m3 = -s^3 + 3 s^2 LS a - 3 s LS^2 E2 + LS^3 E3 */
+  mpfr_mul (o[X2], o[S2], o[LS], MPFR_RNDN);             /* LS^3 */
+  for (int k = 0; k < 2; k++)
+    {
+      mpfr_mul (o[M3 + k], o[X2], o[E3 + k], MPFR_RNDN);
+      mpfr_mul (o[T], o[X1], o[LS], MPFR_RNDN);           /* s LS^2 */
+      mpfr_mul (o[T], o[T], o[E2 + k], MPFR_RNDN);
+      mpfr_mul_ui (o[T], o[T], 3, MPFR_RNDN);
+      mpfr_sub (o[M3 + k], o[M3 + k], o[T], MPFR_RNDN);
+      mpfr_mul (o[T], o[X1], sv, MPFR_RNDN);              /* s^2 LS */
+      mpfr_mul (o[T], o[T], o[A_ + k], MPFR_RNDN);
+      mpfr_mul_ui (o[T], o[T], 3, MPFR_RNDN);
+      mpfr_add (o[M3 + k], o[M3 + k], o[T], MPFR_RNDN);
+    }
+  mpfr_sqr (o[T], sv, MPFR_RNDN);
+  mpfr_mul (o[T], o[T], sv, MPFR_RNDN);
+  mpfr_sub (o[M3], o[M3], o[T], MPFR_RNDN);
+  /* v = m2 - m1^2, W3 = m3 - m1 m2 */
+  cmul (o[T], o[T + 1], o[M1], o[M1 + 1], o[M1], o[M1 + 1]);
+  mpfr_sub (o[V], o[M2], o[T], MPFR_RNDN);
+  mpfr_sub (o[V + 1], o[M2 + 1], o[T + 1], MPFR_RNDN);
+  cmul (o[T], o[T + 1], o[M1], o[M1 + 1], o[M2], o[M2 + 1]);
+  mpfr_sub (o[W3], o[M3], o[T], MPFR_RNDN);
+  mpfr_sub (o[W3 + 1], o[M3 + 1], o[T + 1], MPFR_RNDN);
+  /* p2 = (-e1 ell^2 - e2 + i (e1 - e2) ell)/(ell^2 + 1) */
+  mpfr_sqr (o[DE], ell, MPFR_RNDN);
+  mpfr_add_ui (o[DE], o[DE], 1, MPFR_RNDN);              /* |dP|^2 */
+  mpfr_sqr (o[T], ell, MPFR_RNDN);
+  mpfr_mul (o[P2], o[T], c->e1, MPFR_RNDN);
+  mpfr_add (o[P2], o[P2], c->e2, MPFR_RNDN);
+  mpfr_neg (o[P2], o[P2], MPFR_RNDN);
+  mpfr_sub (o[P2 + 1], c->e1, c->e2, MPFR_RNDN);
+  mpfr_mul (o[P2 + 1], o[P2 + 1], ell, MPFR_RNDN);
+  mpfr_div (o[P2], o[P2], o[DE], MPFR_RNDN);
+  mpfr_div (o[P2 + 1], o[P2 + 1], o[DE], MPFR_RNDN);
+  /* z0 = dP [m1 + (-i eps - p2 m1) v + p2 W3] into Z */
+  cmul (o[T], o[T + 1], o[P2], o[P2 + 1], o[M1], o[M1 + 1]);
+  mpfr_neg (o[T], o[T], MPFR_RNDN);
+  mpfr_add (o[T + 1], c->eps, o[T + 1], MPFR_RNDN);
+  mpfr_neg (o[T + 1], o[T + 1], MPFR_RNDN);              /* -i eps - p2 m1 */
+  cmul (o[T2], o[T2 + 1], o[T], o[T + 1], o[V], o[V + 1]);
+  cmul (o[T], o[T + 1], o[P2], o[P2 + 1], o[W3], o[W3 + 1]);
+  mpfr_add (o[T], o[T], o[T2], MPFR_RNDN);
+  mpfr_add (o[T + 1], o[T + 1], o[T2 + 1], MPFR_RNDN);
+  mpfr_add (o[T], o[T], o[M1], MPFR_RNDN);
+  mpfr_add (o[T + 1], o[T + 1], o[M1 + 1], MPFR_RNDN);
+  cmul (o[Z], o[Z + 1], ell, w->one, o[T], o[T + 1]);
+  /* (1 - v_r e1) z_r + v_i e2 z_i = z0_r, -v_i e1 z_r + (1 - v_r e2) z_i
+     = z0_i, by Cramer's rule */
+  {
+    mpfr_t *a11 = &o[T], *a12 = &o[T + 1], *a21 = &o[T2], *a22 = &o[T2 + 1];
+    mpfr_mul (*a11, o[V], c->e1, MPFR_RNDN);
+    mpfr_ui_sub (*a11, 1, *a11, MPFR_RNDN);
+    mpfr_mul (*a12, o[V + 1], c->e2, MPFR_RNDN);
+    mpfr_mul (*a21, o[V + 1], c->e1, MPFR_RNDN);
+    mpfr_neg (*a21, *a21, MPFR_RNDN);
+    mpfr_mul (*a22, o[V], c->e2, MPFR_RNDN);
+    mpfr_ui_sub (*a22, 1, *a22, MPFR_RNDN);
+    mpfr_mul (o[Q], *a11, *a22, MPFR_RNDN);
+    mpfr_mul (o[X1], *a12, *a21, MPFR_RNDN);
+    mpfr_sub (o[Q], o[Q], o[X1], MPFR_RNDN);              /* det */
+    mpfr_mul (o[X1], o[Z], *a22, MPFR_RNDN);
+    mpfr_mul (o[X2], o[Z + 1], *a12, MPFR_RNDN);
+    mpfr_sub (o[X1], o[X1], o[X2], MPFR_RNDN);              /* z_r det */
+    mpfr_mul (o[X2], o[Z + 1], *a11, MPFR_RNDN);
+    mpfr_mul (o[S2], o[Z], *a21, MPFR_RNDN);
+    mpfr_sub (o[X2], o[X2], o[S2], MPFR_RNDN);              /* z_i det */
+    mpfr_div (o[Z], o[X1], o[Q], MPFR_RNDN);
+    mpfr_div (o[Z + 1], o[X2], o[Q], MPFR_RNDN);
+  }
+  /* dC = -e2 z_i + i e1 z_r; dC/dP = dC (ell - i)/(ell^2 + 1) */
+  mpfr_mul (o[DC], c->e2, o[Z + 1], MPFR_RNDN);
+  mpfr_neg (o[DC], o[DC], MPFR_RNDN);
+  mpfr_mul (o[DC + 1], c->e1, o[Z], MPFR_RNDN);
+  mpfr_neg (o[X1], w->one, MPFR_RNDN);
+  cmul (o[T], o[T + 1], o[DC], o[DC + 1], ell, o[X1]);
+  mpfr_div (o[T], o[T], o[DE], MPFR_RNDN);
+  mpfr_div (o[T + 1], o[T + 1], o[DE], MPFR_RNDN);
+  /* p1 = -i (eps + dC/dP) - p2 m1 = (Im dC/dP) - i (eps + Re dC/dP) - p2 m1 */
+  cmul (o[T2], o[T2 + 1], o[P2], o[P2 + 1], o[M1], o[M1 + 1]);
+  mpfr_sub (o[P1], o[T + 1], o[T2], MPFR_RNDN);
+  mpfr_add (o[P1 + 1], c->eps, o[T], MPFR_RNDN);
+  mpfr_neg (o[P1 + 1], o[P1 + 1], MPFR_RNDN);
+  mpfr_sub (o[P1 + 1], o[P1 + 1], o[T2 + 1], MPFR_RNDN);
+  /* p0 = 1 - p1 m1 - p2 m2 */
+  cmul (o[T], o[T + 1], o[P1], o[P1 + 1], o[M1], o[M1 + 1]);
+  cmul (o[T2], o[T2 + 1], o[P2], o[P2 + 1], o[M2], o[M2 + 1]);
+  mpfr_ui_sub (o[P0], 1, o[T], MPFR_RNDN);
+  mpfr_sub (o[P0], o[P0], o[T2], MPFR_RNDN);
+  mpfr_neg (o[P0 + 1], o[T + 1], MPFR_RNDN);
+  mpfr_sub (o[P0 + 1], o[P0 + 1], o[T2 + 1], MPFR_RNDN);
+  /* p0 + u (p1 + u p2) */
+  for (int k = 0; k < 2; k++)
+    {
+      mpfr_fma (o[T + k], u, o[P2 + k], o[P1 + k], MPFR_RNDN);
+      mpfr_fma (k ? w->bri : w->brr, u, o[T + k], o[P0 + k], MPFR_RNDN);
+    }
+}
+
 /* F = the residuals of (R) (rows 0..N-1) and (L) (rows N..2N-1) at c->x;
    J (2N x 2N, row-major, may be NULL) their Jacobian in double. */
 static int
@@ -704,6 +869,11 @@ eval_increments (colloc *c, double *J)
           mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
           mpfr_sub (w.bri, w.bri, w.bi, MPFR_RNDN);
           mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
+          if (c->order2)
+            {
+              mpfr_mul (w.u, c->ti[i], w.bi, MPFR_RNDN);     /* b(t)/A */
+              bracket2 (&w, c, w.u);
+            }
           kernel (&w, 1, w.er);
           mpfr_fma (accR, w.t2, w.er, accR, MPFR_RNDN);
           if (J && c->law)
@@ -743,6 +913,11 @@ eval_increments (colloc *c, double *J)
           mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
           mpfr_add_ui (w.bri, w.bri, 1, MPFR_RNDN);
           mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
+          if (c->order2)
+            {
+              mpfr_neg (w.u, c->ti[i], MPFR_RNDN);          /* -t */
+              bracket2 (&w, c, w.u);
+            }
           kernel (&w, -1, w.er);
           mpfr_mul (w.t2, w.fx, w.Vs, MPFR_RNDN);
           mpfr_fma (accL, w.t2, w.er, accL, MPFR_RNDN);
@@ -1370,7 +1545,7 @@ int
 _adh_incl_colloc_coef (mpfr_t beta1, mpfr_t G, double *coef, const mpfr_t tau,
                        const mpfr_t L, const mpfr_t eps, const double *hp,
                        int sys, long N, double steps, mpfr_prec_t p,
-                       _adh_incl_law *law)
+                       _adh_incl_law *law, const mpfr_t *eb)
 {
   colloc lo, hi;
   long n2 = (sys == ADH_INCL_FINAL ? 4 : 2) * N, *piv = malloc ((size_t) n2 * sizeof *piv);
@@ -1380,7 +1555,7 @@ _adh_incl_colloc_coef (mpfr_t beta1, mpfr_t G, double *coef, const mpfr_t tau,
 
   if (piv && J && d
       && (st = colloc_init (&lo, sys, N, JAC_PREC, jac_steps (sys, N), tau,
-                            L, eps, law)) == ADH_OK)
+                            L, eps, law, eb)) == ADH_OK)
     {
       /* halvings of mu a before giving up: a few (the final state's
          Jacobian costs N + 1 residuals; where it fails, the increments
@@ -1388,7 +1563,7 @@ _adh_incl_colloc_coef (mpfr_t beta1, mpfr_t G, double *coef, const mpfr_t tau,
       st = solve_lo (&lo, J, piv, d, hp, sys == ADH_INCL_FINAL ? 2 : 3);
       if (st == ADH_OK
           && (st = colloc_init (&hi, sys, N, p, steps, tau, L, eps,
-                                law)) == ADH_OK)
+                                law, eb)) == ADH_OK)
         {
           int it;
           for (long k = 0; k < n2; k++)
@@ -1454,5 +1629,5 @@ _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau, const mpfr_t L,
                   double steps, mpfr_prec_t p, _adh_incl_law *law)
 {
   return _adh_incl_colloc_coef (beta1, G, NULL, tau, L, eps, hp, sys, N,
-                                steps, p, law);
+                                steps, p, law, NULL);
 }

@@ -4,6 +4,7 @@
 # E and the lengths, the half-plane's mirror b(L) b(-L) = a^2), L = 0 is
 # the symmetric load, and bad requests get one line and exit 2.
 # The digits themselves are checked in tests/strip/t-inclined.
+# load --order 2 --shear 0 is the O((a/h)^2) model's symmetric load.
 # stress --shear: the first row at x = -a, the last at x = b (load's b),
 # zero stresses there, the scaling q ~ E a/R, x ~ a, phi ~ a/R, and the
 # refusals; its digits are checked in tests/strip/t-stress-inclined.
@@ -97,6 +98,14 @@ p=$(paste -d, "$T/sp" "$T/ss" | awk -F, -v b="$(col "$T/p" b)" 'NR == 1 { next }
 [ -n "$p" ] && bad "$(printf '%s' "$p" | tr '\n' ';')"
 verdict "stress --shear (half-plane): x from -a to b, zero ends, the scaling"
 
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --order 2 --shear 0 --digits 12
+expect_rc 0
+cp "$T/out" "$T/o2"
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --order 2 --digits 12
+[ "$(col "$T/o2" P2)" = "$(col "$T/out" P2_order2)" ] || bad "--order 2 --shear 0: P2 $(col "$T/o2" P2) against P2_order2 $(col "$T/out" P2_order2)"
+grep -F 'collocation,two discretisations' "$T/o2" >/dev/null || bad "--order 2 --shear: basis is not two discretisations"
+verdict "load --order 2 --shear 0 is the O((a/h)^2) model's symmetric load"
+
 refuse ()
 {
   want_=$1
@@ -117,6 +126,7 @@ refuse "digits" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --digits 51
 
 refuse "beyond the range" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 31/100
 refuse "not yet for the strip" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --model strip
+refuse "not yet for the O((a/h)^2) model" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --order 2
 refuse "--slope goes with --shear" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --slope
 refuse "digits" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --digits 13
 

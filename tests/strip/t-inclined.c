@@ -17,7 +17,11 @@
       a closed form K;
    6. the inverse returns the a whose load it was given;
    7. the half-plane near the fold of its branch (nu = -4/5), against
-      mpmath. */
+      mpmath;
+   8. the O((a/h)^2) model (its increments at two discretisations): L =
+      0 is its symmetric load (its series in a, or colloc.c's
+      collocation) to every digit, and the mirror (-L at a' = b gives b'
+      = a, the same P_2). */
 
 
 /* Copyright 2026 The adhcoef authors.
@@ -285,6 +289,35 @@ check_refusals (void)
   adh_strip_free (st);
 }
 
+/* 8. the O((a/h)^2) model. */
+static void
+check_order2 (void)
+{
+  static const char *const c[][3] = { { "1/3", "10", "16" }, { "0", "4", "14" } };
+  for (int k = 0; k < 2; k++)
+    {
+      adh_strip *o = test_strip (c[k][0], "1", c[k][1], "1", "order2");
+      char sym[ADH_STR_SIZE (40)];
+      int d = atoi (c[k][2]);
+      incl z = inclined (o, "0", "1", d);
+      test_strip_load (sym, o, ADH_STRIP_P2, "1", d, NULL);
+      if (strcmp (z.P2, sym) != 0)
+        test_fail ("order 2, nu = %s, h = %s: L = 0 gives P2 = %s, the "
+                   "symmetric load %s", c[k][0], c[k][1], z.P2, sym);
+      adh_strip_free (o);
+    }
+  {
+    adh_strip *o = test_strip ("1/3", "1", "10", "1", "order2");
+    incl q = inclined (o, "3/10", "1", 15), r;
+    char a2[ADH_STR_SIZE (40)];
+    snprintf (a2, sizeof a2, "%s", q.b);
+    r = inclined (o, "-3/10", a2, 12);
+    near ("order 2 mirror: b' = a", atof (r.b), 1, 1e-11);
+    near ("order 2 mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-11);
+    adh_strip_free (o);
+  }
+}
+
 int
 main (void)
 {
@@ -295,5 +328,6 @@ main (void)
   check_refusals ();
   check_inverse ();
   check_fold ();
+  check_order2 ();
   return test_exit ();
 }
