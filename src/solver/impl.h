@@ -37,6 +37,17 @@
 typedef long double sv_real;
 typedef long double complex sv_cplx;
 
+/* re + i im with the parts as given (CMPLXL is C11; re + I im would
+   turn a -0 real part into +0) */
+static inline sv_cplx
+sv_cplx_make (sv_real re, sv_real im)
+{
+  sv_cplx z;
+  ((sv_real *) &z)[0] = re;
+  ((sv_real *) &z)[1] = im;
+  return z;
+}
+
 /* The material as the solver needs it. */
 typedef struct
 {

@@ -328,6 +328,49 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
                                 : r[n] / den);
 }
 
+/* f[0] = sum br[n] T[n] over n = n0, n0 + 2, ... < N1 and f[1] over
+   n0 + 1, n0 + 3, ..., for the row T and (two) the next row T + N1 into
+   f[2], f[3]: four independent sums, in the order of n each, keep the
+   floating-point unit busy where two would wait on each addition. */
+static void
+cheb_pair (sv_real f[4], const sv_real *br, const sv_real *T, int n0, int N1,
+           int two)
+{
+  sv_real f0 = 0, f1 = 0, f2 = 0, f3 = 0;
+  const sv_real *U = T + N1;
+  int n = n0;
+  if (two)
+    {
+      for (; n + 1 < N1; n += 2)
+        {
+          sv_real e = br[n], o = br[n + 1];
+          f0 += e * T[n];
+          f2 += e * U[n];
+          f1 += o * T[n + 1];
+          f3 += o * U[n + 1];
+        }
+      if (n < N1)
+        {
+          f0 += br[n] * T[n];
+          f2 += br[n] * U[n];
+        }
+    }
+  else
+    {
+      for (; n + 1 < N1; n += 2)
+        {
+          f0 += br[n] * T[n];
+          f1 += br[n + 1] * T[n + 1];
+        }
+      if (n < N1)
+        f0 += br[n] * T[n];
+    }
+  f[0] = f0;
+  f[1] = f1;
+  f[2] = f2;
+  f[3] = f3;
+}
+
 sv_real
 _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
 {
@@ -341,13 +384,20 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
   if (p->M == 0)
     return Khp;
   _adh_sv_punch_phi (p->b, p, eps);
-  for (int l = 0; l < p->A.n; l++)
+  /* b_n is imaginary for even n and real for odd n: the complex sums
+     below are taken as two real ones, which only leaves out the exact
+     zeros the complex products would add (the same bits, half the
+     multiplications); br[n] holds the nonzero part of b_n */
+  for (int n = 0; n < N1; n++)
+    p->br[n] = (n % 2 == 0) ? cimagl (p->b[n]) : creall (p->b[n]);
+  for (int l = 0; l < p->A.n; l += 2)
     {
-      const sv_real *T = p->A.Tn + (size_t) l * N1;
-      sv_cplx f = 0;
-      for (int n = 0; n < N1; n++)
-        f += p->b[n] * T[n];
-      p->A.phi[l] = f;
+      sv_real f[4];
+      cheb_pair (f, p->br, p->A.Tn + (size_t) l * N1, 0, N1,
+                 l + 1 < p->A.n);
+      p->A.phi[l] = sv_cplx_make (f[1], f[0]);
+      if (l + 1 < p->A.n)
+        p->A.phi[l + 1] = sv_cplx_make (f[3], f[2]);
     }
   {
     /* i int W psi/(sigma - y) = i [psi(1) int W/(sigma - y)
@@ -360,13 +410,15 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
     sv_cplx ps1 = -p->a0, X;
     for (int n = 0; n < N1; n++)
       ps1 += p->b[n];
-    for (int l = 0; l < p->B.n; l++)
+    for (int l = 0; l < p->B.n; l += 2)
       {
-        const sv_real *T = p->B.Tm1 + (size_t) l * N1;
-        sv_cplx f = 0;
-        for (int n = 1; n < N1; n++)
-          f += p->b[n] * T[n];
-        S += p->B.E[l] * f / (-p->B.om[l] - ym1);
+        sv_real f[4];
+        int two = (l + 1 < p->B.n);
+        cheb_pair (f, p->br, p->B.Tm1 + (size_t) l * N1, 1, N1, two);
+        S += p->B.E[l] * sv_cplx_make (f[0], f[1]) / (-p->B.om[l] - ym1);
+        if (two)
+          S += p->B.E[l + 1] * sv_cplx_make (f[2], f[3])
+               / (-p->B.om[l + 1] - ym1);
       }
     X = (cosl (th) - I * sinl (th)) / sqrtl (ym1 * (x / c + 1));
     S = I * S - 2 * I * sm->delta0 * X * ps1;
