@@ -45,7 +45,9 @@
    <https://www.gnu.org/licenses/>.  */
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
+#include <string.h>
 #include "solver/impl.h"
 
 #define SV_SMAX 28.0L
@@ -158,34 +160,17 @@ gfun (sv_real g[3], const sv_mat *sm, sv_real s)
 }
 
 /* The strip's R_2 (even) and P (odd) as Chebyshev series on the
-   remainders' interval, from the s-nodes (weights folded into g). */
+   remainders' interval, from their values f[2 i], f[2 i + 1] at the
+   Chebyshev points (kernel_compute). */
 static int
-kernel_integrals (sv_kernel *k, const sv_real *s, const sv_real *g, int ns)
+kernel_integrals (sv_kernel *k, const sv_real *f)
 {
   const sv_real pi = 3.14159265358979323846264338327950288L;
   int n = k->nr;
-  sv_real *f = malloc (sizeof (sv_real) * 2 * (size_t) n);
   sv_real *c = malloc (sizeof (sv_real) * (size_t) n);
 
-  if (f == NULL || c == NULL)
-    {
-      free (f);
-      free (c);
-      return ADH_ENOMEM;
-    }
-  for (int i = 0; i < n; i++)
-    {
-      sv_real z = k->zmax * cosl (pi * (i + 0.5L) / n), a = 0, b = 0;
-      for (int l = 0; l < ns; l++)
-        {
-          /* 1 - cos = 2 sin^2(zs/2): no cancellation at small zs */
-          sv_real h = sinl (z * s[l] / 2);
-          a += g[3 * l + 1] * 2 * h * h / s[l];
-          b += g[3 * l + 2] * sinl (z * s[l]) / s[l];
-        }
-      f[2 * i] = a;
-      f[2 * i + 1] = b;
-    }
+  if (c == NULL)
+    return ADH_ENOMEM;
   k->nie = (n + 1) / 2;
   k->nio = n / 2;
   k->cR2e = c;
@@ -206,19 +191,19 @@ kernel_integrals (sv_kernel *k, const sv_real *s, const sv_real *g, int ns)
       else
         k->cPo[j / 2] = b;
     }
-  free (f);
   return ADH_OK;
 }
 
-int
-_adh_sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
+static int
+kernel_compute (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
                 const sv_disc *d)
 {
   const sv_real pi = 3.14159265358979323846264338327950288L;
   int np = (int) ceill (SV_SMAX / d->pw), ns = np * d->pq;
   sv_real gx[64], gw[64];
   sv_real *s = malloc (sizeof (sv_real) * 4 * (size_t) ns);
-  sv_real *g, *f;
+  sv_real *g, *f, *fi;
+  int st;
 
   k->model = model;
   k->c1 = k->c2 = k->c12 = NULL;
@@ -255,8 +240,11 @@ _adh_sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
       k->zmax = zm;
       k->nr = n;
       f = malloc (sizeof (sv_real) * 6 * (size_t) n);
-      if (f == NULL)
+      fi = malloc (sizeof (sv_real) * 2 * (size_t) n);
+      if (f == NULL || fi == NULL)
         {
+          free (f);
+          free (fi);
           free (s);
           return ADH_ENOMEM;
         }
@@ -266,17 +254,25 @@ _adh_sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
       for (int i = 0; i < n; i++)
         {
           sv_real z = zm * cosl (pi * (i + 0.5L) / n);
-          sv_real a1 = 0, a2 = 0, a12 = 0;
+          sv_real a1 = 0, a2 = 0, a12 = 0, ai = 0, bi = 0;
           for (int l = 0; l < ns; l++)
             {
               sv_real sn = sinl (z * s[l]), cs = cosl (z * s[l]);
+              /* 1 - cos = 2 sin^2(zs/2): no cancellation at small zs */
+              sv_real h = sinl (z * s[l] / 2);
               a1 += g[3 * l] * sn;
               a2 += g[3 * l + 1] * sn;
               a12 += g[3 * l + 2] * cs;
+              /* R_2 and P at z, for kernel_integrals: sin(zs) serves
+                 both */
+              ai += g[3 * l + 1] * 2 * h * h / s[l];
+              bi += g[3 * l + 2] * sn / s[l];
             }
           f[3 * i] = a1;
           f[3 * i + 1] = a2;
           f[3 * i + 2] = a12;
+          fi[2 * i] = ai;
+          fi[2 * i + 1] = bi;
         }
       for (int j = 0; j < n; j++)
         {
@@ -309,7 +305,9 @@ _adh_sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
         }
       for (int j = 0; j < k->neven; j++)
         k->c12e[j] = k->c12[2 * j];
-      if (kernel_integrals (k, s, g, ns) != ADH_OK)
+      st = kernel_integrals (k, fi);
+      free (fi);
+      if (st != ADH_OK)
         {
           free (s);
           _adh_sv_kernel_clear (k);
@@ -317,6 +315,106 @@ _adh_sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
         }
     }
   free (s);
+  return ADH_OK;
+}
+
+/* dst, with arrays of its own, the same as src. */
+static int
+kernel_copy (sv_kernel *dst, const sv_kernel *src)
+{
+  *dst = *src;
+  dst->c1 = dst->c2 = dst->c12 = dst->c1o = dst->c2o = dst->c12e = NULL;
+  dst->cR2e = dst->cPo = NULL;
+  if (src->c1 != NULL)
+    {
+      int n = src->nr;
+      sv_real *f = malloc (sizeof (sv_real) * 6 * (size_t) n);
+      sv_real *c = malloc (sizeof (sv_real) * (size_t) n);
+      if (f == NULL || c == NULL)
+        {
+          free (f);
+          free (c);
+          return ADH_ENOMEM;
+        }
+      memcpy (f, src->c1 - 3 * n, sizeof (sv_real) * 6 * (size_t) n);
+      memcpy (c, src->cR2e, sizeof (sv_real) * (size_t) n);
+      dst->c1o = f;
+      dst->c2o = f + n;
+      dst->c12e = f + 2 * n;
+      dst->c1 = f + 3 * n;
+      dst->c2 = f + 4 * n;
+      dst->c12 = f + 5 * n;
+      dst->cR2e = c;
+      dst->cPo = c + src->nie;
+    }
+  return ADH_OK;
+}
+
+/* The kernels computed last.  They depend on the material, eta and the
+   s-quadrature (pw, pq) alone, which the levels of solver-api.c
+   alternate between two of: levels L and L + 2 share their kernels, and
+   a copy of the arrays costs nothing beside the trigonometric sums that
+   make them.  The copy is the computed kernel bit for bit.  Shared by
+   threads under a lock; the entries are never freed (a few kB). */
+#define SV_KCACHE 4
+typedef struct
+{
+  int used, model, pq;
+  sv_real eta, pw, tau, chi, kappa, km1sq, delta0;
+  sv_kernel k;
+} sv_kcache;
+static sv_kcache kcache[SV_KCACHE];
+static int kcache_next;
+static pthread_mutex_t kcache_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static int
+kcache_match (const sv_kcache *e, const sv_mat *sm, int model, sv_real eta,
+              const sv_disc *d)
+{
+  return e->used && e->model == model && e->pq == d->pq && e->eta == eta
+         && e->pw == d->pw && e->tau == sm->tau && e->chi == sm->chi
+         && e->kappa == sm->kappa && e->km1sq == sm->km1sq
+         && e->delta0 == sm->delta0;
+}
+
+int
+_adh_sv_kernel_init (sv_kernel *k, const sv_mat *sm, int model, sv_real eta,
+                const sv_disc *d)
+{
+  int st, found = 0;
+  sv_kcache *e;
+  pthread_mutex_lock (&kcache_lock);
+  for (int i = 0; i < SV_KCACHE && !found; i++)
+    if (kcache_match (&kcache[i], sm, model, eta, d))
+      {
+        found = 1;
+        st = kernel_copy (k, &kcache[i].k);
+      }
+  pthread_mutex_unlock (&kcache_lock);
+  if (found)
+    return st;
+  if ((st = kernel_compute (k, sm, model, eta, d)) != ADH_OK)
+    return st;
+  pthread_mutex_lock (&kcache_lock);
+  e = &kcache[kcache_next];
+  kcache_next = (kcache_next + 1) % SV_KCACHE;
+  if (e->used)
+    _adh_sv_kernel_clear (&e->k);
+  e->used = 0;
+  if (kernel_copy (&e->k, k) == ADH_OK)
+    {
+      e->used = 1;
+      e->model = model;
+      e->pq = d->pq;
+      e->eta = eta;
+      e->pw = d->pw;
+      e->tau = sm->tau;
+      e->chi = sm->chi;
+      e->kappa = sm->kappa;
+      e->km1sq = sm->km1sq;
+      e->delta0 = sm->delta0;
+    }
+  pthread_mutex_unlock (&kcache_lock);
   return ADH_OK;
 }
 

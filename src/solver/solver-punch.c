@@ -156,10 +156,13 @@ nodes_clear (sv_nodes *q)
   q->E = NULL;
 }
 
-/* The punch at eps: beta[0..N]. */
+/* The punch at eps: beta[0..N].  q[2 (n ns + l)], q[2 (n ns + l) + 1]
+   are the real and imaginary parts of coef (n) E_l T_n(sigma_l), which
+   do not depend on eps. */
 static int
 solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
-           const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r)
+           const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r,
+           const sv_real *q)
 {
   int N = p->N, N1 = N + 1, ns = p->A.n;
   for (int n = 0; n < N1; n++)
@@ -175,15 +178,20 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
                         eps * (p->A.sig[l] - y));
       for (int n = 0; n < N1; n++)
         {
-          sv_cplx e = coef (n) * I * H[(size_t) (k - 1) * N1 + n], s = 0;
+          sv_cplx e = coef (n) * I * H[(size_t) (k - 1) * N1 + n];
+          /* the real and imaginary parts of
+             sum (-q1 r_2 + q2 r_1) - i (q2 rho + q1 r_1), in the order of
+             l: the complex sum's own operations, less its zero parts */
+          sv_real sr = 0, si = 0;
+          const sv_real *qn = q + (size_t) 2 * n * ns;
           for (int l = 0; l < ns; l++)
             {
-              sv_cplx Q = coef (n) * p->A.E[l] * p->A.Tn[(size_t) l * N1 + n];
-              sv_real q1 = creall (Q), q2 = cimagl (Q);
+              sv_real q1 = qn[2 * l], q2 = qn[2 * l + 1];
               const sv_real *rr = r + 3 * l;
-              s += (-q1 * rr[2] + q2 * rr[1]) - I * (q2 * rr[2] + q1 * rr[0]);
+              sr += -q1 * rr[2] + q2 * rr[1];
+              si -= q2 * rr[2] + q1 * rr[0];
             }
-          e += eps * s;
+          e += eps * sv_cplx_make (sr, si);
           re[n] = creall (e);
           im[n] = cimagl (e);
         }
@@ -199,7 +207,7 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
 {
   int N = d->N, N1 = N + 1, M = d->M, st;
   sv_cplx *H = NULL, *In = NULL;
-  sv_real *A = NULL, *r = NULL, *D = NULL;
+  sv_real *A = NULL, *r = NULL, *D = NULL, *q = NULL;
 
   memset (p, 0, sizeof *p);
   p->sm = sm;
@@ -220,10 +228,19 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
   A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1);
   r = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
   D = malloc (sizeof (sv_real) * 2 * (size_t) N1);
+  q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n);
   st = ADH_ENOMEM;
   if (p->b == NULL || p->br == NULL || p->eps == NULL || p->beta == NULL
-      || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL)
+      || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL
+      || q == NULL)
     goto done;
+  for (int n = 0; n < N1; n++)
+    for (int l = 0; l < p->A.n; l++)
+      {
+        sv_cplx Q = coef (n) * p->A.E[l] * p->A.Tn[(size_t) l * N1 + n];
+        q[2 * ((size_t) n * p->A.n + l)] = creall (Q);
+        q[2 * ((size_t) n * p->A.n + l) + 1] = cimagl (Q);
+      }
   p->bw = p->eps + M;
   /* I_n = int W T_n, H_{k,n} = int W D_n(., y_k) */
   for (int n = 0; n < N1; n++)
@@ -260,7 +277,7 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
       p->eps[m] = eta * (1 + cosl (th)) / 2;
       p->bw[m] = ((m % 2) ? -1 : 1) * sinl (th);
       if ((st = solve_eps (p->beta + (size_t) m * N1, p, H, In, p->eps[m], A,
-                           r)) != ADH_OK)
+                           r, q)) != ADH_OK)
         goto done;
     }
   st = ADH_OK;
@@ -270,6 +287,7 @@ done:
   free (A);
   free (r);
   free (D);
+  free (q);
   if (st != ADH_OK)
     _adh_sv_punch_clear (p);
   return st;
