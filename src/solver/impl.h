@@ -133,7 +133,8 @@ typedef struct
   sv_real *beta;         /* beta[m (N+1) + n]: the solution at eps_m */
   sv_cplx a0;            /* i/(2 delta_0): the half-plane traction's factor */
   sv_cplx *b;            /* scratch of _adh_sv_punch_kernel: N + 1 */
-  sv_real *br;           /* real scratch of _adh_sv_punch_phi: N + 1 */
+  sv_real *br;           /* real scratch of _adh_sv_punch_kernel: N + 1 */
+  sv_real *bf;           /* scratch of _adh_sv_punch_phi: M + 1 */
 } sv_punch;
 
 int _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,

@@ -221,6 +221,7 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
     goto done;
   p->b = malloc (sizeof (sv_cplx) * (size_t) N1);
   p->br = malloc (sizeof (sv_real) * (size_t) N1);
+  p->bf = malloc (sizeof (sv_real) * (size_t) (M + 1));
   p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
   p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1);
   H = malloc (sizeof (sv_cplx) * (size_t) (N / 2 + 1) * (size_t) N1);
@@ -230,7 +231,8 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
   D = malloc (sizeof (sv_real) * 2 * (size_t) N1);
   q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n);
   st = ADH_ENOMEM;
-  if (p->b == NULL || p->br == NULL || p->eps == NULL || p->beta == NULL
+  if (p->b == NULL || p->br == NULL || p->bf == NULL || p->eps == NULL
+      || p->beta == NULL
       || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL
       || q == NULL)
     goto done;
@@ -300,9 +302,11 @@ _adh_sv_punch_clear (sv_punch *p)
   nodes_clear (&p->B);
   free (p->b);
   free (p->br);
+  free (p->bf);
   free (p->eps);
   free (p->beta);
   p->b = NULL;
+  p->br = p->bf = NULL;
   p->eps = NULL;
   p->beta = NULL;
 }
@@ -323,27 +327,45 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
       return;
     }
   /* barycentric in eps, in real arithmetic: the beta are real (coef (n)
-     makes them i beta or beta) */
-  sv_real *r = p->br;
-  for (int n = 0; n < N1; n++)
-    r[n] = 0;
+     makes them i beta or beta).  The weights f_m first, then each
+     coefficient's sum over m in a register, two coefficients at a time:
+     the same sums in the same order as accumulating row by row into an
+     array, without an 80-bit store and load per term. */
+  sv_real *f = p->bf;
   for (int m = 0; m < p->M; m++)
     {
       sv_real d = eps - p->eps[m];
-      const sv_real *bm = p->beta + (size_t) m * N1;
       if (d == 0)
         {
           hit = m;
           break;
         }
-      sv_real f = p->bw[m] / d;
-      den += f;
-      for (int n = 0; n < N1; n++)
-        r[n] += f * bm[n];
+      f[m] = p->bw[m] / d;
+      den += f[m];
     }
-  for (int n = 0; n < N1; n++)
-    b[n] = coef (n) * (hit >= 0 ? p->beta[(size_t) hit * N1 + n]
-                                : r[n] / den);
+  if (hit >= 0)
+    {
+      for (int n = 0; n < N1; n++)
+        b[n] = coef (n) * p->beta[(size_t) hit * N1 + n];
+      return;
+    }
+  for (int n = 0; n < N1; n += 2)
+    {
+      const sv_real *bm = p->beta + n;
+      sv_real r0 = 0, r1 = 0;
+      if (n + 1 < N1)
+        for (int m = 0; m < p->M; m++, bm += N1)
+          {
+            r0 += f[m] * bm[0];
+            r1 += f[m] * bm[1];
+          }
+      else
+        for (int m = 0; m < p->M; m++, bm += N1)
+          r0 += f[m] * bm[0];
+      b[n] = coef (n) * (r0 / den);
+      if (n + 1 < N1)
+        b[n + 1] = coef (n + 1) * (r1 / den);
+    }
 }
 
 /* f[0] = sum br[n] T[n] over n = n0, n0 + 2, ... < N1 and f[1] over
