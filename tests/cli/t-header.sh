@@ -150,6 +150,31 @@ scaled_flags ()
 # The consumer's output of the last run, for checks on it.
 : >"$T/consumer.out"
 
+# The consumer's own includes (all above its `#include HDR`), compiled
+# once per language as a precompiled header: parsing the system and
+# library headers (gmp.h, mpfr.h) is most of each C++ compile, and the
+# generated header, which is what is tested, is still compiled anew
+# every time.  A compiler that makes no such file, or does not take it,
+# reads the text instead: the same program either way.
+mkdir "$T/pre"
+sed '/^#include HDR$/,$d' "$CONSUMER" >"$T/pre/pre.h"
+# pre_flags LANG CC STD: sets pre_ to the -include flag for LANG
+pre_flags ()
+{
+  pd_=$T/pre/$(printf '%s' "$1" | tr ':+' '_p')
+  if [ ! -d "$pd_" ]; then
+    mkdir "$pd_"
+    cp "$T/pre/pre.h" "$pd_/pre.h"
+    case $1 in
+      c:*) hx_=c-header ;;
+      *) hx_=c++-header ;;
+    esac
+    $2 -x $hx_ -std=$3 $WARN $XFLAGS $INCS -o "$pd_/pre.h.gch" "$pd_/pre.h" \
+      >"$pd_/err" 2>&1 || rm -f "$pd_/pre.h.gch"
+  fi
+  pre_="-include $pd_/pre.h"
+}
+
 # consume DESC HEADER PREFIX MATDEF TYPEDEFS: compile (in parallel) and
 # run the consumer for HEADER in every language of $CLANGS; MATDEF like
 # -DMAT_NU='"3/10"' (one word), TYPEDEFS the -DHAS_* and -DDIGITS flags.
@@ -171,8 +196,9 @@ consume ()
       *) cc_="$CXX" x_="-x c++" ;;
     esac
     rm -f "$T/consumer.$i_"
-    printf '%s\n' "$cc_ $x_ -std=$std_ $WARN $XFLAGS $INCS -DHDR=\"$h_\" -DPFX=$p_ -DPFXU=$P_ $m_ $t_ $s_ $CONSUMER -x none -o $T/consumer.$i_ $LIBS $XLDFLAGS" >"$T/cc.$i_.cmd"
-    ( $cc_ $x_ -std=$std_ $WARN $XFLAGS $INCS "-DHDR=\"$h_\"" -DPFX=$p_ -DPFXU=$P_ \
+    pre_flags "$l_" "$cc_" "$std_"
+    printf '%s\n' "$cc_ $x_ -std=$std_ $WARN $XFLAGS $INCS $pre_ -DHDR=\"$h_\" -DPFX=$p_ -DPFXU=$P_ $m_ $t_ $s_ $CONSUMER -x none -o $T/consumer.$i_ $LIBS $XLDFLAGS" >"$T/cc.$i_.cmd"
+    ( $cc_ $x_ -std=$std_ $WARN $XFLAGS $INCS $pre_ "-DHDR=\"$h_\"" -DPFX=$p_ -DPFXU=$P_ \
         "$m_" $t_ $s_ "$CONSUMER" -x none -o "$T/consumer.$i_" $LIBS $XLDFLAGS \
         >"$T/cc.$i_.err" 2>&1
       echo $? >"$T/cc.$i_.rc" ) &
