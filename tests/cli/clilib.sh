@@ -67,12 +67,26 @@ quote ()
   esac
 }
 
+# quote_var ARG: ARG as a shell word (as quote prints it) in $q_,
+# without a subshell unless ARG holds a single quote: set_cmd runs for
+# every command of every test, and a fork per argument added up to
+# seconds a test.
+quote_var ()
+{
+  case $1 in
+    *\'*) q_=$(quote "$1") ;;
+    '' | *[!A-Za-z0-9_./=+,:@%-]*) q_="'$1'" ;;
+    *) q_=$1 ;;
+  esac
+}
+
 # set_cmd ARGS...: the printable command line in $cmd.
 set_cmd ()
 {
   cmd=adhcoef
   for a_ do
-    cmd="$cmd $(quote "$a_")"
+    quote_var "$a_"
+    cmd="$cmd $q_"
   done
 }
 
@@ -164,13 +178,28 @@ expect_no_stderr ()
 # "adhcoef: " and containing each PATTERN (fixed strings).
 expect_one_error ()
 {
-  n_=$(awk 'END { print NR }' "$T/err")
-  [ "$n_" -eq 1 ] || bad "$n_ lines on stderr, expected 1"
-  head -n 1 "$T/err" | grep '^adhcoef: ' >/dev/null \
-    || bad "stderr does not start with 'adhcoef: '"
+  # read by the shell itself (a last line without its newline counts, as
+  # for awk's NR): three to five processes a check otherwise, and this
+  # runs for every refusal of every test
+  eo_n_=0
+  eo_f_=
+  eo_e_=
+  while IFS= read -r eo_l_ || [ -n "$eo_l_" ]; do
+    [ "$eo_n_" -eq 0 ] && eo_f_=$eo_l_
+    eo_e_="$eo_e_$eo_l_
+"
+    eo_n_=$((eo_n_ + 1))
+  done <"$T/err"
+  [ "$eo_n_" -eq 1 ] || bad "$eo_n_ lines on stderr, expected 1"
+  case $eo_f_ in
+    'adhcoef: '*) ;;
+    *) bad "stderr does not start with 'adhcoef: '" ;;
+  esac
   for p_ in "$@"; do
-    grep -F -e "$p_" "$T/err" >/dev/null \
-      || bad "stderr does not mention '$p_'"
+    case $eo_e_ in
+      *"$p_"*) [ "$eo_n_" -gt 0 ] || bad "stderr does not mention '$p_'" ;;
+      *) bad "stderr does not mention '$p_'" ;;
+    esac
   done
 }
 
