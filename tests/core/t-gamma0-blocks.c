@@ -115,8 +115,12 @@ main (void)
           mpfr_set_q (tau, q, MPFR_RNDN);
           mpq_clear (q);
         }
+      /* 20000 bits (thousands of terms: the long sums' bound) for
+         nu = 3/10's transcendental tau alone; tau = 6, the range's end,
+         takes the same paths up to 5000 bits, and each tau at 20000
+         bits costs as much as all the other checks together */
       for (size_t j = 0; j < sizeof bits / sizeof bits[0]; j++)
-        if (bits[j] < 20000 || i >= 3)
+        if (bits[j] < 20000 || i == 4)
           check (taus[i], tau, bits[j], i >= 3);
     }
 
