@@ -312,7 +312,17 @@ consume "nu = 1/4 plane stress, N = 9, prefix ps_" "$T/ps.h" ps_ \
   '-DMAT_NU="1/4"' "-DPLANE_STRESS -DHAS_FLOAT -DHAS_LDOUBLE -DNMAX_EXPECT=9"
 
 # The shipped headers: material, types and digits from their banners
-# (t-gen.sh checks that those are the commands `make gen` runs).
+# (t-gen.sh checks that those are the commands `make gen` runs).  Their
+# values are checked in C and in the first C++ standard; every other
+# standard compiled the same generator's forms above, for the same types.
+SAVED_CLANGS=$CLANGS
+CLANGS=
+for l in $SAVED_CLANGS; do
+  case $l in
+    c:*) CLANGS="$CLANGS $l" ;;
+    *) case $CLANGS in *c++:*) ;; *) CLANGS="$CLANGS $l" ;; esac ;;
+  esac
+done
 nshipped=0
 for f in "$top_srcdir"/gen/adh_*.h; do
   [ -f "$f" ] || continue
@@ -341,6 +351,7 @@ for f in "$top_srcdir"/gen/adh_*.h; do
   consume "shipped gen/$(basename "$f")" "$f" "$pfx" "-DMAT_NU=\"$nu\"" "$flags"
 done
 [ "$nshipped" -gt 0 ] || { bad "no shipped headers in $top_srcdir/gen"; verdict "shipped headers"; }
+CLANGS=$SAVED_CLANGS
 
 # ---------------------------------------------------------------------------
 # (a) Refusal without --scaled.
