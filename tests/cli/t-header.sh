@@ -158,9 +158,13 @@ scaled_flags ()
 # reads the text instead: the same program either way.
 mkdir "$T/pre"
 sed '/^#include HDR$/,$d' "$CONSUMER" >"$T/pre/pre.h"
-# pre_flags LANG CC STD: sets pre_ to the -include flag for LANG
+grep '^#include HDR$' "$CONSUMER" >/dev/null && use_pre=1 || use_pre=0
+# pre_flags LANG CC STD: sets pre_ to the -include flag for LANG (none
+# if the consumer has no `#include HDR` line to cut its head at)
 pre_flags ()
 {
+  pre_=
+  [ "$use_pre" -eq 1 ] || return 0
   pd_=$T/pre/$(printf '%s' "$1" | tr ':+' '_p')
   if [ ! -d "$pd_" ]; then
     mkdir "$pd_"
