@@ -53,9 +53,28 @@
 
 #define SV_PI 3.14159265358979323846264338327950288L
 
-/* Dt at one eps node: b the punch's phi coefficients there. */
+/* sum b_n T_n for b_n = i br_n (n even), br_n (n odd): the complex sum's
+   nonzero halves alone, in its order (the same bits; the products with
+   the zero parts only add exact zeros). */
+static sv_cplx
+cheb_sum (const sv_real *br, const sv_real *T, int N1)
+{
+  sv_real fr = 0, fi = 0;
+  int n = 0;
+  for (; n + 1 < N1; n += 2)
+    {
+      fi += br[n] * T[n];
+      fr += br[n + 1] * T[n + 1];
+    }
+  if (n < N1)
+    fi += br[n] * T[n];
+  return sv_cplx_make (fr, fi);
+}
+
+/* Dt at one eps node: br the punch's phi coefficients there (b_n =
+   i br_n for even n, br_n for odd n). */
 static sv_real
-dtil_at (const sv_punch *p, const sv_cplx *b, sv_real *T, sv_real eps,
+dtil_at (const sv_punch *p, const sv_real *br, sv_real *T, sv_real eps,
          sv_real hs)
 {
   const sv_kernel *k = p->k;
@@ -67,7 +86,7 @@ dtil_at (const sv_punch *p, const sv_cplx *b, sv_real *T, sv_real eps,
     {
       sv_real t = l * hs, u = expl (SV_PI / 2 * sinhl (t));
       sv_real w = hs * SV_PI / 2 * coshl (t) * u / coshl (u), sg, lth;
-      sv_cplx f = 0, Q;
+      sv_cplx f, Q;
       if (w == 0 || u > 60 || u < 1e-300L)
         continue;
       sg = tanhl (u);
@@ -78,8 +97,7 @@ dtil_at (const sv_punch *p, const sv_cplx *b, sv_real *T, sv_real eps,
         T[1] = sg;
       for (int n = 2; n < N1; n++)
         T[n] = 2 * sg * T[n - 1] - T[n - 2];
-      for (int n = 0; n < N1; n++)
-        f += b[n] * T[n];
+      f = cheb_sum (br, T, N1);
       Q = w * (cosl (p->sm->tau * u) - I * sinl (p->sm->tau * u)) * f;
       Iln += 2 * cimagl (Q) * lth;
       Isg += 2 * creall (Q);
@@ -87,12 +105,9 @@ dtil_at (const sv_punch *p, const sv_cplx *b, sv_real *T, sv_real eps,
   /* the smooth ones on the punch's rule */
   for (int l = 0; l < p->A.n; l++)
     {
-      const sv_real *Tn = p->A.Tn + (size_t) l * N1;
-      sv_cplx f = 0, Q;
+      sv_cplx Q;
       sv_real R2, P;
-      for (int n = 0; n < N1; n++)
-        f += b[n] * Tn[n];
-      Q = p->A.E[l] * f;
+      Q = p->A.E[l] * cheb_sum (br, p->A.Tn + (size_t) l * N1, N1);
       _adh_sv_kernel_eval_int (&R2, &P, k, eps * p->A.sig[l]);
       IR += cimagl (Q) * R2;
       IP += creall (Q) * P;
@@ -123,25 +138,15 @@ _adh_sv_approach (sv_real *Gd, sv_real *Delta, const sv_sol *s)
   const sv_punch *p = &s->p;
   int N1 = p->N + 1, nt = (int) ceill (4.3L / s->d.hc);
   sv_real *dt, g = 0;
-  sv_cplx *b;
 
   if (p->M == 0)
     return ADH_ERANGE;   /* the half-plane has no approach */
   dt = malloc (sizeof (sv_real) * (size_t) (p->M + N1));
-  b = malloc (sizeof (sv_cplx) * (size_t) N1);
-  if (dt == NULL || b == NULL)
-    {
-      free (dt);
-      free (b);
-      return ADH_ENOMEM;
-    }
+  if (dt == NULL)
+    return ADH_ENOMEM;
   for (int m = 0; m < p->M; m++)
-    {
-      for (int n = 0; n < N1; n++)
-        b[n] = ((n % 2 == 0) ? (sv_cplx) I : (sv_cplx) 1)
-               * p->beta[(size_t) m * N1 + n];
-      dt[m] = dtil_at (p, b, dt + p->M, p->eps[m], s->d.hs / 4);
-    }
+    dt[m] = dtil_at (p, p->beta + (size_t) m * N1, dt + p->M, p->eps[m],
+                     s->d.hs / 4);
   for (int l = -nt; l <= nt; l++)
     {
       sv_real t = l * s->d.hc, u = SV_PI / 2 * sinhl (t), ch = coshl (u);
@@ -165,6 +170,5 @@ _adh_sv_approach (sv_real *Gd, sv_real *Delta, const sv_sol *s)
   *Gd = 2 * g;
   *Delta = -logl (p->eta) + dtil_interp (p, dt, p->eta);
   free (dt);
-  free (b);
   return ADH_OK;
 }
