@@ -328,9 +328,10 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
     }
   /* barycentric in eps, in real arithmetic: the beta are real (coef (n)
      makes them i beta or beta).  The weights f_m first, then each
-     coefficient's sum over m in a register, two coefficients at a time:
-     the same sums in the same order as accumulating row by row into an
-     array, without an 80-bit store and load per term. */
+     coefficient's sum over m in a register, four coefficients at a time
+     (as many independent sums as the x87 registers hold): the same sums
+     in the same order as accumulating row by row into an array, without
+     an 80-bit store and load per term. */
   sv_real *f = p->bf;
   for (int m = 0; m < p->M; m++)
     {
@@ -349,22 +350,31 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
         b[n] = coef (n) * p->beta[(size_t) hit * N1 + n];
       return;
     }
-  for (int n = 0; n < N1; n += 2)
+  int n = 0;
+  for (; n + 3 < N1; n += 4)
     {
       const sv_real *bm = p->beta + n;
-      sv_real r0 = 0, r1 = 0;
-      if (n + 1 < N1)
-        for (int m = 0; m < p->M; m++, bm += N1)
-          {
-            r0 += f[m] * bm[0];
-            r1 += f[m] * bm[1];
-          }
-      else
-        for (int m = 0; m < p->M; m++, bm += N1)
-          r0 += f[m] * bm[0];
+      sv_real r0 = 0, r1 = 0, r2 = 0, r3 = 0;
+      for (int m = 0; m < p->M; m++, bm += N1)
+        {
+          sv_real fm = f[m];
+          r0 += fm * bm[0];
+          r1 += fm * bm[1];
+          r2 += fm * bm[2];
+          r3 += fm * bm[3];
+        }
       b[n] = coef (n) * (r0 / den);
-      if (n + 1 < N1)
-        b[n + 1] = coef (n + 1) * (r1 / den);
+      b[n + 1] = coef (n + 1) * (r1 / den);
+      b[n + 2] = coef (n + 2) * (r2 / den);
+      b[n + 3] = coef (n + 3) * (r3 / den);
+    }
+  for (; n < N1; n++)
+    {
+      const sv_real *bm = p->beta + n;
+      sv_real r0 = 0;
+      for (int m = 0; m < p->M; m++, bm += N1)
+        r0 += f[m] * bm[0];
+      b[n] = coef (n) * (r0 / den);
     }
 }
 
