@@ -37,6 +37,17 @@
 typedef long double sv_real;
 typedef long double complex sv_cplx;
 
+/* re + i im with the parts as given (CMPLXL is C11; re + I im would
+   turn a -0 real part into +0) */
+static inline sv_cplx
+sv_cplx_make (sv_real re, sv_real im)
+{
+  sv_cplx z;
+  ((sv_real *) &z)[0] = re;
+  ((sv_real *) &z)[1] = im;
+  return z;
+}
+
 /* The material as the solver needs it. */
 typedef struct
 {
@@ -122,7 +133,8 @@ typedef struct
   sv_real *beta;         /* beta[m (N+1) + n]: the solution at eps_m */
   sv_cplx a0;            /* i/(2 delta_0): the half-plane traction's factor */
   sv_cplx *b;            /* scratch of _adh_sv_punch_kernel: N + 1 */
-  sv_real *br;           /* real scratch of _adh_sv_punch_phi: N + 1 */
+  sv_real *br;           /* real scratch of _adh_sv_punch_kernel: N + 1 */
+  sv_real *bf;           /* scratch of _adh_sv_punch_phi: M + 1 */
 } sv_punch;
 
 int _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,

@@ -156,10 +156,13 @@ nodes_clear (sv_nodes *q)
   q->E = NULL;
 }
 
-/* The punch at eps: beta[0..N]. */
+/* The punch at eps: beta[0..N].  q[2 (n ns + l)], q[2 (n ns + l) + 1]
+   are the real and imaginary parts of coef (n) E_l T_n(sigma_l), which
+   do not depend on eps. */
 static int
 solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
-           const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r)
+           const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r,
+           const sv_real *q)
 {
   int N = p->N, N1 = N + 1, ns = p->A.n;
   for (int n = 0; n < N1; n++)
@@ -175,15 +178,20 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
                         eps * (p->A.sig[l] - y));
       for (int n = 0; n < N1; n++)
         {
-          sv_cplx e = coef (n) * I * H[(size_t) (k - 1) * N1 + n], s = 0;
+          sv_cplx e = coef (n) * I * H[(size_t) (k - 1) * N1 + n];
+          /* the real and imaginary parts of
+             sum (-q1 r_2 + q2 r_1) - i (q2 rho + q1 r_1), in the order of
+             l: the complex sum's own operations, less its zero parts */
+          sv_real sr = 0, si = 0;
+          const sv_real *qn = q + (size_t) 2 * n * ns;
           for (int l = 0; l < ns; l++)
             {
-              sv_cplx Q = coef (n) * p->A.E[l] * p->A.Tn[(size_t) l * N1 + n];
-              sv_real q1 = creall (Q), q2 = cimagl (Q);
+              sv_real q1 = qn[2 * l], q2 = qn[2 * l + 1];
               const sv_real *rr = r + 3 * l;
-              s += (-q1 * rr[2] + q2 * rr[1]) - I * (q2 * rr[2] + q1 * rr[0]);
+              sr += -q1 * rr[2] + q2 * rr[1];
+              si -= q2 * rr[2] + q1 * rr[0];
             }
-          e += eps * s;
+          e += eps * sv_cplx_make (sr, si);
           re[n] = creall (e);
           im[n] = cimagl (e);
         }
@@ -199,7 +207,7 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
 {
   int N = d->N, N1 = N + 1, M = d->M, st;
   sv_cplx *H = NULL, *In = NULL;
-  sv_real *A = NULL, *r = NULL, *D = NULL;
+  sv_real *A = NULL, *r = NULL, *D = NULL, *q = NULL;
 
   memset (p, 0, sizeof *p);
   p->sm = sm;
@@ -213,6 +221,7 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
     goto done;
   p->b = malloc (sizeof (sv_cplx) * (size_t) N1);
   p->br = malloc (sizeof (sv_real) * (size_t) N1);
+  p->bf = malloc (sizeof (sv_real) * (size_t) (M + 1));
   p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
   p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1);
   H = malloc (sizeof (sv_cplx) * (size_t) (N / 2 + 1) * (size_t) N1);
@@ -220,10 +229,20 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
   A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1);
   r = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
   D = malloc (sizeof (sv_real) * 2 * (size_t) N1);
+  q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n);
   st = ADH_ENOMEM;
-  if (p->b == NULL || p->br == NULL || p->eps == NULL || p->beta == NULL
-      || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL)
+  if (p->b == NULL || p->br == NULL || p->bf == NULL || p->eps == NULL
+      || p->beta == NULL
+      || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL
+      || q == NULL)
     goto done;
+  for (int n = 0; n < N1; n++)
+    for (int l = 0; l < p->A.n; l++)
+      {
+        sv_cplx Q = coef (n) * p->A.E[l] * p->A.Tn[(size_t) l * N1 + n];
+        q[2 * ((size_t) n * p->A.n + l)] = creall (Q);
+        q[2 * ((size_t) n * p->A.n + l) + 1] = cimagl (Q);
+      }
   p->bw = p->eps + M;
   /* I_n = int W T_n, H_{k,n} = int W D_n(., y_k) */
   for (int n = 0; n < N1; n++)
@@ -260,7 +279,7 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
       p->eps[m] = eta * (1 + cosl (th)) / 2;
       p->bw[m] = ((m % 2) ? -1 : 1) * sinl (th);
       if ((st = solve_eps (p->beta + (size_t) m * N1, p, H, In, p->eps[m], A,
-                           r)) != ADH_OK)
+                           r, q)) != ADH_OK)
         goto done;
     }
   st = ADH_OK;
@@ -270,6 +289,7 @@ done:
   free (A);
   free (r);
   free (D);
+  free (q);
   if (st != ADH_OK)
     _adh_sv_punch_clear (p);
   return st;
@@ -282,9 +302,11 @@ _adh_sv_punch_clear (sv_punch *p)
   nodes_clear (&p->B);
   free (p->b);
   free (p->br);
+  free (p->bf);
   free (p->eps);
   free (p->beta);
   p->b = NULL;
+  p->br = p->bf = NULL;
   p->eps = NULL;
   p->beta = NULL;
 }
@@ -305,27 +327,98 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
       return;
     }
   /* barycentric in eps, in real arithmetic: the beta are real (coef (n)
-     makes them i beta or beta) */
-  sv_real *r = p->br;
-  for (int n = 0; n < N1; n++)
-    r[n] = 0;
+     makes them i beta or beta).  The weights f_m first, then each
+     coefficient's sum over m in a register, four coefficients at a time
+     (as many independent sums as the x87 registers hold): the same sums
+     in the same order as accumulating row by row into an array, without
+     an 80-bit store and load per term. */
+  sv_real *f = p->bf;
   for (int m = 0; m < p->M; m++)
     {
       sv_real d = eps - p->eps[m];
-      const sv_real *bm = p->beta + (size_t) m * N1;
       if (d == 0)
         {
           hit = m;
           break;
         }
-      sv_real f = p->bw[m] / d;
-      den += f;
-      for (int n = 0; n < N1; n++)
-        r[n] += f * bm[n];
+      f[m] = p->bw[m] / d;
+      den += f[m];
     }
-  for (int n = 0; n < N1; n++)
-    b[n] = coef (n) * (hit >= 0 ? p->beta[(size_t) hit * N1 + n]
-                                : r[n] / den);
+  if (hit >= 0)
+    {
+      for (int n = 0; n < N1; n++)
+        b[n] = coef (n) * p->beta[(size_t) hit * N1 + n];
+      return;
+    }
+  int n = 0;
+  for (; n + 3 < N1; n += 4)
+    {
+      const sv_real *bm = p->beta + n;
+      sv_real r0 = 0, r1 = 0, r2 = 0, r3 = 0;
+      for (int m = 0; m < p->M; m++, bm += N1)
+        {
+          sv_real fm = f[m];
+          r0 += fm * bm[0];
+          r1 += fm * bm[1];
+          r2 += fm * bm[2];
+          r3 += fm * bm[3];
+        }
+      b[n] = coef (n) * (r0 / den);
+      b[n + 1] = coef (n + 1) * (r1 / den);
+      b[n + 2] = coef (n + 2) * (r2 / den);
+      b[n + 3] = coef (n + 3) * (r3 / den);
+    }
+  for (; n < N1; n++)
+    {
+      const sv_real *bm = p->beta + n;
+      sv_real r0 = 0;
+      for (int m = 0; m < p->M; m++, bm += N1)
+        r0 += f[m] * bm[0];
+      b[n] = coef (n) * (r0 / den);
+    }
+}
+
+/* f[0] = sum br[n] T[n] over n = n0, n0 + 2, ... < N1 and f[1] over
+   n0 + 1, n0 + 3, ..., for the row T and (two) the next row T + N1 into
+   f[2], f[3]: four independent sums, in the order of n each, keep the
+   floating-point unit busy where two would wait on each addition. */
+static void
+cheb_pair (sv_real f[4], const sv_real *br, const sv_real *T, int n0, int N1,
+           int two)
+{
+  sv_real f0 = 0, f1 = 0, f2 = 0, f3 = 0;
+  const sv_real *U = T + N1;
+  int n = n0;
+  if (two)
+    {
+      for (; n + 1 < N1; n += 2)
+        {
+          sv_real e = br[n], o = br[n + 1];
+          f0 += e * T[n];
+          f2 += e * U[n];
+          f1 += o * T[n + 1];
+          f3 += o * U[n + 1];
+        }
+      if (n < N1)
+        {
+          f0 += br[n] * T[n];
+          f2 += br[n] * U[n];
+        }
+    }
+  else
+    {
+      for (; n + 1 < N1; n += 2)
+        {
+          f0 += br[n] * T[n];
+          f1 += br[n + 1] * T[n + 1];
+        }
+      if (n < N1)
+        f0 += br[n] * T[n];
+    }
+  f[0] = f0;
+  f[1] = f1;
+  f[2] = f2;
+  f[3] = f3;
 }
 
 sv_real
@@ -341,13 +434,20 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
   if (p->M == 0)
     return Khp;
   _adh_sv_punch_phi (p->b, p, eps);
-  for (int l = 0; l < p->A.n; l++)
+  /* b_n is imaginary for even n and real for odd n: the complex sums
+     below are taken as two real ones, which only leaves out the exact
+     zeros the complex products would add (the same bits, half the
+     multiplications); br[n] holds the nonzero part of b_n */
+  for (int n = 0; n < N1; n++)
+    p->br[n] = (n % 2 == 0) ? cimagl (p->b[n]) : creall (p->b[n]);
+  for (int l = 0; l < p->A.n; l += 2)
     {
-      const sv_real *T = p->A.Tn + (size_t) l * N1;
-      sv_cplx f = 0;
-      for (int n = 0; n < N1; n++)
-        f += p->b[n] * T[n];
-      p->A.phi[l] = f;
+      sv_real f[4];
+      cheb_pair (f, p->br, p->A.Tn + (size_t) l * N1, 0, N1,
+                 l + 1 < p->A.n);
+      p->A.phi[l] = sv_cplx_make (f[1], f[0]);
+      if (l + 1 < p->A.n)
+        p->A.phi[l + 1] = sv_cplx_make (f[3], f[2]);
     }
   {
     /* i int W psi/(sigma - y) = i [psi(1) int W/(sigma - y)
@@ -360,13 +460,15 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
     sv_cplx ps1 = -p->a0, X;
     for (int n = 0; n < N1; n++)
       ps1 += p->b[n];
-    for (int l = 0; l < p->B.n; l++)
+    for (int l = 0; l < p->B.n; l += 2)
       {
-        const sv_real *T = p->B.Tm1 + (size_t) l * N1;
-        sv_cplx f = 0;
-        for (int n = 1; n < N1; n++)
-          f += p->b[n] * T[n];
-        S += p->B.E[l] * f / (-p->B.om[l] - ym1);
+        sv_real f[4];
+        int two = (l + 1 < p->B.n);
+        cheb_pair (f, p->br, p->B.Tm1 + (size_t) l * N1, 1, N1, two);
+        S += p->B.E[l] * sv_cplx_make (f[0], f[1]) / (-p->B.om[l] - ym1);
+        if (two)
+          S += p->B.E[l + 1] * sv_cplx_make (f[2], f[3])
+               / (-p->B.om[l + 1] - ym1);
       }
     X = (cosl (th) - I * sinl (th)) / sqrtl (ym1 * (x / c + 1));
     S = I * S - 2 * I * sm->delta0 * X * ps1;
