@@ -63,10 +63,6 @@
 #define RULE_END 4.5
 #define RULE_K 72   /* 2 RULE_END/RULE_H */
 
-/* The digits of the solution the stresses ask of adh_strip_inclined: a
-   few more than a double's, so that the coefficients are exact in it. */
-#define STATE_DIGITS 16
-
 typedef struct
 {
   double y, ym, w;   /* node, 1 - node, weight at the fine step */
@@ -79,6 +75,7 @@ typedef struct
   const double *V, *B;             /* the increments (N1 each) */
   const double *Kp, *Km, *BF;      /* the final state (N2 each), or NULL */
   double hp[4];
+  int phi_b;                       /* route A takes Phi from route B */
   node r[2 * RULE_K + 1];
 } istate;
 
@@ -318,14 +315,14 @@ F_final (const istate *q, double v)
   double k;
   if (v == 0)
     return 0;
-  if (q->N2 == 0)
-    k = v > 0 ? q->hp[2] : q->hp[3];
-  else if (q->Kp == NULL)
+  if (q->phi_b)
     {
       double complex F[2];
       route_superposition (NULL, F, q, v);
       return v + I * cimag (F[0]);
     }
+  if (q->N2 == 0)
+    k = v > 0 ? q->hp[2] : q->hp[3];
   else if (v > 0)
     k = cheb (q->Kp, q->N2, entry (q, q->BF, q->N2, v), 0, NULL, NULL);
   else
@@ -444,6 +441,7 @@ state_of (istate *q, const adh_incl_keep *k, double L)
     q->V = k->inc, q->B = k->inc + q->N1;
   if (q->N2 && k->final)
     q->Kp = k->fin, q->Km = k->fin + q->N2, q->BF = k->fin + 2 * q->N2;
+  q->phi_b = q->N2 && !k->final;
   q->beta1 = beta_at (q, q->B, q->N1, 1);
   rule (q->r);
 }
@@ -523,9 +521,12 @@ errors (int *dig, double *E, double *Ep, double *Eint, double *slip,
                 fmax (cabs (p->QA[0] - p->QA[1]), cabs (p->QB[0] - p->QB[1])));
       ep = fmax (fabs (cimag (p->FA) - cimag (p->FB[0])),
                  cabs (p->FB[0] - p->FB[1]));
-      /* a value that is not a number is no digit (fmax would drop it) */
-      if (!isfinite (e + ep + cabs (p->QB[0]) + cabs (p->FB[0])))
-        e = ep = INFINITY;
+      /* a value that is not a number is no digit (fmax would drop it):
+         the call refuses */
+      if (!isfinite (cabs (p->QA[0]) + cabs (p->QA[1]) + cabs (p->QB[0])
+                     + cabs (p->QB[1]) + cabs (p->FA) + cabs (p->FB[0])
+                     + cabs (p->FB[1])))
+        return ADH_EPREC;
       *slip = fmax (*slip, fabs (creal (p->FB[0]) - p->u));
       if (i < n)
         {
@@ -577,8 +578,18 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
   adh_ball_init (&b, 64);
   adh_ball_init (&P1, 64);
   adh_ball_init (&P2, 64);
-  /* the load's solution, with its messages where it has none */
+  /* the load's solution, a few digits beyond the stresses' (the routes
+     below measure what it leaves), or as many as its collocations
+     confirm if that is still more than asked */
   st = _adh_incl_solve (&b, &P1, &P2, &r, s, L, a, digits + 4, &keep);
+  if (st == ADH_ELIMIT && r.digits > digits)
+    st = _adh_incl_solve (&b, &P1, &P2, &r, s, L, a, r.digits, &keep);
+  if (st == ADH_ELIMIT)
+    st = _adh_fail (ADH_ELIMIT, "stress --shear at %s: the inclined load's "
+                    "collocations confirm %d digits, and the stresses need "
+                    "one more than they print: %s",
+                    _adh_strip_where (w, sizeof w, s, a), r.digits,
+                    r.digits > 1 ? "ask for fewer digits" : "no digit stands");
   q = malloc (sizeof *q);
   pt = malloc ((size_t) (n + CHECK_N) * sizeof *pt);
   if (st == ADH_OK && (q == NULL || pt == NULL))
@@ -602,12 +613,20 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
      basis says so) */
   st = errors (&res->digits, &E, &Ep, &Eint, &slip, pt, q, u, n, ru, rw,
                beta1A, digits);
-  if (res->digits < digits && q->BF && routes_limit (pt, n, E))
+  if (st == ADH_OK && res->digits < digits && !q->phi_b
+      && routes_limit (pt, n, E))
     {
+      q->phi_b = 1;
       q->Kp = q->Km = q->BF = NULL;
       beta1A = q->beta1;
       st = errors (&res->digits, &E, &Ep, &Eint, &slip, pt, q, u, n, ru, rw,
                    beta1A, digits);
+    }
+  if (st != ADH_OK)
+    {
+      st = _adh_fail (ADH_EPREC, "stress --shear at %s: a route gave no "
+                      "number", _adh_strip_where (w, sizeof w, s, a));
+      goto out;
     }
   res->routes = keep.N1 ? ADH_STRIP_ROUTE_COLLOCATION
     | ADH_STRIP_ROUTE_SUPERPOSITION | ADH_STRIP_ROUTE_QUADRATURE
@@ -615,15 +634,21 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
     | ADH_STRIP_ROUTE_QUADRATURE;
   if (q->BF)
     res->routes |= ADH_STRIP_ROUTE_FINAL_STATE;
-  res->basis = q->BF || keep.N1 == 0 ? ADH_STRIP_ROUTES
-    : ADH_STRIP_DISCRETISATIONS;
+  /* with Phi from route B the formula checks the tractions, not the
+     solution: two discretisations of one solution */
+  res->basis = q->phi_b ? ADH_STRIP_DISCRETISATIONS : ADH_STRIP_ROUTES;
   res->degree = r.degree;
   if (res->digits < digits)
     {
-      st = _adh_fail (ADH_ELIMIT, "stress --shear at %s: the routes confirm "
-                      "%d digits of the stresses here, not %d; use --digits "
-                      "%d or fewer", _adh_strip_where (w, sizeof w, s, a),
-                      res->digits, digits, res->digits);
+      if (res->digits > 0)
+        st = _adh_fail (ADH_ELIMIT, "stress --shear at %s: the routes "
+                        "confirm %d digits of the stresses here, not %d",
+                        _adh_strip_where (w, sizeof w, s, a), res->digits,
+                        digits);
+      else
+        st = _adh_fail (ADH_ELIMIT, "stress --shear at %s: the routes "
+                        "confirm no digit of the stresses here",
+                        _adh_strip_where (w, sizeof w, s, a));
       goto out;
     }
   {

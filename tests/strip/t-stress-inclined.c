@@ -161,7 +161,7 @@ check_case (const char *nu, const char *h, const char *Ls, const char *as)
   mpq_t L, a;
   double beta1, G, eps, tau, chi, vz, qmax = 0;
   double *w;
-  grid g;
+  grid g = { 0 };
   long per = 3 * TS_N, base;
 
   mpq_inits (L, a, (mpq_ptr) 0);
@@ -244,7 +244,7 @@ check_hertz (void)
 {
   adh_strip *s = test_strip ("1/2", "1", NULL, "1", "halfplane");
   mpq_t L, a;
-  grid g;
+  grid g = { 0 };
   mpq_inits (L, a, (mpq_ptr) 0);
   adh_parse_rational (L, "3/10");
   adh_parse_rational (a, "1");
@@ -275,7 +275,7 @@ check_symmetric (const char *h)
   mpq_t L, a;
   double Q1[11], Q2[11];
   int d1[11], d2[11];
-  grid g;
+  grid g = { 0 };
   mpq_inits (L, a, (mpq_ptr) 0);
   adh_parse_rational (a, "1");
   g.n = 11;
