@@ -4,7 +4,8 @@
    (1) tau = 0 (nu = 1/2), the half-plane: b = a, each increment is (L +
        i) times Hertz's, so Q_2 = sqrt(1 - u^2)/pi, Q_1 = L Q_2 and the
        stuck slope phi' = -L x/R (the slope outside the contact is (1 -
-       iL) times the normal one), all three in closed form;
+       iL) times the normal one), all three in closed form; and just
+       beside it (nu = 1/2 - 1e-8) 12 digits within O(tau) of these;
    (2) L = 0: the symmetric stresses of adh_strip_stress (the series'
        psi in (2.6), and the long-double superposition solver) for the
        half-plane and (1.4);
@@ -263,8 +264,29 @@ check_hertz (void)
                      g.Q1[i], g.Q2[i], g.Phi[i], 0.3 * q2, q2, -0.3 * u);
       }
   grid_clear (&g);
-  mpq_clears (L, a, (mpq_ptr) 0);
   adh_strip_free (s);
+  {
+    /* just beside tau = 0 (tau = 2e-8), where the final state's slopes
+       are ill-conditioned: 12 digits still stand, within O(tau) of
+       Hertz */
+    grid h = { 0 };
+    s = test_strip ("49999999/100000000", "1", NULL, "1", "halfplane");
+    h.n = 21;
+    h.v = malloc (h.n * sizeof *h.v);
+    adh_strip_stress_grid (h.v, h.n);
+    if (grid_eval (&h, s, L, a, 12) == ADH_OK)
+      for (long i = 1; i + 1 < h.n; i++)     /* b/a = 1 - O(tau) */
+        {
+          double u = h.X[i], q2 = sqrt (fmax (0, 1 - u * u)) / PI;
+          if (!(fabs (h.Q2[i] - q2) < 1e-6 && fabs (h.Phi[i] + 0.3 * u) < 1e-6))
+            test_fail ("nu = 1/2 - 1e-8, x/a = %g: Q_2 = %.12g, Phi = %.12g "
+                       "against Hertz %.12g, -L u = %.12g", u, h.Q2[i],
+                       h.Phi[i], q2, -0.3 * u);
+        }
+    grid_clear (&h);
+    adh_strip_free (s);
+  }
+  mpq_clears (L, a, (mpq_ptr) 0);
 }
 
 /* (2) L = 0 against the symmetric stresses */
