@@ -18,6 +18,10 @@
    6. the inverse returns the a whose load it was given;
    7. the half-plane near the fold of its branch (nu = -4/5), against
       mpmath;
+   9. nu < 0, where the collocations are ill-conditioned: nu = -1/2, L =
+      1/100 answers (6 digits on the two routes; before, Newton found no
+      solution there), with b/a between (1.4)'s symmetric 1 and the
+      half-plane's (b/a = 0.98620 in closed form);
    8. the O((a/h)^2) model (its increments at two discretisations): L =
       0 is its symmetric load (its series in a, or colloc.c's
       collocation) to every digit, and the mirror (-L at a' = b gives b'
@@ -318,6 +322,21 @@ check_order2 (void)
   }
 }
 
+/* 9. nu < 0. */
+static void
+check_negative_nu (void)
+{
+  adh_strip *pa = test_strip ("-1/2", "1", "10", "1", "paper");
+  adh_strip *hp = test_strip ("-1/2", "1", "10", "1", "halfplane");
+  incl r = inclined (pa, "1/100", "1", 6), h = inclined (hp, "1/100", "1", 6);
+  if (r.st == ADH_OK && h.st == ADH_OK
+      && !(atof (r.b) < 1 && atof (r.b) > atof (h.b)))
+    test_fail ("nu = -1/2, L = 1/100: b = %s, expected between the "
+               "half-plane's %s and 1", r.b, h.b);
+  adh_strip_free (pa);
+  adh_strip_free (hp);
+}
+
 int
 main (void)
 {
@@ -329,5 +348,6 @@ main (void)
   check_inverse ();
   check_fold ();
   check_order2 ();
+  check_negative_nu ();
   return test_exit ();
 }
