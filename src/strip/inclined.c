@@ -629,145 +629,163 @@ static void cmul (mpfr_t re, mpfr_t im, const mpfr_t a, const mpfr_t b,
    m_k the moments of W/int W (x = -s + (s + b) t, t ~ Beta(a, 1 - a),
    a = (1 - i tau)/2), and dC = -e2 dM_2 + i e1 dM_1 from the
    increment's own moment dM = dP [m1 + p1 v + p2 (m3 - m1 m2)], v = m2 -
-   m1^2: a real 2 x 2 system.  Its value at x = u into brr + i bri (at
-   e1 = e2 = 0 the (1.4) bracket 1 + eps tau l - i eps (u - x_c)). */
+   m1^2: a real 2 x 2 system.  p0, p1, p2 depend on the increment's time
+   s alone, so one node's two ends share them (bracket2_at).  At e1 = e2
+   = 0 the bracket is (1.4)'s, 1 + eps tau l - i eps (u - x_c). */
+/* bracket2's complex values at o[2k], o[2k + 1] */
+enum
+{
+  O2_A_ = 0, O2_E2 = 2, O2_E3 = 4, O2_M1 = 6, O2_M2 = 8, O2_M3 = 10,
+  O2_V = 12, O2_W3 = 14, O2_P2 = 16, O2_Z = 18, O2_DC = 20, O2_P1 = 22,
+  O2_P0 = 24, O2_T = 26, O2_T2 = 28, O2_LS = 30, O2_S2 = 31, O2_X1 = 32,
+  O2_X2 = 33, O2_DE = 34, O2_Q = 35
+};
+
 static void
-bracket2 (scratch *w, const colloc *c, mpfr_srcptr u)
+bracket2 (scratch *w, const colloc *c)
 {
   mpfr_t *o = w->o;
-  /* complex values at o[2k], o[2k + 1] */
-  enum { A_ = 0, E2 = 2, E3 = 4, M1 = 6, M2 = 8, M3 = 10, V = 12, W3 = 14,
-         P2 = 16, Z = 18, DC = 20, P1 = 22, P0 = 24, T = 26, T2 = 28,
-         LS = 30, S2 = 31, X1 = 32, X2 = 33, DE = 34, Q = 35 };
   mpfr_srcptr sv = w->s, ell = w->ell;
   /* a, E2 = a(a + 1)/2, E3 = E2 (a + 2)/3 */
-  mpfr_set_d (o[A_], 0.5, MPFR_RNDN);
-  mpfr_div_2ui (o[A_ + 1], c->tau, 1, MPFR_RNDN);
-  mpfr_neg (o[A_ + 1], o[A_ + 1], MPFR_RNDN);
-  mpfr_add_ui (o[T], o[A_], 1, MPFR_RNDN);
-  cmul (o[E2], o[E2 + 1], o[A_], o[A_ + 1], o[T], o[A_ + 1]);
-  mpfr_div_2ui (o[E2], o[E2], 1, MPFR_RNDN);
-  mpfr_div_2ui (o[E2 + 1], o[E2 + 1], 1, MPFR_RNDN);
-  mpfr_add_ui (o[T], o[A_], 2, MPFR_RNDN);
-  cmul (o[E3], o[E3 + 1], o[E2], o[E2 + 1], o[T], o[A_ + 1]);
-  mpfr_div_ui (o[E3], o[E3], 3, MPFR_RNDN);
-  mpfr_div_ui (o[E3 + 1], o[E3 + 1], 3, MPFR_RNDN);
+  mpfr_set_d (o[O2_A_], 0.5, MPFR_RNDN);
+  mpfr_div_2ui (o[O2_A_ + 1], c->tau, 1, MPFR_RNDN);
+  mpfr_neg (o[O2_A_ + 1], o[O2_A_ + 1], MPFR_RNDN);
+  mpfr_add_ui (o[O2_T], o[O2_A_], 1, MPFR_RNDN);
+  cmul (o[O2_E2], o[O2_E2 + 1], o[O2_A_], o[O2_A_ + 1], o[O2_T], o[O2_A_ + 1]);
+  mpfr_div_2ui (o[O2_E2], o[O2_E2], 1, MPFR_RNDN);
+  mpfr_div_2ui (o[O2_E2 + 1], o[O2_E2 + 1], 1, MPFR_RNDN);
+  mpfr_add_ui (o[O2_T], o[O2_A_], 2, MPFR_RNDN);
+  cmul (o[O2_E3], o[O2_E3 + 1], o[O2_E2], o[O2_E2 + 1], o[O2_T], o[O2_A_ + 1]);
+  mpfr_div_ui (o[O2_E3], o[O2_E3], 3, MPFR_RNDN);
+  mpfr_div_ui (o[O2_E3 + 1], o[O2_E3 + 1], 3, MPFR_RNDN);
   /* LS = s (1 + beta(s)), the contact's length */
-  mpfr_add_ui (o[LS], w->bs, 1, MPFR_RNDN);
-  mpfr_mul (o[LS], o[LS], sv, MPFR_RNDN);
+  mpfr_add_ui (o[O2_LS], w->bs, 1, MPFR_RNDN);
+  mpfr_mul (o[O2_LS], o[O2_LS], sv, MPFR_RNDN);
   /* m1 = -s + LS a */
-  mpfr_mul (o[M1], o[LS], o[A_], MPFR_RNDN);
-  mpfr_sub (o[M1], o[M1], sv, MPFR_RNDN);
-  mpfr_mul (o[M1 + 1], o[LS], o[A_ + 1], MPFR_RNDN);
+  mpfr_mul (o[O2_M1], o[O2_LS], o[O2_A_], MPFR_RNDN);
+  mpfr_sub (o[O2_M1], o[O2_M1], sv, MPFR_RNDN);
+  mpfr_mul (o[O2_M1 + 1], o[O2_LS], o[O2_A_ + 1], MPFR_RNDN);
   /* m2 = s^2 - 2 s LS a + LS^2 E2 */
-  mpfr_mul (o[S2], o[LS], o[LS], MPFR_RNDN);             /* LS^2 */
-  mpfr_mul (o[X1], sv, o[LS], MPFR_RNDN);                /* s LS */
-  mpfr_mul (o[M2], o[S2], o[E2], MPFR_RNDN);
-  mpfr_mul (o[T], o[X1], o[A_], MPFR_RNDN);
-  mpfr_mul_2ui (o[T], o[T], 1, MPFR_RNDN);
-  mpfr_sub (o[M2], o[M2], o[T], MPFR_RNDN);
-  mpfr_sqr (o[T], sv, MPFR_RNDN);
-  mpfr_add (o[M2], o[M2], o[T], MPFR_RNDN);
-  mpfr_mul (o[M2 + 1], o[S2], o[E2 + 1], MPFR_RNDN);
-  mpfr_mul (o[T], o[X1], o[A_ + 1], MPFR_RNDN);
-  mpfr_mul_2ui (o[T], o[T], 1, MPFR_RNDN);
-  mpfr_sub (o[M2 + 1], o[M2 + 1], o[T], MPFR_RNDN);
+  mpfr_mul (o[O2_S2], o[O2_LS], o[O2_LS], MPFR_RNDN);             /* LS^2 */
+  mpfr_mul (o[O2_X1], sv, o[O2_LS], MPFR_RNDN);                /* s LS */
+  mpfr_mul (o[O2_M2], o[O2_S2], o[O2_E2], MPFR_RNDN);
+  mpfr_mul (o[O2_T], o[O2_X1], o[O2_A_], MPFR_RNDN);
+  mpfr_mul_2ui (o[O2_T], o[O2_T], 1, MPFR_RNDN);
+  mpfr_sub (o[O2_M2], o[O2_M2], o[O2_T], MPFR_RNDN);
+  mpfr_sqr (o[O2_T], sv, MPFR_RNDN);
+  mpfr_add (o[O2_M2], o[O2_M2], o[O2_T], MPFR_RNDN);
+  mpfr_mul (o[O2_M2 + 1], o[O2_S2], o[O2_E2 + 1], MPFR_RNDN);
+  mpfr_mul (o[O2_T], o[O2_X1], o[O2_A_ + 1], MPFR_RNDN);
+  mpfr_mul_2ui (o[O2_T], o[O2_T], 1, MPFR_RNDN);
+  mpfr_sub (o[O2_M2 + 1], o[O2_M2 + 1], o[O2_T], MPFR_RNDN);
   /* m3 = -s^3 + 3 s^2 LS a - 3 s LS^2 E2 + LS^3 E3 */
-  mpfr_mul (o[X2], o[S2], o[LS], MPFR_RNDN);             /* LS^3 */
+  mpfr_mul (o[O2_X2], o[O2_S2], o[O2_LS], MPFR_RNDN);             /* LS^3 */
   for (int k = 0; k < 2; k++)
     {
-      mpfr_mul (o[M3 + k], o[X2], o[E3 + k], MPFR_RNDN);
-      mpfr_mul (o[T], o[X1], o[LS], MPFR_RNDN);           /* s LS^2 */
-      mpfr_mul (o[T], o[T], o[E2 + k], MPFR_RNDN);
-      mpfr_mul_ui (o[T], o[T], 3, MPFR_RNDN);
-      mpfr_sub (o[M3 + k], o[M3 + k], o[T], MPFR_RNDN);
-      mpfr_mul (o[T], o[X1], sv, MPFR_RNDN);              /* s^2 LS */
-      mpfr_mul (o[T], o[T], o[A_ + k], MPFR_RNDN);
-      mpfr_mul_ui (o[T], o[T], 3, MPFR_RNDN);
-      mpfr_add (o[M3 + k], o[M3 + k], o[T], MPFR_RNDN);
+      mpfr_mul (o[O2_M3 + k], o[O2_X2], o[O2_E3 + k], MPFR_RNDN);
+      mpfr_mul (o[O2_T], o[O2_X1], o[O2_LS], MPFR_RNDN);           /* s LS^2 */
+      mpfr_mul (o[O2_T], o[O2_T], o[O2_E2 + k], MPFR_RNDN);
+      mpfr_mul_ui (o[O2_T], o[O2_T], 3, MPFR_RNDN);
+      mpfr_sub (o[O2_M3 + k], o[O2_M3 + k], o[O2_T], MPFR_RNDN);
+      mpfr_mul (o[O2_T], o[O2_X1], sv, MPFR_RNDN);              /* s^2 LS */
+      mpfr_mul (o[O2_T], o[O2_T], o[O2_A_ + k], MPFR_RNDN);
+      mpfr_mul_ui (o[O2_T], o[O2_T], 3, MPFR_RNDN);
+      mpfr_add (o[O2_M3 + k], o[O2_M3 + k], o[O2_T], MPFR_RNDN);
     }
-  mpfr_sqr (o[T], sv, MPFR_RNDN);
-  mpfr_mul (o[T], o[T], sv, MPFR_RNDN);
-  mpfr_sub (o[M3], o[M3], o[T], MPFR_RNDN);
+  mpfr_sqr (o[O2_T], sv, MPFR_RNDN);
+  mpfr_mul (o[O2_T], o[O2_T], sv, MPFR_RNDN);
+  mpfr_sub (o[O2_M3], o[O2_M3], o[O2_T], MPFR_RNDN);
   /* v = m2 - m1^2, W3 = m3 - m1 m2 */
-  cmul (o[T], o[T + 1], o[M1], o[M1 + 1], o[M1], o[M1 + 1]);
-  mpfr_sub (o[V], o[M2], o[T], MPFR_RNDN);
-  mpfr_sub (o[V + 1], o[M2 + 1], o[T + 1], MPFR_RNDN);
-  cmul (o[T], o[T + 1], o[M1], o[M1 + 1], o[M2], o[M2 + 1]);
-  mpfr_sub (o[W3], o[M3], o[T], MPFR_RNDN);
-  mpfr_sub (o[W3 + 1], o[M3 + 1], o[T + 1], MPFR_RNDN);
+  cmul (o[O2_T], o[O2_T + 1], o[O2_M1], o[O2_M1 + 1], o[O2_M1], o[O2_M1 + 1]);
+  mpfr_sub (o[O2_V], o[O2_M2], o[O2_T], MPFR_RNDN);
+  mpfr_sub (o[O2_V + 1], o[O2_M2 + 1], o[O2_T + 1], MPFR_RNDN);
+  cmul (o[O2_T], o[O2_T + 1], o[O2_M1], o[O2_M1 + 1], o[O2_M2], o[O2_M2 + 1]);
+  mpfr_sub (o[O2_W3], o[O2_M3], o[O2_T], MPFR_RNDN);
+  mpfr_sub (o[O2_W3 + 1], o[O2_M3 + 1], o[O2_T + 1], MPFR_RNDN);
   /* p2 = (-e1 ell^2 - e2 + i (e1 - e2) ell)/(ell^2 + 1) */
-  mpfr_sqr (o[DE], ell, MPFR_RNDN);
-  mpfr_add_ui (o[DE], o[DE], 1, MPFR_RNDN);              /* |dP|^2 */
-  mpfr_sqr (o[T], ell, MPFR_RNDN);
-  mpfr_mul (o[P2], o[T], c->e1, MPFR_RNDN);
-  mpfr_add (o[P2], o[P2], c->e2, MPFR_RNDN);
-  mpfr_neg (o[P2], o[P2], MPFR_RNDN);
-  mpfr_sub (o[P2 + 1], c->e1, c->e2, MPFR_RNDN);
-  mpfr_mul (o[P2 + 1], o[P2 + 1], ell, MPFR_RNDN);
-  mpfr_div (o[P2], o[P2], o[DE], MPFR_RNDN);
-  mpfr_div (o[P2 + 1], o[P2 + 1], o[DE], MPFR_RNDN);
+  mpfr_sqr (o[O2_DE], ell, MPFR_RNDN);
+  mpfr_add_ui (o[O2_DE], o[O2_DE], 1, MPFR_RNDN);              /* |dP|^2 */
+  mpfr_sqr (o[O2_T], ell, MPFR_RNDN);
+  mpfr_mul (o[O2_P2], o[O2_T], c->e1, MPFR_RNDN);
+  mpfr_add (o[O2_P2], o[O2_P2], c->e2, MPFR_RNDN);
+  mpfr_neg (o[O2_P2], o[O2_P2], MPFR_RNDN);
+  mpfr_sub (o[O2_P2 + 1], c->e1, c->e2, MPFR_RNDN);
+  mpfr_mul (o[O2_P2 + 1], o[O2_P2 + 1], ell, MPFR_RNDN);
+  mpfr_div (o[O2_P2], o[O2_P2], o[O2_DE], MPFR_RNDN);
+  mpfr_div (o[O2_P2 + 1], o[O2_P2 + 1], o[O2_DE], MPFR_RNDN);
   /* z0 = dP [m1 + (-i eps - p2 m1) v + p2 W3] into Z */
-  cmul (o[T], o[T + 1], o[P2], o[P2 + 1], o[M1], o[M1 + 1]);
-  mpfr_neg (o[T], o[T], MPFR_RNDN);
-  mpfr_add (o[T + 1], c->eps, o[T + 1], MPFR_RNDN);
-  mpfr_neg (o[T + 1], o[T + 1], MPFR_RNDN);              /* -i eps - p2 m1 */
-  cmul (o[T2], o[T2 + 1], o[T], o[T + 1], o[V], o[V + 1]);
-  cmul (o[T], o[T + 1], o[P2], o[P2 + 1], o[W3], o[W3 + 1]);
-  mpfr_add (o[T], o[T], o[T2], MPFR_RNDN);
-  mpfr_add (o[T + 1], o[T + 1], o[T2 + 1], MPFR_RNDN);
-  mpfr_add (o[T], o[T], o[M1], MPFR_RNDN);
-  mpfr_add (o[T + 1], o[T + 1], o[M1 + 1], MPFR_RNDN);
-  cmul (o[Z], o[Z + 1], ell, w->one, o[T], o[T + 1]);
+  cmul (o[O2_T], o[O2_T + 1], o[O2_P2], o[O2_P2 + 1], o[O2_M1], o[O2_M1 + 1]);
+  mpfr_neg (o[O2_T], o[O2_T], MPFR_RNDN);
+  mpfr_add (o[O2_T + 1], c->eps, o[O2_T + 1], MPFR_RNDN);
+  /* -i eps - p2 m1 */
+  mpfr_neg (o[O2_T + 1], o[O2_T + 1], MPFR_RNDN);
+  cmul (o[O2_T2], o[O2_T2 + 1], o[O2_T], o[O2_T + 1], o[O2_V], o[O2_V + 1]);
+  cmul (o[O2_T], o[O2_T + 1], o[O2_P2], o[O2_P2 + 1], o[O2_W3], o[O2_W3 + 1]);
+  mpfr_add (o[O2_T], o[O2_T], o[O2_T2], MPFR_RNDN);
+  mpfr_add (o[O2_T + 1], o[O2_T + 1], o[O2_T2 + 1], MPFR_RNDN);
+  mpfr_add (o[O2_T], o[O2_T], o[O2_M1], MPFR_RNDN);
+  mpfr_add (o[O2_T + 1], o[O2_T + 1], o[O2_M1 + 1], MPFR_RNDN);
+  cmul (o[O2_Z], o[O2_Z + 1], ell, w->one, o[O2_T], o[O2_T + 1]);
   /* (1 - v_r e1) z_r + v_i e2 z_i = z0_r, -v_i e1 z_r + (1 - v_r e2) z_i
      = z0_i, by Cramer's rule */
   {
-    mpfr_t *a11 = &o[T], *a12 = &o[T + 1], *a21 = &o[T2], *a22 = &o[T2 + 1];
-    mpfr_mul (*a11, o[V], c->e1, MPFR_RNDN);
+    mpfr_t *a11 = &o[O2_T], *a12 = &o[O2_T + 1];
+    mpfr_t *a21 = &o[O2_T2], *a22 = &o[O2_T2 + 1];
+    mpfr_mul (*a11, o[O2_V], c->e1, MPFR_RNDN);
     mpfr_ui_sub (*a11, 1, *a11, MPFR_RNDN);
-    mpfr_mul (*a12, o[V + 1], c->e2, MPFR_RNDN);
-    mpfr_mul (*a21, o[V + 1], c->e1, MPFR_RNDN);
+    mpfr_mul (*a12, o[O2_V + 1], c->e2, MPFR_RNDN);
+    mpfr_mul (*a21, o[O2_V + 1], c->e1, MPFR_RNDN);
     mpfr_neg (*a21, *a21, MPFR_RNDN);
-    mpfr_mul (*a22, o[V], c->e2, MPFR_RNDN);
+    mpfr_mul (*a22, o[O2_V], c->e2, MPFR_RNDN);
     mpfr_ui_sub (*a22, 1, *a22, MPFR_RNDN);
-    mpfr_mul (o[Q], *a11, *a22, MPFR_RNDN);
-    mpfr_mul (o[X1], *a12, *a21, MPFR_RNDN);
-    mpfr_sub (o[Q], o[Q], o[X1], MPFR_RNDN);              /* det */
-    mpfr_mul (o[X1], o[Z], *a22, MPFR_RNDN);
-    mpfr_mul (o[X2], o[Z + 1], *a12, MPFR_RNDN);
-    mpfr_sub (o[X1], o[X1], o[X2], MPFR_RNDN);              /* z_r det */
-    mpfr_mul (o[X2], o[Z + 1], *a11, MPFR_RNDN);
-    mpfr_mul (o[S2], o[Z], *a21, MPFR_RNDN);
-    mpfr_sub (o[X2], o[X2], o[S2], MPFR_RNDN);              /* z_i det */
-    mpfr_div (o[Z], o[X1], o[Q], MPFR_RNDN);
-    mpfr_div (o[Z + 1], o[X2], o[Q], MPFR_RNDN);
+    mpfr_mul (o[O2_Q], *a11, *a22, MPFR_RNDN);
+    mpfr_mul (o[O2_X1], *a12, *a21, MPFR_RNDN);
+    mpfr_sub (o[O2_Q], o[O2_Q], o[O2_X1], MPFR_RNDN);              /* det */
+    mpfr_mul (o[O2_X1], o[O2_Z], *a22, MPFR_RNDN);
+    mpfr_mul (o[O2_X2], o[O2_Z + 1], *a12, MPFR_RNDN);
+    /* z_r det */
+    mpfr_sub (o[O2_X1], o[O2_X1], o[O2_X2], MPFR_RNDN);
+    mpfr_mul (o[O2_X2], o[O2_Z + 1], *a11, MPFR_RNDN);
+    mpfr_mul (o[O2_S2], o[O2_Z], *a21, MPFR_RNDN);
+    /* z_i det */
+    mpfr_sub (o[O2_X2], o[O2_X2], o[O2_S2], MPFR_RNDN);
+    mpfr_div (o[O2_Z], o[O2_X1], o[O2_Q], MPFR_RNDN);
+    mpfr_div (o[O2_Z + 1], o[O2_X2], o[O2_Q], MPFR_RNDN);
   }
   /* dC = -e2 z_i + i e1 z_r; dC/dP = dC (ell - i)/(ell^2 + 1) */
-  mpfr_mul (o[DC], c->e2, o[Z + 1], MPFR_RNDN);
-  mpfr_neg (o[DC], o[DC], MPFR_RNDN);
-  mpfr_mul (o[DC + 1], c->e1, o[Z], MPFR_RNDN);
-  mpfr_neg (o[X1], w->one, MPFR_RNDN);
-  cmul (o[T], o[T + 1], o[DC], o[DC + 1], ell, o[X1]);
-  mpfr_div (o[T], o[T], o[DE], MPFR_RNDN);
-  mpfr_div (o[T + 1], o[T + 1], o[DE], MPFR_RNDN);
+  mpfr_mul (o[O2_DC], c->e2, o[O2_Z + 1], MPFR_RNDN);
+  mpfr_neg (o[O2_DC], o[O2_DC], MPFR_RNDN);
+  mpfr_mul (o[O2_DC + 1], c->e1, o[O2_Z], MPFR_RNDN);
+  mpfr_neg (o[O2_X1], w->one, MPFR_RNDN);
+  cmul (o[O2_T], o[O2_T + 1], o[O2_DC], o[O2_DC + 1], ell, o[O2_X1]);
+  mpfr_div (o[O2_T], o[O2_T], o[O2_DE], MPFR_RNDN);
+  mpfr_div (o[O2_T + 1], o[O2_T + 1], o[O2_DE], MPFR_RNDN);
   /* p1 = -i (eps + dC/dP) - p2 m1 = (Im dC/dP) - i (eps + Re dC/dP) - p2 m1 */
-  cmul (o[T2], o[T2 + 1], o[P2], o[P2 + 1], o[M1], o[M1 + 1]);
-  mpfr_sub (o[P1], o[T + 1], o[T2], MPFR_RNDN);
-  mpfr_add (o[P1 + 1], c->eps, o[T], MPFR_RNDN);
-  mpfr_neg (o[P1 + 1], o[P1 + 1], MPFR_RNDN);
-  mpfr_sub (o[P1 + 1], o[P1 + 1], o[T2 + 1], MPFR_RNDN);
+  cmul (o[O2_T2], o[O2_T2 + 1], o[O2_P2], o[O2_P2 + 1],
+        o[O2_M1], o[O2_M1 + 1]);
+  mpfr_sub (o[O2_P1], o[O2_T + 1], o[O2_T2], MPFR_RNDN);
+  mpfr_add (o[O2_P1 + 1], c->eps, o[O2_T], MPFR_RNDN);
+  mpfr_neg (o[O2_P1 + 1], o[O2_P1 + 1], MPFR_RNDN);
+  mpfr_sub (o[O2_P1 + 1], o[O2_P1 + 1], o[O2_T2 + 1], MPFR_RNDN);
   /* p0 = 1 - p1 m1 - p2 m2 */
-  cmul (o[T], o[T + 1], o[P1], o[P1 + 1], o[M1], o[M1 + 1]);
-  cmul (o[T2], o[T2 + 1], o[P2], o[P2 + 1], o[M2], o[M2 + 1]);
-  mpfr_ui_sub (o[P0], 1, o[T], MPFR_RNDN);
-  mpfr_sub (o[P0], o[P0], o[T2], MPFR_RNDN);
-  mpfr_neg (o[P0 + 1], o[T + 1], MPFR_RNDN);
-  mpfr_sub (o[P0 + 1], o[P0 + 1], o[T2 + 1], MPFR_RNDN);
-  /* p0 + u (p1 + u p2) */
+  cmul (o[O2_T], o[O2_T + 1], o[O2_P1], o[O2_P1 + 1], o[O2_M1], o[O2_M1 + 1]);
+  cmul (o[O2_T2], o[O2_T2 + 1], o[O2_P2], o[O2_P2 + 1],
+        o[O2_M2], o[O2_M2 + 1]);
+  mpfr_ui_sub (o[O2_P0], 1, o[O2_T], MPFR_RNDN);
+  mpfr_sub (o[O2_P0], o[O2_P0], o[O2_T2], MPFR_RNDN);
+  mpfr_neg (o[O2_P0 + 1], o[O2_T + 1], MPFR_RNDN);
+  mpfr_sub (o[O2_P0 + 1], o[O2_P0 + 1], o[O2_T2 + 1], MPFR_RNDN);
+}
+
+/* bracket2's p0 + u (p1 + u p2) at the end u into brr + i bri. */
+static void
+bracket2_at (scratch *w, mpfr_srcptr u)
+{
+  mpfr_t *o = w->o;
   for (int k = 0; k < 2; k++)
     {
-      mpfr_fma (o[T + k], u, o[P2 + k], o[P1 + k], MPFR_RNDN);
-      mpfr_fma (k ? w->bri : w->brr, u, o[T + k], o[P0 + k], MPFR_RNDN);
+      mpfr_fma (o[O2_T + k], u, o[O2_P2 + k], o[O2_P1 + k], MPFR_RNDN);
+      mpfr_fma (k ? w->bri : w->brr, u, o[O2_T + k], o[O2_P0 + k], MPFR_RNDN);
     }
 }
 
@@ -872,7 +890,8 @@ eval_increments (colloc *c, double *J)
           if (c->order2)
             {
               mpfr_mul (w.u, c->ti[i], w.bi, MPFR_RNDN);     /* b(t)/A */
-              bracket2 (&w, c, w.u);
+              bracket2 (&w, c);
+              bracket2_at (&w, w.u);
             }
           kernel (&w, 1, w.er);
           mpfr_fma (accR, w.t2, w.er, accR, MPFR_RNDN);
@@ -916,7 +935,7 @@ eval_increments (colloc *c, double *J)
           if (c->order2)
             {
               mpfr_neg (w.u, c->ti[i], MPFR_RNDN);          /* -t */
-              bracket2 (&w, c, w.u);
+              bracket2_at (&w, w.u);             /* the node's p0, p1, p2 */
             }
           kernel (&w, -1, w.er);
           mpfr_mul (w.t2, w.fx, w.Vs, MPFR_RNDN);
