@@ -73,9 +73,6 @@
    precision gains about 12 digits (1/6: 5, and twice the steps). */
 #define JAC_PREC 64
 #define JAC_STEPS 10
-/* the final state's Jacobian is made by differences (N + 1 residuals):
-   a coarser rule there costs fewer chord steps than it saves */
-#define JAC_STEPS_FINAL 6
 #define NEWTON_LIMIT 30
 #define CHORD_LIMIT 40
 
@@ -187,7 +184,7 @@ typedef struct
   mpfr_t *ts, *dd, *tp;        /* the node's: these, or c's table */
   mpfr_t s, u, Vs, bs, DD, E, bi, bsg, mag, ph, cs, sn, kr, ki, brr, bri,
     er, t1, t2, ax, fx, one, ell, lN, P2n, pv, lu, lt0, lt1, lh;
-  double *Tsd, *Ddd, *Qd, *Td;
+  double *Tsd, *Ddd, *Qd, *Td, *Tpd, *Tid;
   mpfr_t o[O2_TEMPS];          /* bracket2's */
 } scratch;
 
@@ -205,10 +202,13 @@ scratch_init (scratch *w, long N, mpfr_prec_t p)
   w->Ddd = malloc ((size_t) N * sizeof *w->Ddd);
   w->Qd = malloc ((size_t) (N + 1) * sizeof *w->Qd);
   w->Td = malloc ((size_t) (N + 2) * sizeof *w->Td);
-  if (!w->Ts || !w->Dd || !w->Tp || !w->Tsd || !w->Ddd || !w->Qd || !w->Td)
+  w->Tpd = malloc ((size_t) N * sizeof *w->Tpd);
+  w->Tid = malloc ((size_t) N * sizeof *w->Tid);
+  if (!w->Ts || !w->Dd || !w->Tp || !w->Tsd || !w->Ddd || !w->Qd || !w->Td
+      || !w->Tpd || !w->Tid)
     {
       free (w->Ts), free (w->Dd), free (w->Tp), free (w->Tsd), free (w->Ddd);
-      free (w->Qd), free (w->Td);
+      free (w->Qd), free (w->Td), free (w->Tpd), free (w->Tid);
       return ADH_ENOMEM;
     }
   for (long k = 0; k < N; k++)
@@ -229,7 +229,7 @@ scratch_clear (scratch *w, long N)
   for (int k = 0; k < O2_TEMPS; k++)
     mpfr_clear (w->o[k]);
   free (w->Ts), free (w->Dd), free (w->Tp), free (w->Tsd), free (w->Ddd);
-  free (w->Qd), free (w->Td);
+  free (w->Qd), free (w->Td), free (w->Tpd), free (w->Tid);
 }
 
 /* T_k(u) and the divided differences [T_k](u_i, u) for k < N; with
@@ -1017,6 +1017,44 @@ jac_lin (double *J, long n, long N, long i, long col0, double ar, double ai,
     }
 }
 
+/* A node's values in double for the final state's beta columns: the
+   two terms A_+, A_- of J1 (with their 1 + i k), beta(s), b'(s), E,
+   g = 1 + sigma beta(s), beta_i + sigma, s, sigma. */
+typedef struct
+{
+  double apr, api, amr, ami, bs, bp, E, g, bsg, s, sg;
+} final_node;
+
+/* The beta columns of node (i, j), exact: each term of J1 is a product
+   of powers of beta(s), b'(s), E, g and beta_i + sigma, all linear in B,
+   so dA/dB_k = A d(ln A)/dB_k,
+     d ln A_+ = dbs/bs + dbp/bp - (dE/E + dg/g)/2 + i tau/2 (dg/g - dE/E),
+     d ln A_- = -(1 + i tau)/2 dbsg/bsg;
+   J2 has A_+ sigma beta(s) and -sigma A_-.  (Differences of N + 1
+   residuals cost more than the whole Newton iteration did.) */
+static void
+jac_beta (double *J, long n, long N, long i, const scratch *w,
+          const final_node *v, double tau, double Tpi)
+{
+  for (long k = 0; k < N; k++)
+    {
+      double dbs = w->Tsd[k], dbp = 2 * v->s * w->Tpd[k] + dbs;
+      double dE = w->Tid[k] + 2 * v->s * w->Ddd[k], dg = v->sg * dbs;
+      double re = dbs / v->bs + dbp / v->bp - (dE / v->E + dg / v->g) / 2;
+      double im = tau / 2 * (dg / v->g - dE / v->E);
+      double pr = v->apr * re - v->api * im, pi = v->apr * im + v->api * re;
+      double mre = -w->Tid[k] / v->bsg / 2, mim = tau * mre;
+      double mr = v->amr * mre - v->ami * mim, mi = v->amr * mim + v->ami * mre;
+      double t2 = v->sg * v->bs;
+      double j2r = pr * t2 + v->apr * v->sg * dbs - v->sg * mr;
+      double j2i = pi * t2 + v->api * v->sg * dbs - v->sg * mi;
+      J[i * n + 2 * N + k] += pr + mr;
+      J[(N + i) * n + 2 * N + k] += pi + mi;
+      J[(2 * N + i) * n + 2 * N + k] += -Tpi * j2i;
+      J[(3 * N + i) * n + 2 * N + k] += Tpi * j2r;
+    }
+}
+
 static int
 eval_final (colloc *c, double *J)
 {
@@ -1050,9 +1088,12 @@ eval_final (colloc *c, double *J)
       dot (Pi, Pc, Ti, N, w.t1);
       mpfr_mul_2ui (w.ax, c->ti[i], 1, MPFR_RNDN);
       mpfr_sub_ui (w.ax, w.ax, 1, MPFR_RNDN);
+      for (long k = 0; J && k < N; k++)
+        w.Tid[k] = mpfr_get_d (Ti[k], MPFR_RNDN);
       for (long j = 0; j < c->r.M; j++)
         {
           mpfr_srcptr sg = c->r.sg[j];
+          final_node v = { 0 };
           node_at (&w, c, i, j, 1);
           dot (w.bs, B, w.ts, N, w.t1);
           dot (w.DD, B, w.dd, N, w.t1);
@@ -1095,10 +1136,23 @@ eval_final (colloc *c, double *J)
           if (J)
             {
               for (long k = 0; k < N; k++)
-                w.Tsd[k] = mpfr_get_d (w.ts[k], MPFR_RNDN);
+                {
+                  w.Tsd[k] = mpfr_get_d (w.ts[k], MPFR_RNDN);
+                  w.Ddd[k] = mpfr_get_d (w.dd[k], MPFR_RNDN);
+                  w.Tpd[k] = mpfr_get_d (w.tp[k], MPFR_RNDN);
+                }
               jac_lin (J, c->nx, N, i, 0, mpfr_get_d (w.cs, MPFR_RNDN),
                        mpfr_get_d (w.sn, MPFR_RNDN),
                        mpfr_get_d (w.t2, MPFR_RNDN), Tpi, w.Tsd);
+              v.apr = mpfr_get_d (ar, MPFR_RNDN);
+              v.api = mpfr_get_d (ai, MPFR_RNDN);
+              v.bs = mpfr_get_d (w.bs, MPFR_RNDN);
+              v.bp = mpfr_get_d (bp, MPFR_RNDN);
+              v.E = mpfr_get_d (w.E, MPFR_RNDN);
+              v.g = mpfr_get_d (g, MPFR_RNDN);
+              v.bsg = mpfr_get_d (w.bsg, MPFR_RNDN);
+              v.s = mpfr_get_d (w.s, MPFR_RNDN);
+              v.sg = mpfr_get_d (sg, MPFR_RNDN);
             }
           mpfr_fma (J2r, ar, w.t2, J2r, MPFR_RNDN);
           mpfr_fma (J2i, ai, w.t2, J2i, MPFR_RNDN);
@@ -1120,9 +1174,15 @@ eval_final (colloc *c, double *J)
           mpfr_add (J1r, J1r, ar, MPFR_RNDN);
           mpfr_add (J1i, J1i, ai, MPFR_RNDN);
           if (J)
-            jac_lin (J, c->nx, N, i, N, mpfr_get_d (w.cs, MPFR_RNDN),
-                     mpfr_get_d (w.sn, MPFR_RNDN), -mpfr_get_d (sg, MPFR_RNDN),
-                     Tpi, w.Tsd);
+            {
+              jac_lin (J, c->nx, N, i, N, mpfr_get_d (w.cs, MPFR_RNDN),
+                       mpfr_get_d (w.sn, MPFR_RNDN),
+                       -mpfr_get_d (sg, MPFR_RNDN), Tpi, w.Tsd);
+              v.amr = mpfr_get_d (ar, MPFR_RNDN);
+              v.ami = mpfr_get_d (ai, MPFR_RNDN);
+              jac_beta (J, c->nx, N, i, &w, &v,
+                        mpfr_get_d (c->tau, MPFR_RNDN), Tpi);
+            }
           mpfr_fms (J2r, ar, sg, J2r, MPFR_RNDN);
           mpfr_neg (J2r, J2r, MPFR_RNDN);
           mpfr_fms (J2i, ai, sg, J2i, MPFR_RNDN);
@@ -1172,19 +1232,23 @@ eval_final (colloc *c, double *J)
       mpfr_sub (c->F[3 * N + i], w.t2, ai, MPFR_RNDN);
       if (J)
         {
-          /* d/dPi: S1 eps t (pi/T) (L + i), S2 -(L + i) br */
+          /* d/dPi: S1 eps t (pi/T) (L + i), S2 -(L + i) br; d/dbeta_i
+             of S2's bracket: -z eps t (tau - i)/2 */
           long n = c->nx;
-          double e1 = mpfr_get_d (et, MPFR_RNDN) / Tpi;
-          double br = 1 + mpfr_get_d (et, MPFR_RNDN) * mpfr_get_d (c->tau, MPFR_RNDN)
-            * (mpfr_get_d (w.bi, MPFR_RNDN) + 1) / 2;
-          double bi = -mpfr_get_d (et, MPFR_RNDN) * (mpfr_get_d (w.bi, MPFR_RNDN) - 1) / 2;
+          double e = mpfr_get_d (et, MPFR_RNDN), tau = mpfr_get_d (c->tau, MPFR_RNDN);
+          double e1 = e / Tpi, b = mpfr_get_d (w.bi, MPFR_RNDN);
+          double br = 1 + e * tau * (b + 1) / 2, bi = -e * (b - 1) / 2;
+          double zre = mpfr_get_d (zr, MPFR_RNDN), zim = mpfr_get_d (zi, MPFR_RNDN);
+          double dr = e * (zre * tau + zim) / 2, di = e * (zim * tau - zre) / 2;
           for (long k = 0; k < N; k++)
             {
-              double t = mpfr_get_d (Ti[k], MPFR_RNDN);
+              double t = w.Tid[k];
               J[i * n + 3 * N + k] = e1 * Ld * t;
               J[(N + i) * n + 3 * N + k] = e1 * t;
               J[(2 * N + i) * n + 3 * N + k] = -(Ld * br - bi) * t;
               J[(3 * N + i) * n + 3 * N + k] = -(Ld * bi + br) * t;
+              J[(2 * N + i) * n + 2 * N + k] -= dr * t;
+              J[(3 * N + i) * n + 2 * N + k] -= di * t;
             }
         }
     }
@@ -1194,58 +1258,13 @@ eval_final (colloc *c, double *J)
   return st;
 }
 
-/* The Jacobian of the final state: the columns of k_+-, Pi exact (the
-   system is linear in them: eval_final makes them), beta's by forward
-   differences; F is left as at c->x. */
-static int
-jac_final (colloc *c, double *J)
-{
-  long n = c->nx, N = c->N;
-  mpfr_t *F0 = malloc ((size_t) n * sizeof *F0), h;
-  int st;
-  if (F0 == NULL)
-    return ADH_ENOMEM;
-  if ((st = eval_final (c, J)) != ADH_OK)
-    {
-      free (F0);
-      return st;
-    }
-  for (long k = 0; k < n; k++)
-    {
-      mpfr_init2 (F0[k], c->p);
-      mpfr_set (F0[k], c->F[k], MPFR_RNDN);
-    }
-  mpfr_init2 (h, c->p);
-  for (long k = 2 * N; k < 3 * N && st == ADH_OK; k++)
-    {
-      double hk = 1e-8 * (1 + fabs (mpfr_get_d (c->x[k], MPFR_RNDN)));
-      mpfr_set_d (h, hk, MPFR_RNDN);
-      mpfr_add (c->x[k], c->x[k], h, MPFR_RNDN);
-      st = eval_final (c, NULL);
-      mpfr_sub (c->x[k], c->x[k], h, MPFR_RNDN);
-      for (long i = 0; i < n && st == ADH_OK; i++)
-        {
-          mpfr_sub (h, c->F[i], F0[i], MPFR_RNDN);
-          J[i * n + k] = mpfr_get_d (h, MPFR_RNDN) / hk;
-        }
-    }
-  for (long k = 0; k < n; k++)
-    {
-      mpfr_set (c->F[k], F0[k], MPFR_RNDN);
-      mpfr_clear (F0[k]);
-    }
-  free (F0);
-  mpfr_clear (h);
-  return st;
-}
-
 /* F at c->x for c's system, and J (may be NULL) its Jacobian. */
 static int
 eval (colloc *c, double *J)
 {
   if (c->sys == ADH_INCL_INCREMENTS)
     return eval_increments (c, J);
-  return J ? jac_final (c, J) : eval_final (c, NULL);
+  return eval_final (c, J);
 }
 
 /* LU with partial pivoting of the n x n matrix A (row-major) in place;
@@ -1355,9 +1374,7 @@ newton_lo (colloc *c, double *J, long *piv, double *d)
 {
   long n = c->nx;
   double r0 = INFINITY;
-  /* the final state's Jacobian costs N + 1 residuals: it is kept while
-     each step gains a factor 20 (chord steps), and remade otherwise */
-  int keep = c->sys == ADH_INCL_FINAL, fresh = 0, stale = 0, halvings = 0;
+  int halvings = 0;
   int st = ADH_EPREC;
   mpfr_t *x0 = malloc ((size_t) (2 * n) * sizeof *x0), *dl = x0 + n;
   if (x0 == NULL)
@@ -1366,56 +1383,38 @@ newton_lo (colloc *c, double *J, long *piv, double *d)
     mpfr_init2 (x0[k], c->p);
   for (int it = 0; it < NEWTON_LIMIT; it++)
     {
-      int remake = !keep || !fresh;
       double r, dx;
-      st = eval (c, remake ? J : NULL);
+      st = eval (c, J);
       r = st == ADH_OK ? max_abs_F (c) : INFINITY;
       if (st == ADH_ENOMEM)
         break;
       if (!(r < 2 * r0))
         {
           /* a step that left the domain (b(s) no longer increasing) or
-             made things worse: from its start again with a fresh
-             Jacobian if it was a chord step, else half the step */
+             made things worse: half of it from its start again */
           st = ADH_EPREC;
           if (it == 0 || halvings == 8)
             break;
           for (long k = 0; k < n; k++)
             {
-              if (!stale)
-                mpfr_div_2ui (dl[k], dl[k], 1, MPFR_RNDN);
+              mpfr_div_2ui (dl[k], dl[k], 1, MPFR_RNDN);
               mpfr_sub (c->x[k], x0[k], dl[k], MPFR_RNDN);
             }
-          if (stale)
-            {
-              for (long k = 0; k < n; k++)
-                mpfr_set (c->x[k], x0[k], MPFR_RNDN);
-              fresh = stale = 0;
-            }
-          else
-            halvings++;
+          halvings++;
           continue;
         }
       halvings = 0;
-      if (keep && fresh && !(r < r0 / 20))
-        {
-          if ((st = eval (c, J)) != ADH_OK)
-            break;
-          remake = 1;
-        }
       st = ADH_EPREC;
-      if (remake && !lu (J, piv, n))
+      if (!lu (J, piv, n))
         break;
       /* at 64 bits the residual stops at its rounding while the steps
          of an ill-conditioned system do not: that floor is the start
          the working precision's chord steps need */
-      if (r < 1e-16 && !(r < r0 / 4) && remake)
+      if (r < 1e-16 && !(r < r0 / 4))
         {
           st = ADH_OK;
           break;
         }
-      fresh = 1;
-      stale = !remake;
       r0 = r;
       for (long k = 0; k < n; k++)
         mpfr_set (x0[k], c->x[k], MPFR_RNDN);
@@ -1426,8 +1425,7 @@ newton_lo (colloc *c, double *J, long *piv, double *d)
         break;
       if (dx < 1e-14)
         {
-          st = keep ? ADH_OK
-            : eval (c, J) == ADH_OK && lu (J, piv, n) ? ADH_OK : ADH_EPREC;
+          st = eval (c, J) == ADH_OK && lu (J, piv, n) ? ADH_OK : ADH_EPREC;
           break;
         }
     }
@@ -1483,10 +1481,9 @@ solve_lo (colloc *c, double *J, long *piv, double *d, const double *hp,
 /* The Jacobian's quadrature step: finer for a higher degree, whose
    polynomials the rule must still resolve. */
 static double
-jac_steps (int sys, long N)
+jac_steps (long N)
 {
-  double st = sys == ADH_INCL_FINAL ? JAC_STEPS_FINAL : JAC_STEPS;
-  return (double) N / 4 > st ? (double) N / 4 : st;
+  return (double) N / 4 > JAC_STEPS ? (double) N / 4 : JAC_STEPS;
 }
 
 /* rop = int_{-1}^1 T_n = 2/(1 - n^2) for even n, else 0. */
@@ -1573,12 +1570,11 @@ _adh_incl_colloc_coef (mpfr_t beta1, mpfr_t G, double *coef, const mpfr_t tau,
   int st = ADH_ENOMEM;
 
   if (piv && J && d
-      && (st = colloc_init (&lo, sys, N, JAC_PREC, jac_steps (sys, N), tau,
+      && (st = colloc_init (&lo, sys, N, JAC_PREC, jac_steps (N), tau,
                             L, eps, law, eb)) == ADH_OK)
     {
-      /* halvings of mu a before giving up: a few (the final state's
-         Jacobian costs N + 1 residuals; where it fails, the increments
-         stand alone) */
+      /* halvings of mu a before giving up: a few (fewer for the final
+         state: where it fails, the increments stand alone) */
       st = solve_lo (&lo, J, piv, d, hp, sys == ADH_INCL_FINAL ? 2 : 3);
       if (st == ADH_OK
           && (st = colloc_init (&hi, sys, N, p, steps, tau, L, eps,
