@@ -106,6 +106,22 @@ int adh_quad_finite (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
                      void *ctx, const mpfr_t a, const mpfr_t b,
                      mpfr_prec_t prec);
 
+/* Nodes kept between calls: a root finder integrates over the same
+   [a, b] at the same precision at every step, and a node's exp and sinh
+   cost as much as a simple integrand.  adh_quad_finite_kept is
+   adh_quad_finite with the nodes taken from kept where its interval and
+   precision match, and stored there otherwise (then the next call
+   reuses them); kept NULL is adh_quad_finite itself.  A store is for
+   one thread at a time; adh_quad_nodes_new returns NULL when out of
+   memory. */
+typedef struct adh_quad_nodes adh_quad_nodes;
+adh_quad_nodes *adh_quad_nodes_new (void);
+void adh_quad_nodes_free (adh_quad_nodes *kept);
+int adh_quad_finite_kept (mpfr_t *result, mpfr_t err, size_t m,
+                          adh_quad_fn fn, void *ctx, const mpfr_t a,
+                          const mpfr_t b, mpfr_prec_t prec,
+                          adh_quad_nodes *kept);
+
 /* gamma[n] = gamma_n and delta[n] = delta_n for n = 0..nmax, by one
    adh_quad_halfline for all of them, each rounded to the precision of its
    (caller-initialised) variable; err = an estimate of the largest absolute

@@ -54,12 +54,25 @@ struct quad_rule
   mpfr_t len, pi, e, u;     /* b - a, pi and scratch */
 };
 
+/* The nodes in the order the levels make them, for one interval and
+   working precision: the order is fixed by the range, itself fixed by
+   the interval's length and the precision. */
+struct adh_quad_nodes
+{
+  mpfr_prec_t wp;              /* 0: empty */
+  mpfr_t a, b;
+  long n, cap;
+  mpfr_t *s, *w;
+};
+
 typedef struct
 {
   size_t m;
   adh_quad_fn fn;
   void *ctx;
   quad_rule *rule;
+  adh_quad_nodes *kept;     /* NULL, or the store and the next node's index */
+  long next;
   mpfr_t *f, *tot, *add;
   mpfr_t s, w, t;
   mpfr_t absum, edge;       /* 53 bits, rounded up */
@@ -130,6 +143,79 @@ finite_range (quad_rule *r, mpfr_prec_t prec)
   r->klo = -k;
 }
 
+adh_quad_nodes *
+adh_quad_nodes_new (void)
+{
+  adh_quad_nodes *k = malloc (sizeof *k);
+  if (k == NULL)
+    return NULL;
+  k->wp = 0;
+  k->n = k->cap = 0;
+  k->s = k->w = NULL;
+  mpfr_inits2 (MPFR_PREC_MIN, k->a, k->b, (mpfr_ptr) 0);
+  return k;
+}
+
+static void
+nodes_empty (adh_quad_nodes *k)
+{
+  for (long j = 0; j < k->n; j++)
+    mpfr_clears (k->s[j], k->w[j], (mpfr_ptr) 0);
+  k->n = 0;
+  k->wp = 0;
+}
+
+void
+adh_quad_nodes_free (adh_quad_nodes *k)
+{
+  if (k == NULL)
+    return;
+  nodes_empty (k);
+  free (k->s);
+  free (k->w);
+  mpfr_clears (k->a, k->b, (mpfr_ptr) 0);
+  free (k);
+}
+
+/* Make k the store of [a, b] at wp: kept as it is when it already is,
+   emptied otherwise. */
+static void
+nodes_for (adh_quad_nodes *k, const mpfr_t a, const mpfr_t b,
+           mpfr_prec_t wp)
+{
+  if (k->wp == wp && mpfr_equal_p (k->a, a) && mpfr_equal_p (k->b, b))
+    return;
+  nodes_empty (k);
+  mpfr_set_prec (k->a, mpfr_get_prec (a));
+  mpfr_set_prec (k->b, mpfr_get_prec (b));
+  mpfr_set (k->a, a, MPFR_RNDN);
+  mpfr_set (k->b, b, MPFR_RNDN);
+  k->wp = wp;
+}
+
+static int
+nodes_keep (adh_quad_nodes *k, const mpfr_t s, const mpfr_t w)
+{
+  if (k->n == k->cap)
+    {
+      long cap = k->cap ? 2 * k->cap : 256;
+      mpfr_t *ns = realloc (k->s, (size_t) cap * sizeof *ns), *nw;
+      if (ns == NULL)
+        return ADH_ENOMEM;
+      k->s = ns;
+      if ((nw = realloc (k->w, (size_t) cap * sizeof *nw)) == NULL)
+        return ADH_ENOMEM;
+      k->w = nw;
+      k->cap = cap;
+    }
+  mpfr_init2 (k->s[k->n], mpfr_get_prec (s));
+  mpfr_init2 (k->w[k->n], mpfr_get_prec (w));
+  mpfr_set (k->s[k->n], s, MPFR_RNDN);
+  mpfr_set (k->w[k->n], w, MPFR_RNDN);
+  k->n++;
+  return ADH_OK;
+}
+
 /* Add w f_j(s) at t = k 2^-shift to sums[j]; largest |w f_j| in *big. */
 static int
 quad_node (quad_state *st, mpfr_t *sums, long k, int shift, mpfr_t big)
@@ -138,7 +224,18 @@ quad_node (quad_state *st, mpfr_t *sums, long k, int shift, mpfr_t big)
   int ret;
 
   mpfr_set_si_2exp (st->t, k, -shift, MPFR_RNDN);
-  st->rule->node (st->s, st->w, st->t, st->rule);
+  if (st->kept && st->next < st->kept->n)
+    {
+      mpfr_set (st->s, st->kept->s[st->next], MPFR_RNDN);
+      mpfr_set (st->w, st->kept->w[st->next], MPFR_RNDN);
+    }
+  else
+    {
+      st->rule->node (st->s, st->w, st->t, st->rule);
+      if (st->kept && nodes_keep (st->kept, st->s, st->w) != ADH_OK)
+        st->kept = NULL;               /* out of memory: just not kept */
+    }
+  st->next++;
   ret = st->fn (st->f, st->s, st->ctx);
   if (ret != 0)
     return ret;
@@ -304,7 +401,7 @@ quad_output (mpfr_t *result, mpfr_t err, quad_state *st, int level,
 
 static int
 quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
-          quad_rule *rule, mpfr_prec_t prec)
+          quad_rule *rule, mpfr_prec_t prec, adh_quad_nodes *kept)
 {
   mpfr_prec_t wp = prec + ADH_QUAD_GUARD;
   int maxlevel = ADH_QUAD_MINLEVEL, level = 0, ret;
@@ -317,6 +414,8 @@ quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
   st.fn = fn;
   st.ctx = ctx;
   st.rule = rule;
+  st.kept = kept;
+  st.next = 0;
   if (quad_alloc (&st, m, wp) != ADH_OK)
     return ADH_ENOMEM;
   mpfr_inits2 (53, diff, big, est, (mpfr_ptr) 0);
@@ -363,7 +462,7 @@ adh_quad_halfline (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
   r.node = halfline_node;
   halfline_range (&r, prec);
   mpfr_init2 (r.e, prec + ADH_QUAD_GUARD);
-  ret = quad_run (result, err, m, fn, ctx, &r, prec);
+  ret = quad_run (result, err, m, fn, ctx, &r, prec, NULL);
   mpfr_clear (r.e);
   return ret;
 }
@@ -371,6 +470,14 @@ adh_quad_halfline (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
 int
 adh_quad_finite (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
                  void *ctx, const mpfr_t a, const mpfr_t b, mpfr_prec_t prec)
+{
+  return adh_quad_finite_kept (result, err, m, fn, ctx, a, b, prec, NULL);
+}
+
+int
+adh_quad_finite_kept (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
+                      void *ctx, const mpfr_t a, const mpfr_t b,
+                      mpfr_prec_t prec, adh_quad_nodes *kept)
 {
   mpfr_prec_t wp = prec + ADH_QUAD_GUARD;
   quad_rule r;
@@ -393,7 +500,9 @@ adh_quad_finite (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
   mpfr_sub (r.len, b, a, MPFR_RNDN);
   mpfr_const_pi (r.pi, MPFR_RNDN);
   finite_range (&r, prec);
-  ret = quad_run (result, err, m, fn, ctx, &r, prec);
+  if (kept)
+    nodes_for (kept, a, b, wp);
+  ret = quad_run (result, err, m, fn, ctx, &r, prec, kept);
   mpfr_clears (r.len, r.pi, r.e, r.u, (mpfr_ptr) 0);
   return ret;
 }

@@ -485,6 +485,54 @@ check_generic (mpfr_prec_t prec)
   vec_free (x, 4);
 }
 
+/* adh_quad_finite_kept: the values and error of adh_quad_finite, bit
+   for bit, on the first call (nodes made and stored), on the repeated
+   one (nodes taken from the store), after a change of interval and after
+   a change of precision (the store emptied and refilled). */
+static void
+check_kept (void)
+{
+  static const struct { unsigned a, b; mpfr_prec_t prec; } seq[] = {
+    { 0, 1, 120 }, { 0, 1, 120 }, { 1, 3, 120 }, { 1, 3, 120 },
+    { 1, 3, 200 }, { 0, 1, 200 }, { 0, 1, 200 }
+  };
+  adh_quad_nodes *kept = adh_quad_nodes_new ();
+  size_t three = 3;
+  if (kept == NULL)
+    {
+      printf ("FAIL: adh_quad_nodes_new\n");
+      failures++;
+      return;
+    }
+  for (size_t i = 0; i < sizeof seq / sizeof seq[0]; i++)
+    {
+      mpfr_t *r = vec_new (3, seq[i].prec), *q = vec_new (3, seq[i].prec);
+      mpfr_t a, b, e1, e2;
+      int s1, s2;
+      mpfr_inits2 (16, a, b, (mpfr_ptr) 0);
+      mpfr_inits2 (53, e1, e2, (mpfr_ptr) 0);
+      mpfr_set_ui (a, seq[i].a, MPFR_RNDN);
+      mpfr_set_ui (b, seq[i].b, MPFR_RNDN);
+      s1 = adh_quad_finite (r, e1, 3, fn_finite, &three, a, b, seq[i].prec);
+      s2 = adh_quad_finite_kept (q, e2, 3, fn_finite, &three, a, b,
+                                 seq[i].prec, kept);
+      checks++;
+      if (s1 != s2 || !mpfr_equal_p (e1, e2) || !mpfr_equal_p (r[0], q[0])
+          || !mpfr_equal_p (r[1], q[1]) || !mpfr_equal_p (r[2], q[2]))
+        {
+          printf ("FAIL: adh_quad_finite_kept, call %zu ([%u,%u] at %ld "
+                  "bits) differs from adh_quad_finite\n", i, seq[i].a,
+                  seq[i].b, (long) seq[i].prec);
+          failures++;
+        }
+      mpfr_clears (a, b, e1, e2, (mpfr_ptr) 0);
+      vec_free (r, 3);
+      vec_free (q, 3);
+    }
+  adh_quad_nodes_free (kept);
+  adh_quad_nodes_free (NULL);
+}
+
 int
 main (void)
 {
@@ -518,6 +566,7 @@ main (void)
 
   check_generic (53);
   check_generic (PREC);
+  check_kept ();
   check_generic (500);
 
   mpfr_clears (tau, pi, (mpfr_ptr) 0);
