@@ -238,11 +238,14 @@ void _adh_order2_state (double *psi, double *M1, double *c, double *rho,
 /* The half-plane's beta = b/a and G = P_2/(m a^2/(2R)) at precision p,
    err an estimate of the larger error of the two: by the increments
    (the closed form in 2F1) and by the final state (the paper's (2.7)).
-   ADH_EPREC when the iteration fails. */
+   ADH_EPREC when the iteration fails.  The final state's secants start
+   from start (NULL: from its own pilot at 64 bits): the closed form's
+   root saves the pilot and the first steps, and the root found is still
+   the final state's own (the start only picks which). */
 int _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
                          const mpfr_t L, mpfr_prec_t p);
 int _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
-                         const mpfr_t L, mpfr_prec_t p);
+                         const mpfr_t L, mpfr_prec_t p, const mpfr_t start);
 /* The final state's slopes k_+, k_- at beta (phi' = k x/R), in double. */
 int _adh_incl_hp_slopes (double *k, const mpfr_t beta, const mpfr_t tau,
                          const mpfr_t L, mpfr_prec_t p);

@@ -168,7 +168,7 @@ halfplane (adh_ball *beta, adh_ball *G, const adh_material *m,
       mpfr_set_prec (tau, z.prec);
       if ((st = tau_at (tau, m, D + 8)) != ADH_OK
           || (st = _adh_incl_hp_closed (b1, G1, e1, tau, Lm, z.prec)) != ADH_OK
-          || (st = _adh_incl_hp_static (b2, G2, e2, tau, Lm, z.prec)) != ADH_OK)
+          || (st = _adh_incl_hp_static (b2, G2, e2, tau, Lm, z.prec, b1)) != ADH_OK)
         break;
       if (mpfr_sgn (L) > 0)
         mirror (b1, G1, e1), mirror (b2, G2, e2);

@@ -22,7 +22,8 @@
      With t = beta (1 - u^2) on [0, beta] and t = u^2 - 1 on [-1, 0] the
      integrands are bounded.
 
-   Both integrate by adh_quad_finite and return their values with an
+   Both integrate by adh_quad_finite_kept (a store of nodes for each
+   root finder's steps) and return their values with an
    estimate of the error; the caller accepts what they agree on. */
 
 
@@ -57,6 +58,7 @@ typedef struct
   mpfr_srcptr tau, beta;
   mpfr_t lu, ph, cs, sn, g, t, w;
   mpfr_t lb, sb;                 /* ln beta, sqrt beta (the final state) */
+  adh_quad_nodes *kept;          /* every step integrates over [0, 1] at p */
 } hp_ctx;
 
 static void
@@ -66,12 +68,14 @@ hp_ctx_init (hp_ctx *c, mpfr_srcptr tau, mpfr_srcptr beta, mpfr_prec_t p)
   c->beta = beta;
   mpfr_inits2 (p + ADH_QUAD_GUARD, c->lu, c->ph, c->cs, c->sn, c->g, c->t,
                c->w, (mpfr_ptr) 0);
+  c->kept = adh_quad_nodes_new ();       /* NULL: made at each call */
 }
 
 static void
 hp_ctx_clear (hp_ctx *c)
 {
   mpfr_clears (c->lu, c->ph, c->cs, c->sn, c->g, c->t, c->w, (mpfr_ptr) 0);
+  adh_quad_nodes_free (c->kept);
 }
 
 /* f[j] = r (cs, sign sn) into f[j], f[j+1]. */
@@ -149,7 +153,7 @@ integrate (mpfr_t *I, mpfr_t qerr, adh_quad_fn fn, hp_ctx *c, mpfr_prec_t p)
   mpfr_inits2 (8, lo, hi, (mpfr_ptr) 0);
   mpfr_set_ui (lo, 0, MPFR_RNDN);
   mpfr_set_ui (hi, 1, MPFR_RNDN);
-  st = adh_quad_finite (I, qerr, 8, fn, c, lo, hi, p);
+  st = adh_quad_finite_kept (I, qerr, 8, fn, c, lo, hi, p, c->kept);
   mpfr_clears (lo, hi, (mpfr_ptr) 0);
   return st;
 }
@@ -200,8 +204,10 @@ _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
 
 int
 _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
-                     const mpfr_t L, mpfr_prec_t p)
+                     const mpfr_t L, mpfr_prec_t p, const mpfr_t start)
 {
+  if (start)
+    return static_from (beta, G, err, tau, L, p, start);
   return piloted (static_from, beta, G, err, tau, L, p);
 }
 
@@ -253,10 +259,14 @@ closed_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
     }
   if (st == ADH_OK && it == HP_ITER_LIMIT)
     st = ADH_EPREC;
-  if (st == ADH_OK && (st = integrate (I, qerr, closed_integrand, &c, p))
-      == ADH_OK)
+  if (st == ADH_OK)
     {
-      re_c (ReL, I[0], I[1], L);
+      /* Re[c I_L] at the new beta from the last one's integrals, to
+         first order (its derivative is dI_L's): the step was below
+         2^-(p - 24), its square far below the working precision */
+      re_c (t, I[2], I[3], L);
+      mpfr_mul (t, t, d, MPFR_RNDN);
+      mpfr_sub (ReL, ReL, t, MPFR_RNDN);
       mpfr_ui_div (G, 1, ReL, MPFR_RNDN);
       /* err: the last step and the quadrature's estimate through 1/f'
          and G^2 */
@@ -378,13 +388,13 @@ static int
 static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
              const mpfr_t L, mpfr_prec_t p, const mpfr_t start)
 {
-  mpfr_t b0, f0, f1, ReQ, qerr, d, t;
+  mpfr_t b0, f0, f1, ReQ, Q0, Q1, qerr, d, t;
   hp_ctx c;
   int st, it;
 
   mpfr_set_prec (beta, p);
   mpfr_set_prec (G, p);
-  mpfr_inits2 (p, b0, f0, f1, ReQ, d, t, (mpfr_ptr) 0);
+  mpfr_inits2 (p, b0, f0, f1, ReQ, Q0, Q1, d, t, (mpfr_ptr) 0);
   mpfr_init2 (qerr, 53);
   hp_ctx_init (&c, tau, beta, p);
   mpfr_inits2 (p + ADH_QUAD_GUARD, c.lb, c.sb, (mpfr_ptr) 0);
@@ -405,23 +415,30 @@ static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
       mpfr_add (beta, beta, start, MPFR_RNDN);
     }
   c.beta = b0;
-  st = static_at (f0, ReQ, qerr, &c, L, p, NULL);
+  st = static_at (f0, Q0, qerr, &c, L, p, NULL);
   c.beta = beta;
+  mpfr_set_zero (d, 1);
   for (it = 0; st == ADH_OK && it < HP_ITER_LIMIT; it++)
     {
       if ((st = static_at (f1, ReQ, qerr, &c, L, p, NULL)) != ADH_OK)
         break;
+      mpfr_set_zero (d, 1);
       if (mpfr_zero_p (f1))
-        {
-          mpfr_set_zero (d, 1);
-          break;
-        }
+        break;
       mpfr_sub (t, f1, f0, MPFR_RNDN);
       if (mpfr_zero_p (t))
         break;                          /* at the working precision's floor */
       mpfr_sub (d, beta, b0, MPFR_RNDN);
       mpfr_mul (d, d, f1, MPFR_RNDN);
       mpfr_div (d, d, t, MPFR_RNDN);
+      /* Re Q at the new beta by the same secant: its error is the step
+         times the secant's width, far below 2^-p at convergence */
+      mpfr_sub (t, ReQ, Q0, MPFR_RNDN);
+      mpfr_sub (Q1, beta, b0, MPFR_RNDN);
+      mpfr_div (t, t, Q1, MPFR_RNDN);
+      mpfr_set (Q0, ReQ, MPFR_RNDN);
+      mpfr_mul (t, t, d, MPFR_RNDN);
+      mpfr_sub (ReQ, ReQ, t, MPFR_RNDN);
       mpfr_set (b0, beta, MPFR_RNDN);
       mpfr_set (f0, f1, MPFR_RNDN);
       mpfr_sub (beta, beta, d, MPFR_RNDN);
@@ -436,7 +453,7 @@ static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
     }
   if (st == ADH_OK && it == HP_ITER_LIMIT)
     st = ADH_EPREC;
-  if (st == ADH_OK && (st = static_at (f1, ReQ, qerr, &c, L, p, NULL)) == ADH_OK)
+  if (st == ADH_OK)
     {
       mpfr_const_pi (t, MPFR_RNDN);
       mpfr_div (G, ReQ, t, MPFR_RNDN);
@@ -454,7 +471,7 @@ static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
     }
   mpfr_clears (c.lb, c.sb, (mpfr_ptr) 0);
   hp_ctx_clear (&c);
-  mpfr_clears (b0, f0, f1, ReQ, qerr, d, t, (mpfr_ptr) 0);
+  mpfr_clears (b0, f0, f1, ReQ, Q0, Q1, qerr, d, t, (mpfr_ptr) 0);
   return st;
 }
 
