@@ -92,8 +92,9 @@ halfline_node (mpfr_t s, mpfr_t w, const mpfr_t t, quad_rule *r)
 static void
 finite_node (mpfr_t s, mpfr_t w, const mpfr_t t, quad_rule *r)
 {
-  /* r->u holds 2|u| = pi |sinh t|, then q, then 1 - q. */
-  mpfr_sinh (r->u, t, MPFR_RNDN);
+  /* r->u holds 2|u| = pi |sinh t|, then q, then 1 - q; w cosh t (one
+     exp for both) until the weight is made. */
+  mpfr_sinh_cosh (r->u, w, t, MPFR_RNDN);
   mpfr_abs (r->u, r->u, MPFR_RNDN);
   mpfr_mul (r->u, r->u, r->pi, MPFR_RNDN);
   mpfr_exp (r->u, r->u, MPFR_RNDN);
@@ -106,7 +107,6 @@ finite_node (mpfr_t s, mpfr_t w, const mpfr_t t, quad_rule *r)
     mpfr_sub (s, r->b, r->e, MPFR_RNDN);
   mpfr_ui_sub (r->u, 1, r->u, MPFR_RNDN);
   mpfr_mul (r->e, r->e, r->u, MPFR_RNDN);
-  mpfr_cosh (w, t, MPFR_RNDN);
   mpfr_mul (w, w, r->pi, MPFR_RNDN);
   mpfr_mul (w, w, r->e, MPFR_RNDN);
 }
