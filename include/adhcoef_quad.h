@@ -9,8 +9,9 @@
    sin, cos) is shared by every n and every n costs only a few
    multiplications.
 
-   Precision.  The sums run at prec + ADH_QUAD_GUARD bits; fn is handed f[]
-   at that precision and should be accurate to a few thousand of its ulps
+   Precision.  The sums run at prec + ADH_QUAD_GUARD bits or a few more
+   (up to whole 64-bit limbs); fn is handed f[] at that precision and
+   should be accurate to a few thousand ulps of prec + ADH_QUAD_GUARD bits
    (relative to max |f_j|), which leaves room for n-fold products such as
    th^n with n up to about 2^20.
 
@@ -48,8 +49,12 @@
    prec 400 (h = 2^-8), 16385 at prec 3400 (h = 2^-10); tau = 6 needs
    12289 at prec 400.
 
-   All functions are thread-safe (no global state, only MPFR's own cache of
-   pi) and free what they allocate on every path. */
+   Every node made is kept for later calls at the same precision over the
+   same interval (a few lists, under a lock): the values are those a new
+   call would make, bit for bit, and a root finder's steps or the same
+   constants at another place skip the nodes' exponentials.  Apart from
+   those lists (and MPFR's own cache of pi) there is no global state: all
+   functions are thread-safe and free what they allocate on every path. */
 
 /* Copyright 2026 The adhcoef authors.
 
@@ -105,22 +110,6 @@ int adh_quad_halfline (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
 int adh_quad_finite (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
                      void *ctx, const mpfr_t a, const mpfr_t b,
                      mpfr_prec_t prec);
-
-/* Nodes kept between calls: a root finder integrates over the same
-   [a, b] at the same precision at every step, and a node's exp and sinh
-   cost as much as a simple integrand.  adh_quad_finite_kept is
-   adh_quad_finite with the nodes taken from kept where its interval and
-   precision match, and stored there otherwise (then the next call
-   reuses them); kept NULL is adh_quad_finite itself.  A store is for
-   one thread at a time; adh_quad_nodes_new returns NULL when out of
-   memory. */
-typedef struct adh_quad_nodes adh_quad_nodes;
-adh_quad_nodes *adh_quad_nodes_new (void);
-void adh_quad_nodes_free (adh_quad_nodes *kept);
-int adh_quad_finite_kept (mpfr_t *result, mpfr_t err, size_t m,
-                          adh_quad_fn fn, void *ctx, const mpfr_t a,
-                          const mpfr_t b, mpfr_prec_t prec,
-                          adh_quad_nodes *kept);
 
 /* gamma[n] = gamma_n and delta[n] = delta_n for n = 0..nmax, by one
    adh_quad_halfline for all of them, each rounded to the precision of its

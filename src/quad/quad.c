@@ -36,6 +36,7 @@
    adhcoef (COPYING.LESSER and COPYING).  If not, see
    <https://www.gnu.org/licenses/>.  */
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <math.h>
 #include "adhcoef_quad.h"
@@ -44,6 +45,14 @@
 #define QUAD_FN_ULPS 4096.0   /* ulps of error allowed to a term w f_j */
 #define QUAD_LN2 0.69314718055994530942   /* C99 lacks M_LN2 and M_PI */
 #define QUAD_PI 3.14159265358979323846
+
+/* The working precision: prec + ADH_QUAD_GUARD up to whole 64-bit limbs
+   (no dearer in MPFR), so that nearby precisions share their nodes. */
+static mpfr_prec_t
+quad_wp (mpfr_prec_t prec)
+{
+  return (prec + ADH_QUAD_GUARD + 63) / 64 * 64;
+}
 
 typedef struct quad_rule quad_rule;
 struct quad_rule
@@ -57,7 +66,8 @@ struct quad_rule
 /* The nodes in the order the levels make them, for one interval and
    working precision: the order is fixed by the range, itself fixed by
    the interval's length and the precision. */
-struct adh_quad_nodes
+typedef struct quad_nodes quad_nodes;
+struct quad_nodes
 {
   mpfr_prec_t wp;              /* 0: empty */
   mpfr_t a, b;
@@ -71,7 +81,7 @@ typedef struct
   adh_quad_fn fn;
   void *ctx;
   quad_rule *rule;
-  adh_quad_nodes *kept;     /* NULL, or the store and the next node's index */
+  quad_nodes *kept;         /* NULL, or the nodes so far and the next one's index */
   long next;
   mpfr_t *f, *tot, *add;
   mpfr_t s, w, t;
@@ -143,10 +153,10 @@ finite_range (quad_rule *r, mpfr_prec_t prec)
   r->klo = -k;
 }
 
-adh_quad_nodes *
-adh_quad_nodes_new (void)
+static quad_nodes *
+nodes_new (void)
 {
-  adh_quad_nodes *k = malloc (sizeof *k);
+  quad_nodes *k = malloc (sizeof *k);
   if (k == NULL)
     return NULL;
   k->wp = 0;
@@ -157,7 +167,7 @@ adh_quad_nodes_new (void)
 }
 
 static void
-nodes_empty (adh_quad_nodes *k)
+nodes_empty (quad_nodes *k)
 {
   for (long j = 0; j < k->n; j++)
     mpfr_clears (k->s[j], k->w[j], (mpfr_ptr) 0);
@@ -165,8 +175,8 @@ nodes_empty (adh_quad_nodes *k)
   k->wp = 0;
 }
 
-void
-adh_quad_nodes_free (adh_quad_nodes *k)
+static void
+nodes_free (quad_nodes *k)
 {
   if (k == NULL)
     return;
@@ -180,7 +190,7 @@ adh_quad_nodes_free (adh_quad_nodes *k)
 /* Make k the store of [a, b] at wp: kept as it is when it already is,
    emptied otherwise. */
 static void
-nodes_for (adh_quad_nodes *k, const mpfr_t a, const mpfr_t b,
+nodes_for (quad_nodes *k, const mpfr_t a, const mpfr_t b,
            mpfr_prec_t wp)
 {
   if (k->wp == wp && mpfr_equal_p (k->a, a) && mpfr_equal_p (k->b, b))
@@ -194,7 +204,7 @@ nodes_for (adh_quad_nodes *k, const mpfr_t a, const mpfr_t b,
 }
 
 static int
-nodes_keep (adh_quad_nodes *k, const mpfr_t s, const mpfr_t w)
+nodes_keep (quad_nodes *k, const mpfr_t s, const mpfr_t w)
 {
   if (k->n == k->cap)
     {
@@ -214,6 +224,90 @@ nodes_keep (adh_quad_nodes *k, const mpfr_t s, const mpfr_t w)
   mpfr_set (k->w[k->n], w, MPFR_RNDN);
   k->n++;
   return ADH_OK;
+}
+
+/* The nodes of past calls, for every caller and thread: a node costs
+   two or three exponentials, most of a simple integrand's work, and
+   the library integrates over [0, 1] and the half line at the same
+   precision again and again (the kernel constants for the load, the
+   approach and the estimate; every step of a root finder).  A call
+   copies the nodes it finds (under the lock: no entry is ever used
+   while it changes), makes the rest, and leaves its longer list for
+   the next.  The nodes are the ones a call would make, bit for bit.
+   Kept for the life of the process (QUAD_SHARED lists at most, the
+   least recently used replaced). */
+#define QUAD_SHARED 8
+static struct
+{
+  quad_nodes *nodes;      /* NULL: free */
+  int finite;
+  unsigned long used;
+} shared[QUAD_SHARED];
+static unsigned long shared_clock;
+static pthread_mutex_t shared_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static int
+shared_match (int i, int finite, const mpfr_t a, const mpfr_t b,
+              mpfr_prec_t wp)
+{
+  const quad_nodes *k = shared[i].nodes;
+  return k && shared[i].finite == finite && k->wp == wp
+    && (!finite || (mpfr_equal_p (k->a, a) && mpfr_equal_p (k->b, b)));
+}
+
+/* kept (empty, for [a, b] at wp) gets a copy of the shared list's
+   nodes; out of memory it just stays shorter. */
+static void
+shared_take (quad_nodes *kept, int finite, const mpfr_t a,
+             const mpfr_t b)
+{
+  pthread_mutex_lock (&shared_lock);
+  for (int i = 0; i < QUAD_SHARED; i++)
+    if (shared_match (i, finite, a, b, kept->wp))
+      {
+        const quad_nodes *k = shared[i].nodes;
+        for (long j = 0; j < k->n; j++)
+          if (nodes_keep (kept, k->s[j], k->w[j]) != ADH_OK)
+            break;
+        shared[i].used = ++shared_clock;
+        break;
+      }
+  pthread_mutex_unlock (&shared_lock);
+}
+
+/* kept (heap) into the shared lists when it is longer than the one it
+   matches, or new; freed otherwise. */
+static void
+shared_give (quad_nodes *kept, int finite, const mpfr_t a,
+             const mpfr_t b)
+{
+  int slot = -1, old = 0;
+  pthread_mutex_lock (&shared_lock);
+  for (int i = 0; i < QUAD_SHARED && slot < 0; i++)
+    if (shared_match (i, finite, a, b, kept->wp))
+      slot = i;
+  if (slot >= 0 && shared[slot].nodes->n >= kept->n)
+    slot = -2;                          /* nothing new */
+  if (slot == -1)
+    for (int i = 0; i < QUAD_SHARED; i++)
+      if (shared[i].nodes == NULL || shared[i].used < shared[old].used)
+        {
+          old = i;
+          if (shared[i].nodes == NULL)
+            break;
+        }
+  if (slot == -1)
+    slot = old;
+  if (slot >= 0)
+    {
+      quad_nodes *out = shared[slot].nodes;
+      shared[slot].nodes = kept;
+      shared[slot].finite = finite;
+      shared[slot].used = ++shared_clock;
+      kept = out;
+    }
+  pthread_mutex_unlock (&shared_lock);
+  nodes_free (kept);
 }
 
 /* Add w f_j(s) at t = k 2^-shift to sums[j]; largest |w f_j| in *big. */
@@ -401,12 +495,21 @@ quad_output (mpfr_t *result, mpfr_t err, quad_state *st, int level,
 
 static int
 quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
-          quad_rule *rule, mpfr_prec_t prec, adh_quad_nodes *kept)
+          quad_rule *rule, mpfr_prec_t prec)
 {
-  mpfr_prec_t wp = prec + ADH_QUAD_GUARD;
-  int maxlevel = ADH_QUAD_MINLEVEL, level = 0, ret;
+  mpfr_prec_t wp = quad_wp (prec);
+  int maxlevel = ADH_QUAD_MINLEVEL, level = 0, ret, finite = rule->a != NULL;
+  quad_nodes *own = nodes_new ();
   quad_state st;
   mpfr_t diff, big, est;
+
+  if (own)
+    {
+      /* the half line has no ends: its key is the precision alone */
+      nodes_for (own, finite ? rule->a : rule->len,
+                 finite ? rule->b : rule->len, wp);
+      shared_take (own, finite, own->a, own->b);
+    }
 
   while ((mpfr_prec_t) 1 << (maxlevel - ADH_QUAD_MINLEVEL) < prec)
     maxlevel++;
@@ -414,7 +517,7 @@ quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
   st.fn = fn;
   st.ctx = ctx;
   st.rule = rule;
-  st.kept = kept;
+  st.kept = own;
   st.next = 0;
   if (quad_alloc (&st, m, wp) != ADH_OK)
     return ADH_ENOMEM;
@@ -434,7 +537,9 @@ quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
       ret = quad_level (&st, level, diff, big);
       if (ret != 0)
         break;
-      quad_estimate (est, &st, diff, level, wp);
+      /* the integrand's rounding: its own temporaries may hold only
+         prec + ADH_QUAD_GUARD bits */
+      quad_estimate (est, &st, diff, level, prec + ADH_QUAD_GUARD);
       if (level >= ADH_QUAD_MINLEVEL && mpfr_cmp_ui_2exp (est, 1, -prec) <= 0)
         break;
       if (level >= maxlevel)
@@ -444,6 +549,8 @@ quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
     quad_output (result, err, &st, level, est);
   mpfr_clears (diff, big, est, (mpfr_ptr) 0);
   quad_free (&st);
+  if (own)
+    shared_give (own, finite, own->a, own->b);
   return ret;
 }
 
@@ -460,10 +567,13 @@ adh_quad_halfline (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
       return ADH_OK;
     }
   r.node = halfline_node;
-  halfline_range (&r, prec);
-  mpfr_init2 (r.e, prec + ADH_QUAD_GUARD);
-  ret = quad_run (result, err, m, fn, ctx, &r, prec, NULL);
-  mpfr_clear (r.e);
+  r.a = r.b = NULL;
+  /* the range of the working precision: it, not prec, orders the nodes */
+  halfline_range (&r, quad_wp (prec) - ADH_QUAD_GUARD);
+  mpfr_inits2 (quad_wp (prec), r.e, r.len, (mpfr_ptr) 0);
+  mpfr_set_zero (r.len, 1);             /* the shared nodes' key */
+  ret = quad_run (result, err, m, fn, ctx, &r, prec);
+  mpfr_clears (r.e, r.len, (mpfr_ptr) 0);
   return ret;
 }
 
@@ -471,15 +581,7 @@ int
 adh_quad_finite (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
                  void *ctx, const mpfr_t a, const mpfr_t b, mpfr_prec_t prec)
 {
-  return adh_quad_finite_kept (result, err, m, fn, ctx, a, b, prec, NULL);
-}
-
-int
-adh_quad_finite_kept (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
-                      void *ctx, const mpfr_t a, const mpfr_t b,
-                      mpfr_prec_t prec, adh_quad_nodes *kept)
-{
-  mpfr_prec_t wp = prec + ADH_QUAD_GUARD;
+  mpfr_prec_t wp = quad_wp (prec);
   quad_rule r;
   size_t j;
   int ret;
@@ -499,10 +601,8 @@ adh_quad_finite_kept (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
   mpfr_inits2 (wp, r.len, r.pi, r.e, r.u, (mpfr_ptr) 0);
   mpfr_sub (r.len, b, a, MPFR_RNDN);
   mpfr_const_pi (r.pi, MPFR_RNDN);
-  finite_range (&r, prec);
-  if (kept)
-    nodes_for (kept, a, b, wp);
-  ret = quad_run (result, err, m, fn, ctx, &r, prec, kept);
+  finite_range (&r, wp - ADH_QUAD_GUARD);
+  ret = quad_run (result, err, m, fn, ctx, &r, prec);
   mpfr_clears (r.len, r.pi, r.e, r.u, (mpfr_ptr) 0);
   return ret;
 }

@@ -22,7 +22,7 @@
      With t = beta (1 - u^2) on [0, beta] and t = u^2 - 1 on [-1, 0] the
      integrands are bounded.
 
-   Both integrate by adh_quad_finite_kept (a store of nodes for each
+   Both integrate by adh_quad_finite (whose nodes are kept between a
    root finder's steps) and return their values with an
    estimate of the error; the caller accepts what they agree on. */
 
@@ -58,7 +58,6 @@ typedef struct
   mpfr_srcptr tau, beta;
   mpfr_t lu, ph, cs, sn, g, t, w;
   mpfr_t lb, sb;                 /* ln beta, sqrt beta (the final state) */
-  adh_quad_nodes *kept;          /* every step integrates over [0, 1] at p */
 } hp_ctx;
 
 static void
@@ -68,14 +67,12 @@ hp_ctx_init (hp_ctx *c, mpfr_srcptr tau, mpfr_srcptr beta, mpfr_prec_t p)
   c->beta = beta;
   mpfr_inits2 (p + ADH_QUAD_GUARD, c->lu, c->ph, c->cs, c->sn, c->g, c->t,
                c->w, (mpfr_ptr) 0);
-  c->kept = adh_quad_nodes_new ();       /* NULL: made at each call */
 }
 
 static void
 hp_ctx_clear (hp_ctx *c)
 {
   mpfr_clears (c->lu, c->ph, c->cs, c->sn, c->g, c->t, c->w, (mpfr_ptr) 0);
-  adh_quad_nodes_free (c->kept);
 }
 
 /* f[j] = r (cs, sign sn) into f[j], f[j+1]. */
@@ -153,7 +150,7 @@ integrate (mpfr_t *I, mpfr_t qerr, adh_quad_fn fn, hp_ctx *c, mpfr_prec_t p)
   mpfr_inits2 (8, lo, hi, (mpfr_ptr) 0);
   mpfr_set_ui (lo, 0, MPFR_RNDN);
   mpfr_set_ui (hi, 1, MPFR_RNDN);
-  st = adh_quad_finite_kept (I, qerr, 8, fn, c, lo, hi, p, c->kept);
+  st = adh_quad_finite (I, qerr, 8, fn, c, lo, hi, p);
   mpfr_clears (lo, hi, (mpfr_ptr) 0);
   return st;
 }

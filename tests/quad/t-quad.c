@@ -37,6 +37,7 @@
    adhcoef (COPYING.LESSER and COPYING).  If not, see
    <https://www.gnu.org/licenses/>.  */
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <math.h>
@@ -485,52 +486,105 @@ check_generic (mpfr_prec_t prec)
   vec_free (x, 4);
 }
 
-/* adh_quad_finite_kept: the values and error of adh_quad_finite, bit
-   for bit, on the first call (nodes made and stored), on the repeated
-   one (nodes taken from the store), after a change of interval and after
-   a change of precision (the store emptied and refilled). */
-static void
-check_kept (void)
+/* The nodes kept between calls: a second call at the same interval and
+   precision (its nodes taken from the first's), a call after nine others
+   (its list replaced, made anew) and calls in two threads at once all
+   give the first call's values and error, bit for bit. */
+typedef struct
 {
-  static const struct { unsigned a, b; mpfr_prec_t prec; } seq[] = {
-    { 0, 1, 120 }, { 0, 1, 120 }, { 1, 3, 120 }, { 1, 3, 120 },
-    { 1, 3, 200 }, { 0, 1, 200 }, { 0, 1, 200 }
-  };
-  adh_quad_nodes *kept = adh_quad_nodes_new ();
+  unsigned a, b;
+  mpfr_prec_t prec;
+  mpfr_t r[3], e;
+  int st;
+} shared_case;
+
+static void
+shared_run (shared_case *c)
+{
+  mpfr_t a, b;
   size_t three = 3;
-  if (kept == NULL)
+  mpfr_inits2 (16, a, b, (mpfr_ptr) 0);
+  mpfr_set_ui (a, c->a, MPFR_RNDN);
+  mpfr_set_ui (b, c->b, MPFR_RNDN);
+  c->st = adh_quad_finite (c->r, c->e, 3, fn_finite, &three, a, b, c->prec);
+  mpfr_clears (a, b, (mpfr_ptr) 0);
+}
+
+static void
+shared_init (shared_case *c, unsigned a, unsigned b, mpfr_prec_t prec)
+{
+  c->a = a, c->b = b, c->prec = prec;
+  for (int j = 0; j < 3; j++)
+    mpfr_init2 (c->r[j], prec);
+  mpfr_init2 (c->e, 53);
+}
+
+static void
+shared_clear (shared_case *c)
+{
+  for (int j = 0; j < 3; j++)
+    mpfr_clear (c->r[j]);
+  mpfr_clear (c->e);
+}
+
+static void
+shared_same (const char *what, const shared_case *x, const shared_case *y)
+{
+  checks++;
+  if (x->st != y->st || !mpfr_equal_p (x->e, y->e)
+      || !mpfr_equal_p (x->r[0], y->r[0]) || !mpfr_equal_p (x->r[1], y->r[1])
+      || !mpfr_equal_p (x->r[2], y->r[2]))
     {
-      printf ("FAIL: adh_quad_nodes_new\n");
+      printf ("FAIL: kept nodes: %s ([%u,%u] at %ld bits) differs from the "
+              "first call\n", what, x->a, x->b, (long) x->prec);
       failures++;
-      return;
     }
-  for (size_t i = 0; i < sizeof seq / sizeof seq[0]; i++)
+}
+
+static void *
+shared_thread (void *c)
+{
+  shared_run ((shared_case *) c);
+  return NULL;
+}
+
+static void
+check_shared (void)
+{
+  shared_case first, again, other, late, t[2];
+  pthread_t th[2];
+  int made[2];
+  /* a precision no other check uses: the first call makes its nodes */
+  shared_init (&first, 0, 1, 137);
+  shared_init (&again, 0, 1, 137);
+  shared_init (&late, 0, 1, 137);
+  shared_run (&first);
+  shared_run (&again);
+  shared_same ("the second call", &again, &first);
+  for (int k = 0; k < 9; k++)
     {
-      mpfr_t *r = vec_new (3, seq[i].prec), *q = vec_new (3, seq[i].prec);
-      mpfr_t a, b, e1, e2;
-      int s1, s2;
-      mpfr_inits2 (16, a, b, (mpfr_ptr) 0);
-      mpfr_inits2 (53, e1, e2, (mpfr_ptr) 0);
-      mpfr_set_ui (a, seq[i].a, MPFR_RNDN);
-      mpfr_set_ui (b, seq[i].b, MPFR_RNDN);
-      s1 = adh_quad_finite (r, e1, 3, fn_finite, &three, a, b, seq[i].prec);
-      s2 = adh_quad_finite_kept (q, e2, 3, fn_finite, &three, a, b,
-                                 seq[i].prec, kept);
-      checks++;
-      if (s1 != s2 || !mpfr_equal_p (e1, e2) || !mpfr_equal_p (r[0], q[0])
-          || !mpfr_equal_p (r[1], q[1]) || !mpfr_equal_p (r[2], q[2]))
-        {
-          printf ("FAIL: adh_quad_finite_kept, call %zu ([%u,%u] at %ld "
-                  "bits) differs from adh_quad_finite\n", i, seq[i].a,
-                  seq[i].b, (long) seq[i].prec);
-          failures++;
-        }
-      mpfr_clears (a, b, e1, e2, (mpfr_ptr) 0);
-      vec_free (r, 3);
-      vec_free (q, 3);
+      shared_init (&other, 1, 3, 140 + k);
+      shared_run (&other);
+      shared_clear (&other);
     }
-  adh_quad_nodes_free (kept);
-  adh_quad_nodes_free (NULL);
+  shared_run (&late);
+  shared_same ("a call after nine others", &late, &first);
+  for (int k = 0; k < 2; k++)
+    shared_init (&t[k], 0, 1, 137);
+  for (int k = 0; k < 2; k++)
+    made[k] = pthread_create (&th[k], NULL, shared_thread, &t[k]) == 0;
+  for (int k = 0; k < 2; k++)
+    if (made[k])
+      pthread_join (th[k], NULL);
+    else
+      shared_run (&t[k]);             /* no thread: the check still runs */
+  for (int k = 0; k < 2; k++)
+    shared_same ("a call in a thread", &t[k], &first);
+  shared_clear (&first);
+  shared_clear (&again);
+  shared_clear (&late);
+  for (int k = 0; k < 2; k++)
+    shared_clear (&t[k]);
 }
 
 int
@@ -566,7 +620,7 @@ main (void)
 
   check_generic (53);
   check_generic (PREC);
-  check_kept ();
+  check_shared ();
   check_generic (500);
 
   mpfr_clears (tau, pi, (mpfr_ptr) 0);
