@@ -260,10 +260,11 @@ tau_T (adh_ball *tau, adh_ball *T, const adh_material *m, mpfr_prec_t p)
 }
 
 /* The pieces of the approach at precision about bits: C0, K1, and the
-   balls they are made of (approach-constants.c's header). */
+   balls they are made of (approach-constants.c's header).  Lambda_c,
+   Lambda_1s to about 2^-(bits + 32): their own loop adds its guard. */
 int
 _adh_approach_coefs (adh_approach_coefs *a, const adh_material *m,
-                     mpfr_prec_t bits)
+                     mpfr_prec_t bits, const adh_ball *kc)
 {
   mpfr_prec_t p = bits + 32;
   int D = (int) ((double) bits * 0.30103) + 1, st;
@@ -280,10 +281,17 @@ _adh_approach_coefs (adh_approach_coefs *a, const adh_material *m,
   st = tau_T (&a->tau, &T, m, p);
   if (st == ADH_OK)
     st = adh_strip_engine_constants (e, m, D);
-  if (st == ADH_OK)
+  if (st == ADH_OK && kc)
+    {
+      mpfr_set_prec (k[ADH_STRIP_C2].mid, mpfr_get_prec (kc[0].mid));
+      mpfr_set_prec (k[ADH_STRIP_CHI_C12].mid, mpfr_get_prec (kc[1].mid));
+      adh_ball_set (&k[ADH_STRIP_C2], &kc[0]);
+      adh_ball_set (&k[ADH_STRIP_CHI_C12], &kc[1]);
+    }
+  else if (st == ADH_OK)
     st = _adh_kernel_constants (k, m, D);
   if (st == ADH_OK)
-    st = _adh_lambda_balls (&a->lc, &a->l1s, m, p, 0);
+    st = _adh_lambda_balls (&a->lc, &a->l1s, m, bits, 0);
   if (st == ADH_OK)
     {
       /* C0 = c_2 - (2T/pi) Lambda_c - chi T gamma_0 */
@@ -351,7 +359,7 @@ approach_at (adh_ball *out, const adh_material *m, mpfr_prec_t bits)
   adh_ball_init (&rho, p);
   adh_ball_init (&t, p);
   adh_ball_init (&one, 2);
-  st = _adh_approach_coefs (&a, m, bits);
+  st = _adh_approach_coefs (&a, m, bits, NULL);
   if (st == ADH_OK)
     {
       for (int i = 0; i < 4; i++)

@@ -45,11 +45,14 @@
 #include "adhcoef_solver.h"
 #include "strip/impl.h"
 
-/* The approach's constants at bits or more, cached in the handle. */
+/* The approach's constants at bits or more, cached in the handle; c_2
+   and chi c_12 from the series' state when it holds them at bits (the
+   load has just made them). */
 static int
 coefs_at (adh_strip *s, mpfr_prec_t bits)
 {
-  int st;
+  adh_ball kc[2];
+  int st, have = s->ser && s->ser->prec >= bits;
   if (s->ac && s->ac_bits >= bits)
     return ADH_OK;
   if (s->ac == NULL)
@@ -58,7 +61,12 @@ coefs_at (adh_strip *s, mpfr_prec_t bits)
         return ADH_ENOMEM;
       _adh_approach_coefs_init (s->ac, bits + 32);
     }
-  st = _adh_approach_coefs (s->ac, &s->mat, bits);
+  if (have)
+    {
+      kc[0] = s->ser->c2x;
+      kc[1] = s->ser->chi_c12;
+    }
+  st = _adh_approach_coefs (s->ac, &s->mat, bits, have ? kc : NULL);
   if (st != ADH_OK)
     {
       _adh_approach_coefs_clear (s->ac);

@@ -333,6 +333,7 @@ typedef struct
   adh_ball delta1;
   double b2;              /* b_2, for the model error */
   adh_ball b1x, b2x;     /* b_1, b_2 as balls (quadrature, as chi c_12) */
+  adh_ball c2x;          /* c_2, for the approach (the same quadrature) */
   int order;              /* 1: the paper's model (1.4); 2: with b_1, b_2 */
   adh_order2 *o2;         /* order 2: built on demand for a <= o2_amax */
   double o2_amax;
@@ -539,8 +540,10 @@ typedef struct
 
 void _adh_approach_coefs_init (adh_approach_coefs *a, mpfr_prec_t p);
 void _adh_approach_coefs_clear (adh_approach_coefs *a);
+/* kc: c_2 and chi c_12 (kc[0], kc[1]) as balls to about 2^-bits when
+   the caller has them (the series' state), NULL to make them. */
 int _adh_approach_coefs (adh_approach_coefs *a, const adh_material *m,
-                         mpfr_prec_t bits);
+                         mpfr_prec_t bits, const adh_ball *kc);
 /* The eight kernel constants (adh_strip_constants without the
    approach's), val[0 .. ADH_KERNEL_N - 1]. */
 int _adh_kernel_constants (adh_ball *val, const adh_material *m,

@@ -80,15 +80,17 @@ _adh_strip_mfac_q (mpq_t q, const adh_material *m, const mpq_t E,
   return ADH_OK;
 }
 
-/* chi c_12, b_1, b_2 at precision prec as balls, checked as above. */
+/* chi c_12, b_1, b_2 and c_2 at precision prec as balls, checked as
+   above (c_2 for the approach: the same quadrature makes it). */
 static int
-kernel_balls (adh_ball *chi_c12, adh_ball *b1, adh_ball *b2,
+kernel_balls (adh_ball *chi_c12, adh_ball *b1, adh_ball *b2, adh_ball *c2,
               const adh_material *m, mpfr_prec_t prec)
 {
   mpfr_t v1[ADH_KERNEL_N], e1[ADH_KERNEL_N], v2[ADH_KERNEL_N], e2[ADH_KERNEL_N];
   int st1, st2, st = ADH_OK;
-  const int which[3] = { ADH_STRIP_CHI_C12, ADH_STRIP_B1, ADH_STRIP_B2 };
-  adh_ball *out[3] = { chi_c12, b1, b2 };
+  const int which[4] = { ADH_STRIP_CHI_C12, ADH_STRIP_B1, ADH_STRIP_B2,
+                         ADH_STRIP_C2 };
+  adh_ball *out[4] = { chi_c12, b1, b2, c2 };
 
   for (int j = 0; j < ADH_KERNEL_N; j++)
     {
@@ -103,7 +105,7 @@ kernel_balls (adh_ball *chi_c12, adh_ball *b1, adh_ball *b2,
     st = ADH_ENOMEM;
   else if (st1 != ADH_OK || st2 != ADH_OK)
     st = ADH_EPREC;
-  for (int k = 0; k < 3 && st == ADH_OK; k++)
+  for (int k = 0; k < 4 && st == ADH_OK; k++)
     {
       int i = which[k];
       st = _adh_const_accept (out[k], v1[i], e1[i], v2[i], e2[i], 0, NULL);
@@ -145,6 +147,7 @@ _adh_series_init (adh_series *st, const adh_material *m, const mpq_t E,
   adh_ball_init (&st->delta1, st->prec);
   adh_ball_init (&st->b1x, st->prec);
   adh_ball_init (&st->b2x, st->prec);
+  adh_ball_init (&st->c2x, st->prec);
   adh_ball_init (&pi, st->prec);
   /* m/(2R) = pi f; a material given by tau is the caller's to refuse */
   (void) _adh_strip_mfac_q (f, m, E, R);
@@ -152,7 +155,8 @@ _adh_series_init (adh_series *st, const adh_material *m, const mpq_t E,
   adh_ball_mul_q (&st->mfac, &pi, f);
   adh_ball_clear (&pi);
   mpq_clear (f);
-  s = kernel_balls (&st->chi_c12, &st->b1x, &st->b2x, m, st->prec);
+  s = kernel_balls (&st->chi_c12, &st->b1x, &st->b2x, &st->c2x, m,
+                    st->prec);
   st->b2 = mpfr_get_d (st->b2x.mid, MPFR_RNDN);
   if (s == ADH_OK)
     {
@@ -179,6 +183,7 @@ _adh_series_clear (adh_series *st)
   _adh_order2_free (st->o2);
   adh_ball_clear (&st->b1x);
   adh_ball_clear (&st->b2x);
+  adh_ball_clear (&st->c2x);
   adh_material_clear (&st->mat);
   mpq_clears (st->E, st->h, st->R, (mpq_ptr) 0);
   adh_ball_clear (&st->chi_c12);
