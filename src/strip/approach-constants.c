@@ -93,29 +93,35 @@ lam_t (mpfr_t *f, const mpfr_t s, void *vc)
       mpfr_set_zero (f[1], 1);
       return 0;
     }
+  /* th t and sech t from one exponential, E = e^(2t): th = (E - 1)/(E +
+     1), sech = 2 sqrt(E)/(E + 1); c->c holds E (or E - 1), c->s E + 1 */
+  mpfr_mul_2ui (c->c, c->t, 1, MPFR_RNDN);
   if (mpfr_cmp_ui (c->t, 1) <= 0)
     {
-      /* th t is accurate to its last bit for small t, and so is its log */
-      mpfr_tanh (c->w, c->t, MPFR_RNDN);
+      /* E - 1 by expm1: th t to its last bit for small t, and so its log */
+      mpfr_expm1 (c->c, c->c, MPFR_RNDN);
+      mpfr_add_ui (c->s, c->c, 2, MPFR_RNDN);
+      mpfr_div (c->w, c->c, c->s, MPFR_RNDN);
       mpfr_log (c->l, c->w, MPFR_RNDN);
+      mpfr_add_ui (c->c, c->c, 1, MPFR_RNDN);
     }
   else
     {
-      /* ln th t = log1p(-2/(e^(2t) + 1)), th t = 1 - 2/(e^(2t) + 1):
-         the e^-2t of the log kept */
-      mpfr_mul_2ui (c->l, c->t, 1, MPFR_RNDN);
-      mpfr_exp (c->l, c->l, MPFR_RNDN);
-      mpfr_add_ui (c->l, c->l, 1, MPFR_RNDN);
-      mpfr_ui_div (c->l, 2, c->l, MPFR_RNDN);
+      /* ln th t = log1p(-2/(E + 1)): the e^-2t of the log kept */
+      mpfr_exp (c->c, c->c, MPFR_RNDN);
+      mpfr_add_ui (c->s, c->c, 1, MPFR_RNDN);
+      mpfr_ui_div (c->l, 2, c->s, MPFR_RNDN);
       mpfr_ui_sub (c->w, 1, c->l, MPFR_RNDN);
       mpfr_neg (c->l, c->l, MPFR_RNDN);
       mpfr_log1p (c->l, c->l, MPFR_RNDN);
     }
+  mpfr_sqrt (c->c, c->c, MPFR_RNDN);
+  mpfr_mul_2ui (c->c, c->c, 1, MPFR_RNDN);
+  mpfr_div (c->c, c->c, c->s, MPFR_RNDN);
+  mpfr_mul (c->l, c->l, c->c, MPFR_RNDN);       /* sech t ln th t */
   mpfr_mul (c->s, c->t, c->tau, MPFR_RNDN);
   mpfr_sin_cos (c->s, c->c, c->s, MPFR_RNDN);
   mpfr_mul (c->s, c->s, c->w, MPFR_RNDN);       /* th t sin */
-  mpfr_cosh (c->w, c->t, MPFR_RNDN);
-  mpfr_div (c->l, c->l, c->w, MPFR_RNDN);       /* sech t ln th t */
   mpfr_mul (f[0], c->l, c->c, MPFR_RNDN);
   mpfr_mul (f[1], c->l, c->s, MPFR_RNDN);
   return 0;
