@@ -538,7 +538,7 @@ _adh_strip_approach (adh_ball *d, adh_ball *S, adh_strip_result *res,
               res->digits = best;
               return _adh_fail (ADH_ELIMIT, "approach at %s: the routes "
                                 "confirm %d digits of (1.4)'s d here, not "
-                                "%d; use --digits %d or fewer",
+                                "%d; ask for %d digits or fewer",
                                 _adh_strip_where (w, sizeof w, s, a), best,
                                 D, best);
             }

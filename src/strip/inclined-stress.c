@@ -461,7 +461,8 @@ check_args (const adh_strip *s, const mpq_t L, const mpq_t a, int digits)
   if (st != ADH_OK)
     return st;
   if (s->model == ADH_STRIP_ORDER2)
-    return _adh_fail (ADH_ERANGE, "stress --shear: solved for the half-plane "
+    return _adh_fail (ADH_ERANGE,
+                      "the inclined stresses: solved for the half-plane "
                       "and (1.4), not yet for the O((a/h)^2) model");
   if (digits < 1 || digits > ADH_STRIP_STRESS_DIGITS_LIMIT)
     return _adh_fail (ADH_ELIMIT, "digits: %d is beyond the limit of the "
@@ -585,7 +586,8 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
   if (st == ADH_ELIMIT && r.digits > digits)
     st = _adh_incl_solve (&b, &P1, &P2, &r, s, L, a, r.digits, &keep);
   if (st == ADH_ELIMIT)
-    st = _adh_fail (ADH_ELIMIT, "stress --shear at %s: the inclined load's "
+    st = _adh_fail (ADH_ELIMIT,
+                    "the inclined stresses at %s: the inclined load's "
                     "collocations confirm %d digits, and the stresses need "
                     "one more than they print: %s",
                     _adh_strip_where (w, sizeof w, s, a), r.digits,
@@ -624,7 +626,8 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
     }
   if (st != ADH_OK)
     {
-      st = _adh_fail (ADH_EPREC, "stress --shear at %s: a route gave no "
+      st = _adh_fail (ADH_EPREC,
+                      "the inclined stresses at %s: a route gave no "
                       "number", _adh_strip_where (w, sizeof w, s, a));
       goto out;
     }
@@ -641,12 +644,12 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
   if (res->digits < digits)
     {
       if (res->digits > 0)
-        st = _adh_fail (ADH_ELIMIT, "stress --shear at %s: the routes "
+        st = _adh_fail (ADH_ELIMIT, "the inclined stresses at %s: the routes "
                         "confirm %d digits of the stresses here, not %d",
                         _adh_strip_where (w, sizeof w, s, a), res->digits,
                         digits);
       else
-        st = _adh_fail (ADH_ELIMIT, "stress --shear at %s: the routes "
+        st = _adh_fail (ADH_ELIMIT, "the inclined stresses at %s: the routes "
                         "confirm no digit of the stresses here",
                         _adh_strip_where (w, sizeof w, s, a));
       goto out;
@@ -661,7 +664,8 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
     /* int q_2 = P_2, int q_1 = L P_2: int Q = (L + i) G/2 */
     if (!(fabs (I2 - G / 2) <= tol && fabs (I1 - q->L * G / 2) <= tol))
       {
-        st = _adh_fail (ADH_EPREC, "stress --shear at %s: the stresses do "
+        st = _adh_fail (ADH_EPREC,
+                        "the inclined stresses at %s: the stresses do "
                         "not integrate to the load (int q_2/P_2 - 1 = %.2e, "
                         "int q_1/P_2 - L = %.2e)",
                         _adh_strip_where (w, sizeof w, s, a),
@@ -670,7 +674,8 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
       }
     if (!(slip <= pow (10.0, -(digits + 1)) * q->beta1))
       {
-        st = _adh_fail (ADH_EPREC, "stress --shear at %s: the superposed "
+        st = _adh_fail (ADH_EPREC,
+                        "the inclined stresses at %s: the superposed "
                         "increments do not keep the stuck normal slope x/R "
                         "(off by %.2e of a/R)",
                         _adh_strip_where (w, sizeof w, s, a), slip);

@@ -705,8 +705,8 @@ compute_point (adh_strip *s, const mpq_t a, int D)
           res->digits = best;
           return _adh_fail (ADH_ELIMIT, "load at %s: the routes confirm %d "
                             "digits of %s here, not %d (the series fixes %d, "
-                            "the collocation of degree <= %d about %d); use "
-                            "--digits %d or fewer",
+                            "the collocation of degree <= %d about %d); ask "
+                            "for %d digits or fewer",
                             _adh_strip_where (w, sizeof w, s, a), best,
                             _adh_strip_model_words (s->model), D, dser,
                             ADH_COLLOC_DEGREE_LIMIT, res->digits, best);

@@ -259,7 +259,7 @@ adh_strip_stress (double *Q1, double *Q2, int *d1, int *d2,
   if (res->digits < digits)
     {
       st = _adh_fail (ADH_ELIMIT, "stress at %s: the routes confirm %d digits "
-                      "of the stresses here, not %d; use --digits %d or "
+                      "of the stresses here, not %d; ask for %d digits or "
                       "fewer", _adh_strip_where (w, sizeof w, s, a),
                       res->digits, digits, res->digits);
       goto out;
