@@ -19,6 +19,7 @@
    adhcoef (COPYING.LESSER and COPYING).  If not, see
    <https://www.gnu.org/licenses/>.  */
 
+#include <math.h>
 #include <stdarg.h>
 #include <string.h>
 #include "tests.h"
@@ -303,4 +304,18 @@ test_open_ref (const char *name)
       exit (test_exit ());
     }
   return f;
+}
+
+void
+test_same (const char *what, const char *x, const char *y)
+{
+  if (strcmp (x, y) != 0)
+    test_fail ("%s: %s != %s", what, x, y);
+}
+
+void
+test_near (const char *what, double x, double y, double tol)
+{
+  if (!(fabs (x - y) <= tol * fabs (y)))
+    test_fail ("%s: %.17g, expected %.17g (tol %g)", what, x, y, tol);
 }

@@ -75,6 +75,11 @@ int test_table_for_nu (test_table *t, adh_material *m, const char *nu,
 /* The audit's view of t (pointers into it). */
 void test_table_audit (adh_audit_table *a, const test_table *t);
 
+/* Fail (naming what) unless the strings x and y are equal. */
+void test_same (const char *what, const char *x, const char *y);
+/* Fail (naming what) unless |x - y| <= tol |y|. */
+void test_near (const char *what, double x, double y, double tol);
+
 /* |a - b| <= 2^-bits max(|b|, tiny)? */
 int test_close_rel (const mpfr_t a, const mpfr_t b, mpfr_prec_t bits);
 

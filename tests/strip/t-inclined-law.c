@@ -135,13 +135,6 @@ inclined (adh_strip *s, quad *q, const char *L, const char *a, int digits,
   return r;
 }
 
-static void
-same (const char *what, const char *x, const char *y)
-{
-  if (strcmp (x, y) != 0)
-    test_fail ("%s: %s != %s", what, x, y);
-}
-
 /* 1. linear laws. */
 static void
 check_linear (void)
@@ -165,9 +158,9 @@ check_linear (void)
       if (x.st != ADH_OK || y.st != ADH_OK)
         test_fail ("linear law nu = %s %s L = %s: %d %d: %s", c[k].nu,
                    c[k].model, c[k].L, x.st, y.st, adh_message ());
-      same ("linear law: b", x.b, y.b);
-      same ("linear law: P1", x.P1, y.P1);
-      same ("linear law: P2", x.P2, y.P2);
+      test_same ("linear law: b", x.b, y.b);
+      test_same ("linear law: P1", x.P1, y.P1);
+      test_same ("linear law: P2", x.P2, y.P2);
       if (x.basis != (strcmp (c[k].nu, "1/2") ? ADH_STRIP_ROUTES
                       : ADH_STRIP_PROOF))
         test_fail ("linear law nu = %s %s: basis %d", c[k].nu, c[k].model,
@@ -222,7 +215,7 @@ near_ref (const char *key, const char *got)
   mpfr_set_str (x, v, 10, MPFR_RNDN);
   mpfr_snprintf (r, sizeof r, "%.*Re", D - 1, x);
   mpfr_clear (x);
-  same (key, got, r);
+  test_same (key, got, r);
 }
 
 /* 2. quadratic laws against mpmath. */

@@ -91,20 +91,6 @@ inclined (adh_strip *s, const char *L, const char *a, int digits)
   return r;
 }
 
-static void
-same (const char *what, const char *x, const char *y)
-{
-  if (strcmp (x, y) != 0)
-    test_fail ("%s: %s != %s", what, x, y);
-}
-
-static void
-near (const char *what, double x, double y, double tol)
-{
-  if (!(fabs (x - y) <= tol * fabs (y)))
-    test_fail ("%s: %.17g, expected %.17g (tol %g)", what, x, y, tol);
-}
-
 /* 1. L = 0 against the symmetric routes. */
 static void
 check_symmetric (void)
@@ -117,8 +103,8 @@ check_symmetric (void)
       incl r = inclined (s, "0", "1", D);
       if (test_strip_load (P2, s, ADH_STRIP_P2, "1", D, NULL) != ADH_OK)
         test_fail ("symmetric load %s: %s", models[k], adh_message ());
-      same ("L = 0: P2 = the symmetric load", r.P2, P2);
-      same ("L = 0: b = a", r.b, "1.000000000000000e+00");
+      test_same ("L = 0: P2 = the symmetric load", r.P2, P2);
+      test_same ("L = 0: b = a", r.b, "1.000000000000000e+00");
       adh_strip_free (s);
     }
 }
@@ -130,12 +116,12 @@ check_tau_zero (void)
   adh_strip *s = test_strip ("1/2", "1", "4", "1", "halfplane");
   adh_strip *p = test_strip ("1/2", "1", "4", "1", "paper");
   incl r = inclined (s, "3/10", "1", D), q = inclined (p, "3/10", "1", D);
-  same ("tau = 0: b = a", r.b, "1.000000000000000e+00");
+  test_same ("tau = 0: b = a", r.b, "1.000000000000000e+00");
   {
     /* beyond the 19 digits of a 64-bit ball: the exact shortcut at the
        precision asked */
     incl t = inclined (s, "3/10", "1", 25);
-    same ("tau = 0 at 25 digits: b = a", t.b,
+    test_same ("tau = 0 at 25 digits: b = a", t.b,
           "1.000000000000000000000000e+00");
   }
   {
@@ -148,7 +134,7 @@ check_tau_zero (void)
     if (!(bc < 1 && bc > 1 - 1e-3))
       test_fail ("nu = 0.4999: b = %s, expected just below a", c.b);
     /* P2 scales with m = pi E/(2 (1 - nu^2)): compare G */
-    near ("nu = 0.4999: G against tau = 0's",
+    test_near ("nu = 0.4999: G against tau = 0's",
           atof (c.P2) * (1 - 0.4999 * 0.4999) / 0.75, atof (r.P2), 1e-3);
     adh_strip_free (n);
   }
@@ -168,14 +154,14 @@ check_mirror (void)
   double bp = atof (p.b), bm = atof (m.b);
   incl q, r;
   char a2[ADH_STR_SIZE (40)];
-  near ("half-plane beta(L) beta(-L)", bp * bm, 1, 1e-15);
-  near ("half-plane G(-L) beta^2", atof (m.P2) * bp * bp, atof (p.P2), 1e-15);
+  test_near ("half-plane beta(L) beta(-L)", bp * bm, 1, 1e-15);
+  test_near ("half-plane G(-L) beta^2", atof (m.P2) * bp * bp, atof (p.P2), 1e-15);
   /* (1.4): -L at a' = b (b to 15 digits: the 12 compared stand) */
   q = inclined (pa, "3/10", "1", 15);
   snprintf (a2, sizeof a2, "%s", q.b);
   r = inclined (pa, "-3/10", a2, 12);
-  near ("(1.4) mirror: b' = a", atof (r.b), 1, 1e-11);
-  near ("(1.4) mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-11);
+  test_near ("(1.4) mirror: b' = a", atof (r.b), 1, 1e-11);
+  test_near ("(1.4) mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-11);
   adh_strip_free (hp);
   adh_strip_free (pa);
 }
@@ -188,14 +174,14 @@ check_sizes (void)
   adh_strip *pa = test_strip ("1/3", "1", "10", "1", "paper");
   incl h1 = inclined (hp, "1/10", "1", D), h3 = inclined (hp, "3/10", "1", D);
   incl p1 = inclined (pa, "1/10", "1", D);
-  near ("half-plane beta(0.1)", atof (h1.b), 0.967, 5e-4);
-  near ("half-plane beta(0.3)", atof (h3.b), 0.904, 5e-4);
+  test_near ("half-plane beta(0.1)", atof (h1.b), 0.967, 5e-4);
+  test_near ("half-plane beta(0.3)", atof (h3.b), 0.904, 5e-4);
   if (!(atof (p1.b) > atof (h1.b) && atof (p1.b) < 1))
     test_fail ("(1.4) b/a = %s is not between the half-plane's %s and 1",
                p1.b, h1.b);
   if (!(atof (p1.P2) < atof (h1.P2)))
     test_fail ("(1.4) P2 = %s is not below the half-plane's %s", p1.P2, h1.P2);
-  near ("P1 = L P2", atof (p1.P1), atof (p1.P2) / 10, 1e-15);
+  test_near ("P1 = L P2", atof (p1.P1), atof (p1.P2) / 10, 1e-15);
   adh_strip_free (hp);
   adh_strip_free (pa);
 }
@@ -228,8 +214,8 @@ check_inverse (void)
           adh_ball_get_str (as, &a, Di);
           adh_ball_get_str (bs, &b, Di);
           snprintf (one, sizeof one, "1.%0*de+00", Di - 1, 0);
-          same ("inverse: a", as, one);
-          near ("inverse: b", atof (bs), atof (r.b), pow (10, 1 - Di));
+          test_same ("inverse: a", as, one);
+          test_near ("inverse: b", atof (bs), atof (r.b), pow (10, 1 - Di));
         }
       mpq_set_si (P, -1, 1);
       if (adh_strip_check_solve_inclined (s, L, P, Di) != ADH_ERANGE)
@@ -251,10 +237,10 @@ check_fold (void)
 {
   adh_strip *hp = test_strip ("-4/5", "1", "10", "1", "halfplane");
   incl r = inclined (hp, "3/10", "1", D);
-  near ("nu = -4/5: beta", atof (r.b), 0.547572059093651314640042122753,
+  test_near ("nu = -4/5: beta", atof (r.b), 0.547572059093651314640042122753,
         1e-15);
   /* m a^2/(2R) = pi/(4 (1 - nu^2)) = pi/1.44 */
-  near ("nu = -4/5: G", atof (r.P2) * 1.44 / 3.14159265358979323846,
+  test_near ("nu = -4/5: G", atof (r.P2) * 1.44 / 3.14159265358979323846,
         1.16999758541386262771663628960, 1e-15);
   adh_strip_free (hp);
 }
@@ -316,8 +302,8 @@ check_order2 (void)
     char a2[ADH_STR_SIZE (40)];
     snprintf (a2, sizeof a2, "%s", q.b);
     r = inclined (o, "-3/10", a2, 12);
-    near ("order 2 mirror: b' = a", atof (r.b), 1, 1e-11);
-    near ("order 2 mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-11);
+    test_near ("order 2 mirror: b' = a", atof (r.b), 1, 1e-11);
+    test_near ("order 2 mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-11);
     adh_strip_free (o);
   }
 }
