@@ -607,6 +607,10 @@ typedef struct
   double e, ce, weight, ex;
 } adh_ts_node;
 void _adh_ts_nodes (adh_ts_node *nd, int jmax, double step);
+/* The node n mapped to [0, 1]: y and 1 - y, the nearer end's distance
+   ex/(2 ce) exact and the other by subtraction from 1 (its weight there is
+   step weight/2). */
+void _adh_ts_unit (double *y, double *ym, const adh_ts_node *n);
 
 #define ADH_STRIP_SERIES_KEPT 3
 struct adh_strip

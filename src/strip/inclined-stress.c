@@ -82,16 +82,12 @@ typedef struct
 static void
 rule (node *r)
 {
-  double h = RULE_H / 2;
-  for (int k = -RULE_K; k <= RULE_K; k++)
+  adh_ts_node nd[2 * RULE_K + 1];
+  _adh_ts_nodes (nd, RULE_K, RULE_H / 2);
+  for (int k = 0; k <= 2 * RULE_K; k++)
     {
-      double t = k * h, e = 0.5 * ADH_PI * sinh (t), c = cosh (e);
-      node *n = &r[k + RULE_K];
-      n->y = 0.5 * (1 + tanh (e));
-      n->ym = 0.5 * exp (-e) / c;       /* 1 - y without cancellation */
-      if (e < 0)
-        n->y = 0.5 * exp (e) / c, n->ym = 1 - n->y;
-      n->w = h * 0.25 * ADH_PI * cosh (t) / (c * c);
+      _adh_ts_unit (&r[k].y, &r[k].ym, &nd[k]);
+      r[k].w = RULE_H / 2 * nd[k].weight / 2;
     }
 }
 
@@ -414,12 +410,12 @@ route_formula (double complex *Q, const istate *q, double u, double beta1)
 static void
 check_rule (double *u, double *w, double beta1)
 {
-  for (int k = -CHECK_K; k <= CHECK_K; k++)
+  adh_ts_node nd[2 * CHECK_K + 1];
+  _adh_ts_nodes (nd, CHECK_K, CHECK_H);
+  for (int i = 0; i <= 2 * CHECK_K; i++)
     {
-      double t = k * CHECK_H, e = 0.5 * ADH_PI * sinh (t), c = cosh (e);
-      double y = 0.5 * (1 + tanh (e)), wt = CHECK_H * 0.25 * ADH_PI * cosh (t)
-        / (c * c);
-      int i = k + CHECK_K;
+      double y, ym, wt = CHECK_H * nd[i].weight / 2;
+      _adh_ts_unit (&y, &ym, &nd[i]);
       u[i] = -y, w[i] = wt;
       u[2 * CHECK_K + 1 + i] = beta1 * y, w[2 * CHECK_K + 1 + i] = beta1 * wt;
     }

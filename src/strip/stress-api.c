@@ -52,18 +52,16 @@
 static void
 rule (double *u, double *w)
 {
-  for (int k = -RULE_K; k <= RULE_K; k++)
+  adh_ts_node nd[2 * RULE_K + 1];
+  _adh_ts_nodes (nd, RULE_K, RULE_H);
+  for (int i = 0; i <= 2 * RULE_K; i++)
     {
-      double t = k * RULE_H, e = 0.5 * ADH_PI * sinh (t), c = cosh (e);
-      double x = 0.5 * (1 + tanh (e)), wt = RULE_H * 0.25 * ADH_PI * cosh (t)
-        / (c * c);
-      /* x from the nearer end: 1 - x = e^-e/(2 ch e) without cancellation */
-      if (e > 0)
-        x = 1 - 0.5 * exp (-e) / c;
-      u[k + RULE_K] = x;
-      w[k + RULE_K] = wt;
-      u[2 * RULE_K + 1 + k + RULE_K] = -x;
-      w[2 * RULE_K + 1 + k + RULE_K] = wt;
+      double x, xm;
+      _adh_ts_unit (&x, &xm, &nd[i]);
+      u[i] = x;
+      w[i] = RULE_H * nd[i].weight / 2;
+      u[2 * RULE_K + 1 + i] = -x;
+      w[2 * RULE_K + 1 + i] = w[i];
     }
 }
 

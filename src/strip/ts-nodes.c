@@ -1,7 +1,7 @@
 /* ts-nodes.c -- the tanh-sinh nodes of the strip's double-precision
-   quadratures (the stresses' (2.6), the radius's h), made once by each:
-   every value is the expression their loops evaluated before, bit for
-   bit. */
+   quadratures (the stresses' (2.6) and their checks, the inclined
+   stresses' routes and checks, the radius's h), made once by each, and
+   their map to [0, 1] with both ends' distances free of cancellation. */
 
 /* Copyright 2026 The adhcoef authors.
 
@@ -37,4 +37,14 @@ _adh_ts_nodes (adh_ts_node *nd, int jmax, double step)
       n->weight = 0.5 * ADH_PI * cosh (t) / (n->ce * n->ce);
       n->ex = exp (-fabs (n->e));
     }
+}
+
+void
+_adh_ts_unit (double *y, double *ym, const adh_ts_node *n)
+{
+  double d = 0.5 * n->ex / n->ce;
+  if (n->e < 0)
+    *y = d, *ym = 1 - d;
+  else
+    *ym = d, *y = 1 - d;
 }
