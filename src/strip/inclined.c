@@ -169,13 +169,15 @@ typedef struct
   mpfr_t *Pa, *Pc;             /* with a law: (1 + u) V and p(s), N + 2 each */
   int order2;                  /* the O((a/h)^2) model: e1, e2 */
   mpfr_t e1, e2;               /* beta_1 A^2, beta_2 A^2 */
+  mpfr_t ab[6];                /* a = (1 - i tau)/2, E2 = a (a + 1)/2, E3 =
+                                  E2 (a + 2)/3: re, im each */
 } colloc;
 
 /* The largest table of Chebyshev values kept (entries): N M 3N of them
    are reused by every residual, beyond they are made at each node. */
 #define TAB_LIMIT 1500000L
 
-#define O2_TEMPS 40
+#define O2_TEMPS 30
 
 /* Scratch for one evaluation. */
 typedef struct
@@ -282,6 +284,8 @@ colloc_clear (colloc *c)
   free (c->tab);
   free (c->ti), free (c->Ti), free (c->x), free (c->F);
   mpfr_clears (c->tau, c->L, c->eps, c->S, c->e1, c->e2, (mpfr_ptr) 0);
+  for (int k = 0; k < 6; k++)
+    mpfr_clear (c->ab[k]);
   if (c->Pa)
     for (long k = 0; k < c->N + 2; k++)
       mpfr_clears (c->Pa[k], c->Pc[k], (mpfr_ptr) 0);
@@ -290,6 +294,31 @@ colloc_clear (colloc *c)
 }
 
 static int tab_make (colloc *c);
+static void cmul (mpfr_t re, mpfr_t im, const mpfr_t a, const mpfr_t b,
+                  const mpfr_t c, const mpfr_t d);
+
+/* The O((a/h)^2) bracket's moments of t ~ Beta(a, 1 - a) that depend on
+   tau alone (bracket2): a, E2 = a (a + 1)/2, E3 = E2 (a + 2)/3. */
+static void
+moments_of_tau (colloc *c, mpfr_prec_t p)
+{
+  mpfr_t *m = c->ab, t;
+  for (int k = 0; k < 6; k++)
+    mpfr_init2 (m[k], p);
+  mpfr_init2 (t, p);
+  mpfr_set_d (m[0], 0.5, MPFR_RNDN);
+  mpfr_div_2ui (m[1], c->tau, 1, MPFR_RNDN);
+  mpfr_neg (m[1], m[1], MPFR_RNDN);
+  mpfr_add_ui (t, m[0], 1, MPFR_RNDN);
+  cmul (m[2], m[3], m[0], m[1], t, m[1]);
+  mpfr_div_2ui (m[2], m[2], 1, MPFR_RNDN);
+  mpfr_div_2ui (m[3], m[3], 1, MPFR_RNDN);
+  mpfr_add_ui (t, m[0], 2, MPFR_RNDN);
+  cmul (m[4], m[5], m[2], m[3], t, m[1]);
+  mpfr_div_ui (m[4], m[4], 3, MPFR_RNDN);
+  mpfr_div_ui (m[5], m[5], 3, MPFR_RNDN);
+  mpfr_clear (t);
+}
 
 /* The points t_i = (1 + cos((2i + 1) pi/(2N)))/2, T_k(2 t_i - 1), the
    rule of step 1/steps, all at p. */
@@ -338,6 +367,7 @@ colloc_init (colloc *c, int sys, long N, mpfr_prec_t p, double steps,
   mpfr_set (c->tau, tau, MPFR_RNDN);
   mpfr_set (c->L, L, MPFR_RNDN);
   mpfr_set (c->eps, eps, MPFR_RNDN);
+  moments_of_tau (c, p);
   mpfr_inits2 (p + 16, u, pi, (mpfr_ptr) 0);
   mpfr_const_pi (pi, MPFR_RNDN);
   for (long k = 0; k < c->nx; k++)
@@ -618,9 +648,6 @@ jac_add (double *rowR, double *rowL, jac_node *n, const scratch *w, long N)
     }
 }
 
-static void cmul (mpfr_t re, mpfr_t im, const mpfr_t a, const mpfr_t b,
-                  const mpfr_t c, const mpfr_t d);
-
 /* The O((a/h)^2) model's bracket (docs/math.md, "The inclined load"):
    the increment on [-s, s beta(s)] is W p with p quadratic,
      p/((T/pi) dP) = p0 + p1 x + p2 x^2,  dP = (ell + i) dP_2,
@@ -635,10 +662,9 @@ static void cmul (mpfr_t re, mpfr_t im, const mpfr_t a, const mpfr_t b,
 /* bracket2's complex values at o[2k], o[2k + 1] */
 enum
 {
-  O2_A_ = 0, O2_E2 = 2, O2_E3 = 4, O2_M1 = 6, O2_M2 = 8, O2_M3 = 10,
-  O2_V = 12, O2_W3 = 14, O2_P2 = 16, O2_Z = 18, O2_DC = 20, O2_P1 = 22,
-  O2_P0 = 24, O2_T = 26, O2_T2 = 28, O2_LS = 30, O2_S2 = 31, O2_X1 = 32,
-  O2_X2 = 33, O2_DE = 34, O2_Q = 35
+  O2_M1 = 0, O2_M2 = 2, O2_M3 = 4, O2_V = 6, O2_W3 = 8, O2_P2 = 10,
+  O2_Z = 12, O2_DC = 14, O2_P1 = 16, O2_P0 = 18, O2_T = 20, O2_T2 = 22,
+  O2_LS = 24, O2_S2 = 25, O2_X1 = 26, O2_X2 = 27, O2_DE = 28, O2_Q = 29
 };
 
 static void
@@ -646,49 +672,39 @@ bracket2 (scratch *w, const colloc *c)
 {
   mpfr_t *o = w->o;
   mpfr_srcptr sv = w->s, ell = w->ell;
-  /* a, E2 = a(a + 1)/2, E3 = E2 (a + 2)/3 */
-  mpfr_set_d (o[O2_A_], 0.5, MPFR_RNDN);
-  mpfr_div_2ui (o[O2_A_ + 1], c->tau, 1, MPFR_RNDN);
-  mpfr_neg (o[O2_A_ + 1], o[O2_A_ + 1], MPFR_RNDN);
-  mpfr_add_ui (o[O2_T], o[O2_A_], 1, MPFR_RNDN);
-  cmul (o[O2_E2], o[O2_E2 + 1], o[O2_A_], o[O2_A_ + 1], o[O2_T], o[O2_A_ + 1]);
-  mpfr_div_2ui (o[O2_E2], o[O2_E2], 1, MPFR_RNDN);
-  mpfr_div_2ui (o[O2_E2 + 1], o[O2_E2 + 1], 1, MPFR_RNDN);
-  mpfr_add_ui (o[O2_T], o[O2_A_], 2, MPFR_RNDN);
-  cmul (o[O2_E3], o[O2_E3 + 1], o[O2_E2], o[O2_E2 + 1], o[O2_T], o[O2_A_ + 1]);
-  mpfr_div_ui (o[O2_E3], o[O2_E3], 3, MPFR_RNDN);
-  mpfr_div_ui (o[O2_E3 + 1], o[O2_E3 + 1], 3, MPFR_RNDN);
+  /* a, E2, E3: the collocation's (tau alone) */
+  const mpfr_t *A = c->ab, *E2 = c->ab + 2, *E3 = c->ab + 4;
   /* LS = s (1 + beta(s)), the contact's length */
   mpfr_add_ui (o[O2_LS], w->bs, 1, MPFR_RNDN);
   mpfr_mul (o[O2_LS], o[O2_LS], sv, MPFR_RNDN);
   /* m1 = -s + LS a */
-  mpfr_mul (o[O2_M1], o[O2_LS], o[O2_A_], MPFR_RNDN);
+  mpfr_mul (o[O2_M1], o[O2_LS], A[0], MPFR_RNDN);
   mpfr_sub (o[O2_M1], o[O2_M1], sv, MPFR_RNDN);
-  mpfr_mul (o[O2_M1 + 1], o[O2_LS], o[O2_A_ + 1], MPFR_RNDN);
+  mpfr_mul (o[O2_M1 + 1], o[O2_LS], A[1], MPFR_RNDN);
   /* m2 = s^2 - 2 s LS a + LS^2 E2 */
   mpfr_mul (o[O2_S2], o[O2_LS], o[O2_LS], MPFR_RNDN);             /* LS^2 */
   mpfr_mul (o[O2_X1], sv, o[O2_LS], MPFR_RNDN);                /* s LS */
-  mpfr_mul (o[O2_M2], o[O2_S2], o[O2_E2], MPFR_RNDN);
-  mpfr_mul (o[O2_T], o[O2_X1], o[O2_A_], MPFR_RNDN);
+  mpfr_mul (o[O2_M2], o[O2_S2], E2[0], MPFR_RNDN);
+  mpfr_mul (o[O2_T], o[O2_X1], A[0], MPFR_RNDN);
   mpfr_mul_2ui (o[O2_T], o[O2_T], 1, MPFR_RNDN);
   mpfr_sub (o[O2_M2], o[O2_M2], o[O2_T], MPFR_RNDN);
   mpfr_sqr (o[O2_T], sv, MPFR_RNDN);
   mpfr_add (o[O2_M2], o[O2_M2], o[O2_T], MPFR_RNDN);
-  mpfr_mul (o[O2_M2 + 1], o[O2_S2], o[O2_E2 + 1], MPFR_RNDN);
-  mpfr_mul (o[O2_T], o[O2_X1], o[O2_A_ + 1], MPFR_RNDN);
+  mpfr_mul (o[O2_M2 + 1], o[O2_S2], E2[1], MPFR_RNDN);
+  mpfr_mul (o[O2_T], o[O2_X1], A[1], MPFR_RNDN);
   mpfr_mul_2ui (o[O2_T], o[O2_T], 1, MPFR_RNDN);
   mpfr_sub (o[O2_M2 + 1], o[O2_M2 + 1], o[O2_T], MPFR_RNDN);
   /* m3 = -s^3 + 3 s^2 LS a - 3 s LS^2 E2 + LS^3 E3 */
   mpfr_mul (o[O2_X2], o[O2_S2], o[O2_LS], MPFR_RNDN);             /* LS^3 */
   for (int k = 0; k < 2; k++)
     {
-      mpfr_mul (o[O2_M3 + k], o[O2_X2], o[O2_E3 + k], MPFR_RNDN);
+      mpfr_mul (o[O2_M3 + k], o[O2_X2], E3[k], MPFR_RNDN);
       mpfr_mul (o[O2_T], o[O2_X1], o[O2_LS], MPFR_RNDN);           /* s LS^2 */
-      mpfr_mul (o[O2_T], o[O2_T], o[O2_E2 + k], MPFR_RNDN);
+      mpfr_mul (o[O2_T], o[O2_T], E2[k], MPFR_RNDN);
       mpfr_mul_ui (o[O2_T], o[O2_T], 3, MPFR_RNDN);
       mpfr_sub (o[O2_M3 + k], o[O2_M3 + k], o[O2_T], MPFR_RNDN);
       mpfr_mul (o[O2_T], o[O2_X1], sv, MPFR_RNDN);              /* s^2 LS */
-      mpfr_mul (o[O2_T], o[O2_T], o[O2_A_ + k], MPFR_RNDN);
+      mpfr_mul (o[O2_T], o[O2_T], A[k], MPFR_RNDN);
       mpfr_mul_ui (o[O2_T], o[O2_T], 3, MPFR_RNDN);
       mpfr_add (o[O2_M3 + k], o[O2_M3 + k], o[O2_T], MPFR_RNDN);
     }
@@ -874,24 +890,28 @@ eval_increments (colloc *c, double *J)
           mpfr_add (w.ph, w.ph, c->r.lom[j], MPFR_RNDN);
           mpfr_mul (w.ph, w.ph, c->tau, MPFR_RNDN);
           mpfr_div_2ui (w.ph, w.ph, 1, MPFR_RNDN);
-          /* brr = 1 + eps t tau sigma (1 + beta(s))/2 */
-          mpfr_add_ui (w.brr, w.bs, 1, MPFR_RNDN);
-          mpfr_mul (w.brr, w.brr, sg, MPFR_RNDN);
-          mpfr_mul (w.brr, w.brr, c->tau, MPFR_RNDN);
-          mpfr_mul (w.brr, w.brr, et, MPFR_RNDN);
-          mpfr_div_2ui (w.brr, w.brr, 1, MPFR_RNDN);
-          mpfr_add_ui (w.brr, w.brr, 1, MPFR_RNDN);
-          /* bri = -eps t (beta_i - sigma (beta(s) - 1)/2) */
-          mpfr_sub_ui (w.bri, w.bs, 1, MPFR_RNDN);
-          mpfr_mul (w.bri, w.bri, sg, MPFR_RNDN);
-          mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
-          mpfr_sub (w.bri, w.bri, w.bi, MPFR_RNDN);
-          mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
           if (c->order2)
             {
+              /* the O((a/h)^2) bracket in place of (1.4)'s */
               mpfr_mul (w.u, c->ti[i], w.bi, MPFR_RNDN);     /* b(t)/A */
               bracket2 (&w, c);
               bracket2_at (&w, w.u);
+            }
+          else
+            {
+              /* brr = 1 + eps t tau sigma (1 + beta(s))/2 */
+              mpfr_add_ui (w.brr, w.bs, 1, MPFR_RNDN);
+              mpfr_mul (w.brr, w.brr, sg, MPFR_RNDN);
+              mpfr_mul (w.brr, w.brr, c->tau, MPFR_RNDN);
+              mpfr_mul (w.brr, w.brr, et, MPFR_RNDN);
+              mpfr_div_2ui (w.brr, w.brr, 1, MPFR_RNDN);
+              mpfr_add_ui (w.brr, w.brr, 1, MPFR_RNDN);
+              /* bri = -eps t (beta_i - sigma (beta(s) - 1)/2) */
+              mpfr_sub_ui (w.bri, w.bs, 1, MPFR_RNDN);
+              mpfr_mul (w.bri, w.bri, sg, MPFR_RNDN);
+              mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
+              mpfr_sub (w.bri, w.bri, w.bi, MPFR_RNDN);
+              mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
             }
           kernel (&w, 1, w.er);
           mpfr_fma (accR, w.t2, w.er, accR, MPFR_RNDN);
@@ -926,16 +946,19 @@ eval_increments (colloc *c, double *J)
           mpfr_div_2ui (w.ph, w.ph, 1, MPFR_RNDN);
           if (J)
             jn.g = mpfr_get_d (w.t2, MPFR_RNDN);
-          /* bri = eps t (1 + sigma (beta(s) - 1)/2) */
-          mpfr_sub_ui (w.bri, w.bs, 1, MPFR_RNDN);
-          mpfr_mul (w.bri, w.bri, sg, MPFR_RNDN);
-          mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
-          mpfr_add_ui (w.bri, w.bri, 1, MPFR_RNDN);
-          mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
           if (c->order2)
             {
               mpfr_neg (w.u, c->ti[i], MPFR_RNDN);          /* -t */
               bracket2_at (&w, w.u);             /* the node's p0, p1, p2 */
+            }
+          else
+            {
+              /* bri = eps t (1 + sigma (beta(s) - 1)/2), brr as at (R) */
+              mpfr_sub_ui (w.bri, w.bs, 1, MPFR_RNDN);
+              mpfr_mul (w.bri, w.bri, sg, MPFR_RNDN);
+              mpfr_div_2ui (w.bri, w.bri, 1, MPFR_RNDN);
+              mpfr_add_ui (w.bri, w.bri, 1, MPFR_RNDN);
+              mpfr_mul (w.bri, w.bri, et, MPFR_RNDN);
             }
           kernel (&w, -1, w.er);
           mpfr_mul (w.t2, w.fx, w.Vs, MPFR_RNDN);
