@@ -177,7 +177,7 @@ typedef struct
    are reused by every residual, beyond they are made at each node. */
 #define TAB_LIMIT 1500000L
 
-#define O2_TEMPS 30
+#define O2_TEMPS 31
 
 /* Scratch for one evaluation. */
 typedef struct
@@ -626,6 +626,9 @@ typedef struct
 {
   double f, fw, reR, imR, krR, kiR, E, bsg, reL, imL, krL, kiL, g, sg, s,
     et, tau, aT;
+  /* the bracket's derivatives: at (R) in beta(s) and in beta_i, at (L) in
+     beta(s), complex (re, im) */
+  double dR[2], dRi[2], dL[2];
 } jac_node;
 
 static void
@@ -634,10 +637,10 @@ jac_add (double *rowR, double *rowL, jac_node *n, const scratch *w, long N)
   double pE = -(n->reR + n->tau * n->imR) / (2 * n->E);
   double pb = -(n->reR - n->tau * n->imR) / (2 * n->bsg);
   double aD = n->f * pE * 2 * n->s;
-  double aS = n->f * (n->et * n->sg / 2) * (n->tau * n->krR - n->kiR);
+  double aS = n->f * (n->krR * n->dR[0] - n->kiR * n->dR[1]);
   double bS = n->f * (-n->sg * (n->reL + n->tau * n->imL) / (2 * n->g)
-                      + (n->et * n->sg / 2) * (n->tau * n->krL - n->kiL));
-  n->aT += n->f * (pE + pb + n->et * n->kiR);
+                      + n->krL * n->dL[0] - n->kiL * n->dL[1]);
+  n->aT += n->f * (pE + pb + n->krR * n->dRi[0] - n->kiR * n->dRi[1]);
   for (long k = 0; k < N; k++)
     {
       double T = w->Tsd[k];
@@ -664,7 +667,8 @@ enum
 {
   O2_M1 = 0, O2_M2 = 2, O2_M3 = 4, O2_V = 6, O2_W3 = 8, O2_P2 = 10,
   O2_Z = 12, O2_DC = 14, O2_P1 = 16, O2_P0 = 18, O2_T = 20, O2_T2 = 22,
-  O2_LS = 24, O2_S2 = 25, O2_X1 = 26, O2_X2 = 27, O2_DE = 28, O2_Q = 29
+  O2_LS = 24, O2_S2 = 25, O2_X1 = 26, O2_X2 = 27, O2_DE = 28, O2_Q = 29,
+  O2_BS = 30                   /* bracket2_d keeps beta(s) here */
 };
 
 static void
@@ -805,6 +809,39 @@ bracket2_at (scratch *w, mpfr_srcptr u)
     }
 }
 
+/* bracket2 with its derivatives for the Jacobian into n: in beta(s) by
+   a difference of two brackets (beta(s) enters through the contact's
+   length alone; a step of 2^-26 is far above 64 bits' noise, its error
+   far below the chord steps' needs), in beta_i exactly, u = t beta_i at
+   (R) and -t at (L). */
+static void
+bracket2_d (scratch *w, const colloc *c, jac_node *n, double t, double u)
+{
+  const int P[3] = { O2_P0, O2_P1, O2_P2 };
+  double p[6], q[6], d[6], h = ldexp (1.0, -26);
+  mpfr_t *o = w->o;
+  mpfr_set (o[O2_BS], w->bs, MPFR_RNDN);
+  mpfr_add_d (w->bs, w->bs, h, MPFR_RNDN);
+  bracket2 (w, c);
+  for (int k = 0; k < 3; k++)
+    q[2 * k] = mpfr_get_d (o[P[k]], MPFR_RNDN),
+      q[2 * k + 1] = mpfr_get_d (o[P[k] + 1], MPFR_RNDN);
+  mpfr_set (w->bs, o[O2_BS], MPFR_RNDN);
+  bracket2 (w, c);
+  for (int k = 0; k < 3; k++)
+    p[2 * k] = mpfr_get_d (o[P[k]], MPFR_RNDN),
+      p[2 * k + 1] = mpfr_get_d (o[P[k] + 1], MPFR_RNDN);
+  for (int k = 0; k < 6; k++)
+    d[k] = (q[k] - p[k]) / h;
+  for (int k = 0; k < 2; k++)
+    {
+      /* dp0 + u dp1 + u^2 dp2; t (p1 + 2 u p2); dp0 - t dp1 + t^2 dp2 */
+      n->dR[k] = d[k] + u * (d[2 + k] + u * d[4 + k]);
+      n->dRi[k] = t * (p[2 + k] + 2 * u * p[4 + k]);
+      n->dL[k] = d[k] - t * (d[2 + k] - t * d[4 + k]);
+    }
+}
+
 /* F = the residuals of (R) (rows 0..N-1) and (L) (rows N..2N-1) at c->x;
    J (2N x 2N, row-major, may be NULL) their Jacobian in double. */
 static int
@@ -894,11 +931,20 @@ eval_increments (colloc *c, double *J)
             {
               /* the O((a/h)^2) bracket in place of (1.4)'s */
               mpfr_mul (w.u, c->ti[i], w.bi, MPFR_RNDN);     /* b(t)/A */
-              bracket2 (&w, c);
+              if (J)
+                bracket2_d (&w, c, &jn, mpfr_get_d (c->ti[i], MPFR_RNDN),
+                            mpfr_get_d (w.u, MPFR_RNDN));
+              else
+                bracket2 (&w, c);
               bracket2_at (&w, w.u);
             }
           else
             {
+              /* (1.4)'s bracket, linear in beta(s) and beta_i */
+              double e = jn.et * mpfr_get_d (sg, MPFR_RNDN) / 2;
+              jn.dR[0] = jn.dL[0] = e * jn.tau;
+              jn.dR[1] = jn.dL[1] = e;
+              jn.dRi[0] = 0, jn.dRi[1] = -jn.et;
               /* brr = 1 + eps t tau sigma (1 + beta(s))/2 */
               mpfr_add_ui (w.brr, w.bs, 1, MPFR_RNDN);
               mpfr_mul (w.brr, w.brr, sg, MPFR_RNDN);
