@@ -132,6 +132,10 @@ typedef struct
   sv_real *eps, *bw;     /* eps nodes, barycentric weights */
   sv_real *beta;         /* beta[m (N+1) + n]: the solution at eps_m */
   sv_cplx a0;            /* i/(2 delta_0): the half-plane traction's factor */
+  sv_cplx a0t;           /* 1/(2 delta_0): the same under a tangential load */
+  sv_real emax;          /* the eps nodes span [0, emax] */
+  int tang;              /* the tangential family too (betat) */
+  sv_real *betat;        /* its solution, as beta, b_n = beta_n or -i beta_n */
   sv_cplx *b;            /* scratch of _adh_sv_punch_kernel: N + 1 */
   sv_real *br;           /* real scratch of _adh_sv_punch_kernel: N + 1 */
   sv_real *bf;           /* scratch of _adh_sv_punch_phi: M + 1 */
@@ -139,11 +143,22 @@ typedef struct
 
 int _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
                    sv_real eta, const sv_disc *d);
+/* The family for the inclined load: eps nodes on [0, emax] (the
+   increments' half-widths reach (a + b)/2), and beside the unit normal
+   load the unit tangential one (int Q = 1, q_1 even, q_2 odd). */
+int _adh_sv_punch_init_incl (sv_punch *p, const sv_mat *sm,
+                             const sv_kernel *k, sv_real eta, sv_real emax,
+                             const sv_disc *d);
 void _adh_sv_punch_clear (sv_punch *p);
 /* m dv'/dP_2 at x from the increment of half-width c < x (a = 1), with
    xmc = x - c given accurately: the kernel of the Volterra equation.
    Uses p's scratch (one thread per sv_punch). */
 sv_real _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc);
+/* The inclined load's kernel: m dv'/dP_2 at X = c + xmc > c from the
+   increment of half-width c centred at 0 carrying (L + i) dP_2 (needs
+   _adh_sv_punch_init_incl). */
+sv_real _adh_sv_punch_kernel_mix (sv_punch *p, sv_real c, sv_real xmc,
+                                  sv_real L);
 
 /* One discretisation's solution (solver.c): the kernels, the punch
    family and w(c) = (m/R) c sum_j W[j] T_j(2c - 1) (a = 1), kept for the

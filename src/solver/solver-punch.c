@@ -108,6 +108,15 @@ coef (int n)
   return (n % 2 == 0) ? (sv_cplx) I : (sv_cplx) 1;
 }
 
+/* coef, or for the tangential family -i coef (its q_1 even, q_2 odd) */
+static sv_cplx
+coef_k (int n, int tang)
+{
+  if (!tang)
+    return coef (n);
+  return (n % 2 == 0) ? (sv_cplx) 1 : -(sv_cplx) I;
+}
+
 /* The sigma nodes of step hs, |t| <= 4.3 (u <= 58: sech u < 1e-25). */
 static int
 nodes (sv_nodes *q, const sv_mat *sm, int N, sv_real hs)
@@ -162,9 +171,11 @@ nodes_clear (sv_nodes *q)
 static int
 solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
            const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r,
-           const sv_real *q)
+           const sv_real *q, int tang)
 {
   int N = p->N, N1 = N + 1, ns = p->A.n;
+  /* Im int W phi = 1; for the tangential family Re int W phi' = 1 with
+     phi' = -i phi, the same row */
   for (int n = 0; n < N1; n++)
     A[n] = cimagl (coef (n) * In[n]);
   beta[0] = 1;
@@ -178,7 +189,10 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
                         eps * (p->A.sig[l] - y));
       for (int n = 0; n < N1; n++)
         {
-          sv_cplx e = coef (n) * I * H[(size_t) (k - 1) * N1 + n];
+          /* the tangential family's b_n are -i times the normal one's
+             (coef_t = -i coef): its q is (q_2, -q_1) */
+          sv_cplx e = tang ? coef (n) * H[(size_t) (k - 1) * N1 + n]
+            : coef (n) * I * H[(size_t) (k - 1) * N1 + n];
           /* the real and imaginary parts of
              sum (-q1 r_2 + q2 r_1) - i (q2 rho + q1 r_1), in the order of
              l: the complex sum's own operations, less its zero parts */
@@ -186,7 +200,8 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
           const sv_real *qn = q + (size_t) 2 * n * ns;
           for (int l = 0; l < ns; l++)
             {
-              sv_real q1 = qn[2 * l], q2 = qn[2 * l + 1];
+              sv_real q1 = tang ? qn[2 * l + 1] : qn[2 * l];
+              sv_real q2 = tang ? -qn[2 * l] : qn[2 * l + 1];
               const sv_real *rr = r + 3 * l;
               sr += -q1 * rr[2] + q2 * rr[1];
               si -= q2 * rr[2] + q1 * rr[0];
@@ -201,9 +216,11 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
   return solve_dense (A, beta, N1);
 }
 
-int
-_adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
-               sv_real eta, const sv_disc *d)
+/* The family at eps in [0, emax] (emax = eta: the symmetric contact,
+   c <= a), the tangential one beside when tang. */
+static int
+punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
+            sv_real emax, int tang, const sv_disc *d)
 {
   int N = d->N, N1 = N + 1, M = d->M, st;
   sv_cplx *H = NULL, *In = NULL;
@@ -216,6 +233,9 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
   p->N = N;
   p->M = (k->model == ADH_SOLVER_HALFPLANE) ? 0 : M;
   p->a0 = I / (2 * sm->delta0);
+  p->a0t = 1 / (2 * sm->delta0);
+  p->emax = emax;
+  p->tang = tang;
   if ((st = nodes (&p->A, sm, N, d->hs)) != ADH_OK
       || (st = nodes (&p->B, sm, N, d->hs / 2)) != ADH_OK)
     goto done;
@@ -223,7 +243,9 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
   p->br = malloc (sizeof (sv_real) * (size_t) N1);
   p->bf = malloc (sizeof (sv_real) * (size_t) (M + 1));
   p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
-  p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1);
+  p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1
+                   * (size_t) (tang ? 2 : 1));
+  p->betat = tang ? p->beta + (size_t) (M + 1) * N1 : NULL;
   H = malloc (sizeof (sv_cplx) * (size_t) (N / 2 + 1) * (size_t) N1);
   In = malloc (sizeof (sv_cplx) * (size_t) N1);
   A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1);
@@ -276,10 +298,12 @@ _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
   for (int m = 0; m < p->M; m++)
     {
       sv_real th = SV_PI * (m + 0.5L) / p->M;
-      p->eps[m] = eta * (1 + cosl (th)) / 2;
+      p->eps[m] = emax * (1 + cosl (th)) / 2;
       p->bw[m] = ((m % 2) ? -1 : 1) * sinl (th);
       if ((st = solve_eps (p->beta + (size_t) m * N1, p, H, In, p->eps[m], A,
-                           r, q)) != ADH_OK)
+                           r, q, 0)) != ADH_OK
+          || (tang && (st = solve_eps (p->betat + (size_t) m * N1, p, H, In,
+                                       p->eps[m], A, r, q, 1)) != ADH_OK))
         goto done;
     }
   st = ADH_OK;
@@ -295,6 +319,20 @@ done:
   return st;
 }
 
+int
+_adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
+                    sv_real eta, const sv_disc *d)
+{
+  return punch_init (p, sm, k, eta, eta, 0, d);
+}
+
+int
+_adh_sv_punch_init_incl (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
+                         sv_real eta, sv_real emax, const sv_disc *d)
+{
+  return punch_init (p, sm, k, eta, emax, 1, d);
+}
+
 void
 _adh_sv_punch_clear (sv_punch *p)
 {
@@ -308,11 +346,14 @@ _adh_sv_punch_clear (sv_punch *p)
   p->b = NULL;
   p->br = p->bf = NULL;
   p->eps = NULL;
-  p->beta = NULL;
+  p->beta = p->betat = NULL;
 }
 
-void
-_adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
+/* phi's coefficients at eps from the family beta (the tangential one's
+   when tang). */
+static void
+phi_at (sv_cplx *b, const sv_punch *p, const sv_real *beta, int tang,
+        sv_real eps)
 {
   int N1 = p->N + 1;
   sv_real den = 0;
@@ -323,11 +364,11 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
       /* the half-plane: W times a constant */
       for (int n = 0; n < N1; n++)
         b[n] = 0;
-      b[0] = p->a0;
+      b[0] = tang ? p->a0t : p->a0;
       return;
     }
-  /* barycentric in eps, in real arithmetic: the beta are real (coef (n)
-     makes them i beta or beta).  The weights f_m first, then each
+  /* barycentric in eps, in real arithmetic: the beta are real (coef_k
+     makes them i beta or beta, or beta or -i beta).  The weights f_m first, then each
      coefficient's sum over m in a register, four coefficients at a time
      (as many independent sums as the x87 registers hold): the same sums
      in the same order as accumulating row by row into an array, without
@@ -347,13 +388,13 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
   if (hit >= 0)
     {
       for (int n = 0; n < N1; n++)
-        b[n] = coef (n) * p->beta[(size_t) hit * N1 + n];
+        b[n] = coef_k (n, tang) * beta[(size_t) hit * N1 + n];
       return;
     }
   int n = 0;
   for (; n + 3 < N1; n += 4)
     {
-      const sv_real *bm = p->beta + n;
+      const sv_real *bm = beta + n;
       sv_real r0 = 0, r1 = 0, r2 = 0, r3 = 0;
       for (int m = 0; m < p->M; m++, bm += N1)
         {
@@ -363,19 +404,25 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
           r2 += fm * bm[2];
           r3 += fm * bm[3];
         }
-      b[n] = coef (n) * (r0 / den);
-      b[n + 1] = coef (n + 1) * (r1 / den);
-      b[n + 2] = coef (n + 2) * (r2 / den);
-      b[n + 3] = coef (n + 3) * (r3 / den);
+      b[n] = coef_k (n, tang) * (r0 / den);
+      b[n + 1] = coef_k (n + 1, tang) * (r1 / den);
+      b[n + 2] = coef_k (n + 2, tang) * (r2 / den);
+      b[n + 3] = coef_k (n + 3, tang) * (r3 / den);
     }
   for (; n < N1; n++)
     {
-      const sv_real *bm = p->beta + n;
+      const sv_real *bm = beta + n;
       sv_real r0 = 0;
       for (int m = 0; m < p->M; m++, bm += N1)
         r0 += f[m] * bm[0];
-      b[n] = coef (n) * (r0 / den);
+      b[n] = coef_k (n, tang) * (r0 / den);
     }
+}
+
+void
+_adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
+{
+  phi_at (b, p, p->beta, 0, eps);
 }
 
 /* f[0] = sum br[n] T[n] over n = n0, n0 + 2, ... < N1 and f[1] over
@@ -482,4 +529,60 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
       Krem += -creall (Q) * rho + cimagl (Q) * r2;
     }
   return Khp + Ksc + Krem * p->eta;
+}
+
+/* m dv'/dP_2 at X = c + xmc > c from the increment of half-width c
+   centred at 0 (a = 1) that carries the normal unit load and L times the
+   tangential one: the inclined load's Volterra kernel on the right of the
+   increment; on its left (X -> -X) the mirror turns it into minus this
+   at -L (the normal slope's real part is odd, the tangential one's
+   even).  The same sums as _adh_sv_punch_kernel with phi = phi_n +
+   L phi_t complex: the half-plane part is Re[(1 - iL) X(y)]. */
+sv_real
+_adh_sv_punch_kernel_mix (sv_punch *p, sv_real c, sv_real xmc, sv_real L)
+{
+  const sv_mat *sm = p->sm;
+  int N1 = p->N + 1;
+  sv_real x = c + xmc, xpc = x + c, th = sm->tau / 2 * logl (xpc / xmc);
+  sv_real cs = cosl (th), sn = sinl (th), Krem = 0, ym1 = xmc / c;
+  sv_real Khp = (cs - L * sn) / sqrtl (xmc * xpc);
+  sv_cplx S = 0, ps1, *b = p->b, *bt = p->A.phi, X;
+  sv_real eps = c * p->eta;
+
+  if (p->M == 0)
+    return Khp;
+  /* b = b_n + L b_t (A.phi is free until the nodes' values below) */
+  phi_at (b, p, p->beta, 0, eps);
+  phi_at (bt, p, p->betat, 1, eps);
+  ps1 = -(p->a0 + L * p->a0t);
+  for (int n = 0; n < N1; n++)
+    {
+      b[n] += L * bt[n];
+      ps1 += b[n];
+    }
+  /* the half-plane part of psi = phi - a_0 outside, with the singularity
+     subtracted at sigma = 1 (as _adh_sv_punch_kernel) */
+  for (int l = 0; l < p->B.n; l++)
+    {
+      const sv_real *Tm = p->B.Tm1 + (size_t) l * N1;
+      sv_cplx f = 0;
+      for (int n = 1; n < N1; n++)
+        f += b[n] * Tm[n];
+      S += p->B.E[l] * f / (-p->B.om[l] - ym1);
+    }
+  X = sv_cplx_make (cs, -sn) / sqrtl (ym1 * (x / c + 1));
+  S = I * S - 2 * I * sm->delta0 * X * ps1;
+  for (int l = 0; l < p->A.n; l++)
+    {
+      const sv_real *T = p->A.Tn + (size_t) l * N1;
+      sv_cplx f = 0, Q;
+      sv_real r2, rho;
+      for (int n = 0; n < N1; n++)
+        f += b[n] * T[n];
+      Q = p->A.E[l] * f;
+      _adh_sv_kernel_eval (NULL, &r2, &rho, p->k,
+                           (c * p->A.sig[l] - x) * p->eta);
+      Krem += -creall (Q) * rho + cimagl (Q) * r2;
+    }
+  return Khp + creall (S) / c + Krem * p->eta;
 }
