@@ -52,7 +52,7 @@ STRIP_SOURCES = src/strip/impl.h src/strip/balls.c src/strip/ts-nodes.c src/stri
 SOLVER_SOURCES = src/solver/impl.h src/solver/solver.c \
   src/solver/solver-punch.c src/solver/solver-kernel.c \
   src/solver/solver-api.c src/solver/solver-stress.c \
-  src/solver/solver-approach.c
+  src/solver/solver-approach.c src/solver/solver-inclined.c
 # Every object goes into one convenience library; the installed library
 # is made of it and exports the public API alone (adh_*; internals are
 # _adh_*, and tests/cli/t-symbols.sh compares the exports with the

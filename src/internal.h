@@ -100,4 +100,17 @@ int _adh_ziv_next (adh_ziv *z, mpfr_prec_t at_least);
 int _adh_accept (adh_ball *rop, const adh_ball *x, const adh_ball *y,
                  int safety_bits, int digits, char *buf);
 
+/* ---------------------------------------------------------------- */
+/* The strip's inclined load by the long-double solver
+   (solver/solver-inclined.c): beta = b/a and G = P_2/(m a^2/(2R)) for
+   P_1 = L P_2 at eta = a/h (0 < eta <= ADH_SOLVER_ETA_LIMIT), from
+   Newton's start beta0, G0 (the half-plane's); *digits_confirmed the
+   digits of both on which two discretisations agree.  Statuses as
+   adh_solver_G (ADH_EPREC also where Newton's method found no
+   solution; ADH_ERANGE at eta = 0). */
+int _adh_solver_inclined (mpfr_t beta, mpfr_t G, int *digits_confirmed,
+                          const adh_material *m, const mpq_t eta,
+                          const mpq_t L, double beta0, double G0,
+                          int digits);
+
 #endif /* ADH_INTERNAL_H */

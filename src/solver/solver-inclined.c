@@ -1,0 +1,438 @@
+/* solver-inclined.c -- the inclined load P_1 = L P_2 on the strip by
+   incremental superposition, in long double (docs/math.md, "The inclined
+   load", the strip).
+
+   The contact [-a', b'] grows at both ends; every point sticks from the
+   time it enters, so the increment at a' is the stick flat punch on the
+   current contact carrying dP = (L + i) dP_2.  The strip is translation
+   invariant: that punch is the one of half-width c = (a' + b')/2 centred
+   at x_c = (b' - a')/2, i.e. the symmetric solver's normal unit punch
+   plus L times the tangential one (solver-punch.c; the strip's kernels
+   do not make the second -i times the first, as (1.4)'s do).  With
+   lengths in units of the final a, a' = s, b' = s beta(s) and w =
+   dP_2/da' = (m/R) s V(s), the normal slope of a point stays x/R once it
+   entered, so at each time t, at both entering ends,
+     int_0^t s V(s) K(c(s), t beta(t) - s beta(s); L) ds = t beta(t),
+     int_0^t s V(s) K(c(s), t - s; -L) ds = t,
+   K = _adh_sv_punch_kernel_mix (the right end is at distance t beta(t) -
+   s beta(s) beyond the increment's right end, the left one at t - s
+   beyond its left end, where the mirror x -> -x turns L into -L and the
+   sign of the normal slope).  V and beta are Chebyshev sums of N terms
+   in 2s - 1, collocated at the roots of T_N(2t - 1), as inclined.c does
+   for (1.4); each row's integral is the symmetric solver's tanh-sinh rule
+   in s, t beta(t) - s beta(s) = (t - s)(beta(t) + s [beta]) formed from
+   Chebyshev divided differences, never by subtraction.  Newton's method
+   from the half-plane's constant solution (each finer level from the
+   coarser one's); the Jacobian has K's derivatives in c and in the
+   distance by forward differences at each node (relative step 1e-9),
+   and its change with the rows' end kept as (t - s) times a divided
+   difference, since its beta(t) and beta(s) parts apart would each be
+   the divergent int dK/dx; near the root it serves as a chord.  G = P_2/(m a^2/(2R)) = 2 int_0^1 s V,
+   b/a = beta(1).
+
+   At L = 0 beta = 1 solves the system and V is the symmetric solver's
+   w/c; the two discretisations compared (solver-api.c's levels, with the
+   punch family stretched to the largest half-width) give the digits. */
+
+/* Copyright 2026 The adhcoef authors.
+
+   This file is part of adhcoef.
+
+   adhcoef is free software: you can redistribute it and/or modify it
+   under the terms of the GNU Lesser General Public License as published
+   by the Free Software Foundation; either version 3 of the License, or
+   (at your option) any later version.
+
+   adhcoef is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+   FITNESS FOR A PARTICULAR PURPOSE.  See the GNU Lesser General Public
+   License for more details.
+
+   You should have received a copy of the GNU Lesser General Public
+   License, and of the GNU General Public License it extends, along with
+   adhcoef (COPYING.LESSER and COPYING).  If not, see
+   <https://www.gnu.org/licenses/>.  */
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "solver/impl.h"
+#include "internal.h"
+
+#define SV_PI 3.14159265358979323846264338327950288L
+#define INCL_NEWTON 30
+#define INCL_FD 1e-9L
+
+/* Newton's start: the Chebyshev coefficients of V, then of beta. */
+#define SV_INCL_START 128
+typedef struct
+{
+  int N;
+  sv_real c[2 * SV_INCL_START];
+} sv_incl_start;
+
+typedef struct
+{
+  sv_punch *p;
+  sv_real L;
+  int N, nt;
+  sv_real hc;
+  sv_real *t;                   /* collocation nodes */
+  sv_real *T, *D;               /* scratch: T_j(2s - 1), divided differences */
+  sv_real cmax;                 /* the largest half-width met */
+} incl;
+
+/* T_j(x) into T[0..N-1] */
+static void
+cheb (sv_real *T, int N, sv_real x)
+{
+  T[0] = 1;
+  if (N > 1)
+    T[1] = x;
+  for (int j = 2; j < N; j++)
+    T[j] = 2 * x * T[j - 1] - T[j - 2];
+}
+
+static sv_real
+sum (const sv_real *c, const sv_real *T, int N)
+{
+  sv_real r = 0;
+  for (int j = N - 1; j >= 0; j--)
+    r += c[j] * T[j];
+  return r;
+}
+
+/* The residuals F (2N: right ends, then left ends) at x = (V_j, beta_j),
+   and with J (may be NULL) their Jacobian, row-major 2N x 2N. */
+static void
+residual (sv_real *F, sv_real *Jm, incl *q, const sv_real *x)
+{
+  int N = q->N, n2 = 2 * N;
+  const sv_real *v = x, *bc = x + N;
+  sv_real *Tt = q->T, *Ts = q->T + N, *D = q->D;
+  sv_punch *p = q->p;
+
+  if (Jm)
+    memset (Jm, 0, sizeof (sv_real) * (size_t) n2 * n2);
+  q->cmax = 0;
+  for (int i = 0; i < N; i++)
+    {
+      sv_real t = q->t[i], bt, fr = 0, fl = 0;
+      sv_real *jr = Jm ? Jm + (size_t) i * n2 : NULL;
+      sv_real *jl = Jm ? Jm + (size_t) (N + i) * n2 : NULL;
+      cheb (Tt, N, 2 * t - 1);
+      bt = sum (bc, Tt, N);
+      for (int l = -q->nt; l <= q->nt; l++)
+        {
+          sv_real u = l * q->hc, w = SV_PI / 2 * sinhl (u), ch = coshl (w);
+          sv_real s = t / (1 + expl (-2 * w)), tms = t / (1 + expl (2 * w));
+          sv_real wc = q->hc * SV_PI / 2 * coshl (u) * t / (2 * ch * ch);
+          sv_real Vs, bs, c, db, xr, kr, kl, ws;
+          if (wc == 0 || s == 0 || tms == 0)
+            continue;
+          cheb (Ts, N, 2 * s - 1);
+          /* D_j = (T_j(2t - 1) - T_j(2s - 1))/(t - s) */
+          D[0] = 0;
+          if (N > 1)
+            D[1] = 2;
+          for (int j = 1; j + 1 < N; j++)
+            D[j + 1] = 2 * (2 * t - 1) * D[j] + 4 * Ts[j] - D[j - 1];
+          Vs = sum (v, Ts, N);
+          bs = sum (bc, Ts, N);
+          db = sum (bc, D, N);
+          c = s * (1 + bs) / 2;
+          if (c > q->cmax)
+            q->cmax = c;
+          xr = tms * (bt + s * db);
+          kr = _adh_sv_punch_kernel_mix (p, c, xr, q->L);
+          kl = -_adh_sv_punch_kernel_mix (p, c, tms, -q->L);
+          ws = wc * s;
+          fr += ws * Vs * kr;
+          fl += ws * Vs * kl;
+          if (Jm)
+            {
+              /* forward differences: at step 1e-9 their error, about
+                 1e-9 of the derivative, only slows Newton's last step */
+              sv_real hcs = INCL_FD * c, hx = INCL_FD * xr;
+              sv_real krc = (_adh_sv_punch_kernel_mix (p, c + hcs, xr, q->L)
+                             - kr) / hcs;
+              sv_real krx = (_adh_sv_punch_kernel_mix (p, c, xr + hx, q->L)
+                             - kr) / hx;
+              sv_real klc = (-_adh_sv_punch_kernel_mix (p, c + hcs, tms,
+                                                        -q->L) - kl) / hcs;
+              for (int j = 0; j < N; j++)
+                {
+                  jr[j] += ws * Ts[j] * kr;
+                  jl[j] += ws * Ts[j] * kl;
+                  /* c = s (1 + beta(s))/2 and the right distance
+                     (t - s)(beta(t) + s [beta]): its derivative kept
+                     as (t - s)(T_j(2t - 1) + s D_j), O(t - s); its
+                     beta(t) and beta(s) parts apart would each give
+                     the divergent int K_x (K ~ (t - s)^-1/2) */
+                  jr[N + j] += ws * Vs * (krc * s / 2 * Ts[j]
+                                          + krx * tms * (Tt[j] + s * D[j]));
+                  jl[N + j] += ws * Vs * klc * s / 2 * Ts[j];
+                }
+            }
+        }
+      F[i] = fr - t * bt;
+      F[N + i] = fl + t;
+      if (Jm)
+        for (int j = 0; j < N; j++)
+          jr[N + j] -= t * Tt[j];
+    }
+}
+
+static int
+solve_dense (sv_real *A, sv_real *b, int n)
+{
+  for (int c = 0; c < n; c++)
+    {
+      int pv = c;
+      for (int r = c + 1; r < n; r++)
+        if (fabsl (A[r * n + c]) > fabsl (A[pv * n + c]))
+          pv = r;
+      if (A[pv * n + c] == 0)
+        return ADH_EPREC;
+      if (pv != c)
+        {
+          for (int j = 0; j < n; j++)
+            {
+              sv_real t = A[c * n + j];
+              A[c * n + j] = A[pv * n + j];
+              A[pv * n + j] = t;
+            }
+          sv_real t = b[c];
+          b[c] = b[pv];
+          b[pv] = t;
+        }
+      for (int r = c + 1; r < n; r++)
+        {
+          sv_real f = A[r * n + c] / A[c * n + c];
+          for (int j = c; j < n; j++)
+            A[r * n + j] -= f * A[c * n + j];
+          b[r] -= f * b[c];
+        }
+    }
+  for (int r = n - 1; r >= 0; r--)
+    {
+      sv_real s = b[r];
+      for (int j = r + 1; j < n; j++)
+        s -= A[r * n + j] * b[j];
+      b[r] = s / A[r * n + r];
+    }
+  return ADH_OK;
+}
+
+/* int_{-1}^{1} T_j */
+static sv_real
+cheb_int (int j)
+{
+  return (j % 2) ? 0 : 2.0L / (1 - (sv_real) j * j);
+}
+
+/* Newton on x (2N), from x.  ADH_OK, ADH_EPREC (no convergence, or a
+   singular Jacobian), ADH_ENOMEM. */
+static int
+newton (sv_real *x, incl *q)
+{
+  int n2 = 2 * q->N, st = ADH_EPREC;
+  sv_real *F = malloc (sizeof (sv_real) * (size_t) n2 * (2 * n2 + 1));
+  sv_real *Jm = F + n2, *Jc = Jm + (size_t) n2 * n2;
+  sv_real prev = INFINITY;
+  if (F == NULL)
+    return ADH_ENOMEM;
+  for (int k = 0; k < INCL_NEWTON; k++)
+    {
+      sv_real step = 0, scale = 0;
+      /* a fresh Jacobian while far; near the root its change is below
+         the differences' own error, and the last one serves (a chord:
+         a residual costs a fifth of a Jacobian) */
+      int fresh = k == 0 || (k == 1 && prev > 1e-6L);
+      residual (F, fresh ? Jc : NULL, q, x);
+      memcpy (Jm, Jc, sizeof (sv_real) * (size_t) n2 * n2);
+      for (int i = 0; i < n2; i++)
+        if (!isfinite (F[i]))
+          goto out;
+      if ((st = solve_dense (Jm, F, n2)) != ADH_OK)
+        goto out;
+      for (int i = 0; i < n2; i++)
+        {
+          x[i] -= F[i];
+          step = fmaxl (step, fabsl (F[i]));
+          scale = fmaxl (scale, fabsl (x[i]));
+        }
+      st = ADH_EPREC;
+      if (!isfinite (step))
+        goto out;
+      /* done when the step, or what the chord's linear rate still
+         leaves after it, is below the arithmetic's 5e-20 */
+      {
+        sv_real r = step / scale / prev, left = step / scale;
+        if (k > 0 && r < 0.5L)
+          left = step / scale * r / (1 - r);
+        if (left <= 1e-19L || step <= 1e-19L * scale)
+          {
+            st = ADH_OK;
+            goto out;
+          }
+      }
+      prev = step / scale;
+    }
+out:
+  free (F);
+  return st;
+}
+
+/* beta = b/a and G at one discretisation (level), the punch family on
+   half-widths up to cmax; *met the largest half-width the solution's
+   increments reach (beyond cmax: ADH_EPREC). */
+static int
+incl_once (sv_real *beta, sv_real *G, sv_real *met, sv_incl_start *x0,
+           const sv_mat *sm, sv_real eta, sv_real L, sv_real cmax, int level)
+{
+  sv_kernel k;
+  sv_punch p;
+  sv_disc d;
+  incl q;
+  int st, N;
+  sv_real *x = NULL;
+
+  /* the discretisation of the symmetric solver for the largest
+     increment, eps <= eta cmax */
+  _adh_sv_disc_level (&d, ADH_SOLVER_STRIP, eta * cmax, level);
+  N = d.J;
+  if ((st = _adh_sv_kernel_init (&k, sm, ADH_SOLVER_STRIP, eta * cmax, &d))
+      != ADH_OK)
+    return st;
+  if ((st = _adh_sv_punch_init_incl (&p, sm, &k, eta, eta * cmax, &d))
+      != ADH_OK)
+    {
+      _adh_sv_kernel_clear (&k);
+      return st;
+    }
+  memset (&q, 0, sizeof q);
+  q.p = &p;
+  q.L = L;
+  q.N = N;
+  q.hc = d.hc;
+  q.nt = (int) ceill (4.3L / d.hc);
+  x = malloc (sizeof (sv_real) * (size_t) (2 * N + N + 4 * N));
+  st = ADH_ENOMEM;
+  if (x == NULL)
+    goto done;
+  q.t = x + 2 * N;
+  q.T = q.t + N;
+  q.D = q.T + 2 * N;
+  for (int i = 0; i < N; i++)
+    q.t[i] = (1 + cosl ((2 * i + 1) * SV_PI / (2 * N))) / 2;
+  /* from the start's coefficients (the previous level's, or the
+     half-plane's constants), padded with zeros */
+  for (int j = 0; j < N; j++)
+    {
+      x[j] = j < x0->N ? x0->c[j] : 0;
+      x[N + j] = j < x0->N ? x0->c[x0->N + j] : 0;
+    }
+  if ((st = newton (x, &q)) != ADH_OK)
+    goto done;
+  x0->N = N < SV_INCL_START ? N : SV_INCL_START;
+  for (int j = 0; j < x0->N; j++)
+    {
+      x0->c[j] = x[j];
+      x0->c[x0->N + j] = x[N + j];
+    }
+  *met = q.cmax * (1 + 4 * INCL_FD);
+  if (*met > cmax)
+    {
+      /* the family was interpolated beyond its nodes: not an answer */
+      st = ADH_EPREC;
+      goto done;
+    }
+  {
+    sv_real g = 0, b = 0;
+    for (int j = 0; j < N; j++)
+      {
+        sv_real st1 = (j == 0) ? 0 : (cheb_int (j + 1) + cheb_int (j - 1)) / 2;
+        g += x[j] * (st1 + cheb_int (j)) / 4;
+        b += x[N + j];
+      }
+    *G = 2 * g;
+    *beta = b;
+  }
+  st = ADH_OK;
+done:
+  free (x);
+  _adh_sv_punch_clear (&p);
+  _adh_sv_kernel_clear (&k);
+  return st;
+}
+
+/* One level, the family stretched again (once) where the increments
+   outgrew it. */
+static int
+level (sv_real *beta, sv_real *G, sv_incl_start *x0, const sv_mat *sm,
+       sv_real eta, sv_real L, sv_real beta0, int lev)
+{
+  /* the increments' half-widths reach (1 + b/a)/2: the half-plane's b/a
+     with a quarter to spare (the strip moves it by a few per cent) */
+  sv_real cmax = (1 + 1.25L * (beta0 > 1 ? beta0 : 1)) / 2, met = 0;
+  sv_incl_start keep = *x0;
+  int st = incl_once (beta, G, &met, x0, sm, eta, L, cmax, lev);
+  if (st == ADH_EPREC && met > cmax)
+    {
+      *x0 = keep;
+      st = incl_once (beta, G, &met, x0, sm, eta, L, 1.1L * met, lev);
+    }
+  return st;
+}
+
+int
+_adh_solver_inclined (mpfr_t beta, mpfr_t G, int *digits_confirmed,
+                      const adh_material *m, const mpq_t eta, const mpq_t L,
+                      double beta0, double G0, int digits)
+{
+  adh_solver_kernel model;
+  sv_mat sm;
+  sv_real e, Ll, b0, g0, b1, g1;
+  sv_incl_start x0;
+  int st, conf = 0, carried;
+  mpfr_t t;
+
+  if (digits < 1 || digits > ADH_SOLVER_DIGITS_LIMIT)
+    return ADH_ELIMIT;
+  if ((st = _adh_sv_args (&sm, &e, &model, m, ADH_SOLVER_STRIP, eta))
+      != ADH_OK)
+    return st;
+  if (model != ADH_SOLVER_STRIP)
+    return ADH_ERANGE;
+  mpfr_init2 (t, 80);
+  mpfr_set_q (t, L, MPFR_RNDN);
+  Ll = mpfr_get_ld (t, MPFR_RNDN);
+  mpfr_clear (t);
+  carried = adh_solver_digits_carried ((double) e);
+  x0.N = 1;
+  x0.c[0] = G0;
+  x0.c[1] = beta0;
+  if ((st = level (&b0, &g0, &x0, &sm, e, Ll, beta0, 0)) != ADH_OK)
+    return st;
+  for (int l = 1; l <= 3; l++)
+    {
+      int cb, cg;
+      if ((st = level (&b1, &g1, &x0, &sm, e, Ll, beta0, l)) != ADH_OK)
+        return st;
+      cb = _adh_sv_agree (b0, b1);
+      cg = _adh_sv_agree (g0, g1);
+      conf = cb < cg ? cb : cg;
+      if (conf > carried)
+        conf = carried;
+      if (conf >= digits)
+        break;
+      b0 = b1;
+      g0 = g1;
+    }
+  mpfr_set_ld (beta, b1, MPFR_RNDN);
+  mpfr_set_ld (G, g1, MPFR_RNDN);
+  if (digits_confirmed != NULL)
+    *digits_confirmed = conf;
+  return conf >= digits ? ADH_OK : ADH_EPREC;
+}
