@@ -146,8 +146,10 @@ tests_strip_t_approach_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-ref
 tests_strip_t_ref_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-inclined tests/strip/t-ref-inclined \
-  tests/strip/t-stress-inclined tests/strip/t-inclined-law
+  tests/strip/t-stress-inclined tests/strip/t-inclined-law \
+  tests/strip/t-inclined-strip
 tests_strip_t_inclined_LDADD = $(TESTLIBS)
+tests_strip_t_inclined_strip_LDADD = $(TESTLIBS)
 tests_strip_t_stress_inclined_LDADD = $(TESTLIBS)
 tests_strip_t_inclined_law_LDADD = $(TESTLIBS)
 tests_strip_t_ref_inclined_LDADD = $(TESTLIBS)

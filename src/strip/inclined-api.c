@@ -79,9 +79,15 @@ adh_strip_check_inclined (const adh_strip *s, const mpq_t L, const mpq_t a,
   if (st != ADH_OK)
     return st;
   if (s->model == ADH_STRIP_STRIP)
-    return _adh_fail (ADH_ERANGE, "the inclined load: solved for the "
-                      "half-plane, (1.4) and the O((a/h)^2) model, not yet "
-                      "for %s", _adh_strip_model_words (s->model));
+    {
+      /* the long-double solver's digits (solver-inclined.c) */
+      int carried = adh_solver_digits_carried (mpq_get_d (a)
+                                               / mpq_get_d (s->h));
+      if (digits > carried)
+        return _adh_fail (ADH_ELIMIT, "the inclined load: the strip's "
+                          "long-double solver carries at most %d digits "
+                          "(%d asked)", carried, digits);
+    }
   if (s->K != 0)
     return _adh_fail (ADH_ERANGE, "the inclined load: the closed form "
                       "(2.22) is the symmetric punch's; give no K");
@@ -432,6 +438,60 @@ out:
   return st;
 }
 
+/* The strip's beta and G as balls, by the long-double solver's
+   increments at two discretisations (solver-inclined.c), Newton started
+   from the half-plane's closed form; the radius is the two's
+   agreement, |x - x'| < 10^-(conf + 1) |x| (an estimate, as for the
+   symmetric strip); *reach the digits they confirm.  ADH_EROUND where
+   fewer than D are confirmed. */
+static int
+strip (adh_ball *beta, adh_ball *G, int *reach, adh_strip *s,
+       const mpq_t L, const mpq_t a, int D)
+{
+  mpfr_prec_t p = adh_target_bits_for_digits (ADH_SOLVER_DIGITS_LIMIT) + 32;
+  mpfr_t tau, bh, Gh, he, b1, G1, r;
+  mpq_t eta;
+  double b0 = 1, G0 = 1;
+  int st = ADH_OK, conf = 0;
+
+  mpfr_inits2 (p, tau, bh, Gh, he, b1, G1, r, (mpfr_ptr) 0);
+  mpq_init (eta);
+  mpq_div (eta, a, s->h);
+  /* at tau = 0 the half-plane has b = a, G = 1 (its closed form is
+     singular there) */
+  if (!adh_material_tau_is_zero (&s->mat)
+      && (st = tau_at (tau, &s->mat, 20)) == ADH_OK)
+    {
+      mpfr_t Lf;
+      mpfr_init2 (Lf, 64);
+      mpfr_set_q (Lf, L, MPFR_RNDN);
+      st = _adh_incl_hp_closed (bh, Gh, he, tau, Lf, 64);
+      b0 = mpfr_get_d (bh, MPFR_RNDN);
+      G0 = mpfr_get_d (Gh, MPFR_RNDN);
+      mpfr_clear (Lf);
+    }
+  if (st == ADH_OK)
+    st = _adh_solver_inclined (b1, G1, &conf, &s->mat, eta, L, b0, G0,
+                               D < ADH_SOLVER_DIGITS_LIMIT ? D : ADH_SOLVER_DIGITS_LIMIT);
+  *reach = conf;
+  if (st == ADH_EPREC && conf > 0 && conf < D)
+    st = ADH_EROUND;
+  if (st == ADH_OK)
+    {
+      mpfr_abs (r, b1, MPFR_RNDU);
+      mpfr_mul_d (r, r, pow (10.0, -(conf + 1)), MPFR_RNDU);
+      mpfr_set_prec (beta->mid, p);
+      adh_ball_set_fr_err (beta, b1, r);
+      mpfr_abs (r, G1, MPFR_RNDU);
+      mpfr_mul_d (r, r, pow (10.0, -(conf + 1)), MPFR_RNDU);
+      mpfr_set_prec (G->mid, p);
+      adh_ball_set_fr_err (G, G1, r);
+    }
+  mpfr_clears (tau, bh, Gh, he, b1, G1, r, (mpfr_ptr) 0);
+  mpq_clear (eta);
+  return st;
+}
+
 /* b = beta a, P2 = G m a^2/(2R), P1 = L P2 (with a law P1s m a^2/(2R))
    into the caller's balls; ADH_EROUND when one of them does not round
    to D digits. */
@@ -623,6 +683,20 @@ inclined (adh_ball *b, adh_ball *P1, adh_ball *P2, adh_strip_result *res,
           adh_ball_set_si (&G, 1);
           st = law_tau_zero (&P1s, &S, law);
         }
+      else if (s->model == ADH_STRIP_STRIP)
+        {
+          /* the digits the solver confirms: one more than asked while
+             it carries them, so that the products still round */
+          int want = digits + 1 + k;
+          int carried = adh_solver_digits_carried (mpq_get_d (a)
+                                                   / mpq_get_d (s->h));
+          st = strip (&beta, &G, &reach, s, L, a,
+                      want < carried ? want : carried);
+          if (st == ADH_EROUND)
+            break;     /* its levels are spent: the digits stand */
+          /* another pass only while more can be had */
+          D = want >= carried ? reach : reach - 2;
+        }
       else
         st = paper (&beta, &G, &P1s, &degree, &reach, &routes2, s, Lf, law,
                     a, D + 2, keep);
@@ -634,6 +708,11 @@ inclined (adh_ball *b, adh_ball *P1, adh_ball *P2, adh_strip_result *res,
     }
   if (hp && tau0)
     res->basis = ADH_STRIP_PROOF, res->routes = ADH_STRIP_ROUTE_CLOSED;
+  else if (s->model == ADH_STRIP_STRIP)
+    {
+      res->basis = ADH_STRIP_DISCRETISATIONS;
+      res->routes = ADH_STRIP_ROUTE_SUPERPOSITION;
+    }
   else if (!closed)
     {
       res->basis = routes2 ? ADH_STRIP_ROUTES : ADH_STRIP_DISCRETISATIONS;
@@ -676,7 +755,9 @@ inclined (adh_ball *b, adh_ball *P1, adh_ball *P2, adh_strip_result *res,
     {
       res->digits = reach < digits ? reach : digits - 1;
       return _adh_fail (ADH_ELIMIT, "the inclined load: at %s the "
-                        "two collocations confirm %d digits, not %d", _adh_strip_where (w, sizeof w, s, a),
+                        "two %s confirm %d digits, not %d", _adh_strip_where (w, sizeof w, s, a),
+                        s->model == ADH_STRIP_STRIP
+                        ? "discretisations of the strip" : "collocations",
                         res->digits, digits);
     }
   if (st == ADH_EPREC)

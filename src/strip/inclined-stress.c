@@ -460,9 +460,10 @@ check_args (const adh_strip *s, const mpq_t L, const mpq_t a, int digits)
   int st = adh_strip_check_inclined (s, L, a, 1);
   if (st != ADH_OK)
     return st;
-  if (s->model == ADH_STRIP_ORDER2)
+  if (s->model == ADH_STRIP_ORDER2 || s->model == ADH_STRIP_STRIP)
     return _adh_fail (ADH_ERANGE, "stress --shear: solved for the half-plane "
-                      "and (1.4), not yet for the O((a/h)^2) model");
+                      "and (1.4), not yet for %s",
+                      _adh_strip_model_words (s->model));
   if (digits < 1 || digits > ADH_STRIP_STRESS_DIGITS_LIMIT)
     return _adh_fail (ADH_ELIMIT, "digits: %d is beyond the limit of the "
                       "stresses (1 to %d)", digits,

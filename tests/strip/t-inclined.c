@@ -13,8 +13,8 @@
    4. the half-plane's beta at nu = 1/3: 0.967 at L = 0.1 and 0.904 at
       0.3 (the independent study the issue quotes), and (1.4) pulls b/a
       towards 1 and lowers P_2;
-   5. the refusals: |L| beyond the limit, the models not solved, digits,
-      a closed form K;
+   5. the refusals: |L| beyond the limit, digits (the strip's solver
+      carries 16), a closed form K;
    6. the inverse returns the a whose load it was given;
    7. the half-plane near the fold of its branch (nu = -4/5), against
       mpmath;
@@ -286,7 +286,7 @@ check_refusals (void)
   refuse (pa, "1/10", "21", D, ADH_ERANGE, "a/h <= 2");
   refuse (pa, "1/10", "0", D, ADH_ERANGE, "must be positive");
   refuse (pa, "1/10", "1", 51, ADH_ELIMIT, "digits");
-  refuse (st, "1/10", "1", D, ADH_ERANGE, "not yet for the strip");
+  refuse (st, "1/10", "1", 17, ADH_ELIMIT, "carries at most 16");
   adh_strip_set_closed_form (pa, 5);
   refuse (pa, "1/10", "1", D, ADH_ERANGE, "give no K");
   adh_strip_free (pa);
