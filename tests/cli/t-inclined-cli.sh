@@ -106,6 +106,26 @@ run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --order 2 --digits 12
 grep -F 'collocation,two discretisations' "$T/o2" >/dev/null || bad "--order 2 --shear: basis is not two discretisations"
 verdict "load --order 2 --shear 0 is the O((a/h)^2) model's symmetric load"
 
+# the strip: --shear 0 is the symmetric strip's load (its own solver's
+# Volterra equation), and the mirror (-L at a' = b) gives b' = a, the same P2
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --shear 0 --digits 15
+expect_rc 0
+cp "$T/out" "$T/s0"
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --digits 15
+[ "$(col "$T/s0" P2)" = "$(col "$T/out" P2)" ] || bad "--model strip --shear 0: P2 $(col "$T/s0" P2) against the symmetric $(col "$T/out" P2)"
+[ "$(col "$T/s0" b)" = "1.00000000000000e+00" ] || bad "--model strip --shear 0: b = $(col "$T/s0" b)"
+run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --shear 3/10 --digits 15
+expect_rc 0
+cp "$T/out" "$T/s3"
+grep -F 'superposition,two discretisations' "$T/s3" >/dev/null || bad "--model strip --shear: basis is not two discretisations"
+run load --nu 1/3 --E 1 --h 10 --R 1 --a "$(col "$T/s3" b)" --model strip --shear -3/10 --digits 13
+expect_rc 0
+p=$(awk -v b="$(col "$T/out" b)" -v P="$(col "$T/out" P2)" -v Q="$(col "$T/s3" P2)" 'BEGIN {
+    if (b - 1 > 2e-13 || 1 - b > 2e-13) print "mirror: b = " b
+    if (P / Q - 1 > 2e-13 || 1 - P / Q > 2e-13) print "mirror: P2 = " P " against " Q }')
+[ -n "$p" ] && bad "$(printf '%s' "$p" | tr '\n' ';')"
+verdict "load --model strip --shear: L = 0 is the symmetric strip load, the mirror"
+
 refuse ()
 {
   want_=$1
@@ -117,7 +137,7 @@ refuse ()
   verdict "$* refused: $(head -n 1 "$T/err" | cut -c 1-70)"
 }
 refuse "beyond the range" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 31/100
-refuse "not yet for the strip" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --model strip
+refuse "carries at most 16" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --model strip --digits 17
 refuse "not --approach" load --nu 1/3 --E 1 --h 10 --R 1 --approach 1 --shear 1/10
 refuse "must be positive" load --nu 1/3 --E 1 --h 10 --R 1 --load -1 --shear 1/10
 refuse "no --plot" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --plot "$T/x.svg"
