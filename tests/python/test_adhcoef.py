@@ -342,6 +342,12 @@ def test_inclined():
         assert "not yet for the strip" in str(e)
     else:
         raise AssertionError("the strip's inclined stresses accepted")
+    # the strip's inclined load through the library: L = 0 is its
+    # symmetric load
+    t = adhcoef.Strip(nu="1/3", E=1, h=10, R=1, model="strip")
+    r = t.inclined(1, 0, 15)
+    assert r["P2"] == t.load(1, 15)["P2"] and r["b"] == 1
+    assert r["basis"] == "two discretisations"
 
 
 def test_inclined_law():
