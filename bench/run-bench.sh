@@ -14,7 +14,8 @@
 # (1000, 100) <= 1.5, (10000, 1000) <= 0.6, (1000, 10000) <= 0.9,
 # (1000000, 100) <= 0.6.  Then bench/solver (the strip load by
 # superposition, a/h = 0.1, 1, 2, target 5 s), the inclined load (load
-# --shear: the half-plane, (1.4) at a/h = 0.1 and 0.25; stress --shear) and bench/gamma0 (gamma_0
+# --shear: the half-plane, (1.4) at a/h = 0.1 and 0.25, the strip at
+# 0.25, target 5 s; stress --shear) and bench/gamma0 (gamma_0
 # to 10^5 digits, term by term against blocks), when built.
 #
 # Environment: top_builddir (default .) holds src/adhcoef and bench/plain;
@@ -228,7 +229,7 @@ printf '  load --model strip, a/h = 1 (P2, d, stiffness) %6.3f s\n' "$r_wall"
 run "$adh_lt" /dev/null "$adh" stress --nu 3/10 --E 1 --h 30 --R 100 --a 1 --points 101
 printf '  stress --points 101             %6.3f s  %s\n' "$r_wall" \
   "$(awk -v t="$r_wall" 'BEGIN { print (t < 1) ? "PASS" : "MISS" }')"
-echo "inclined load (issue 20 targets: half-plane <= 0.1 s, (1.4) at 20 digits <= 2 s)"
+echo "inclined load (issue 20 targets: half-plane <= 0.1 s, (1.4) at 20 digits <= 2 s; the strip at 15 digits <= 5 s)"
 run "$adh_lt" /dev/null "$adh" load --nu 1/3 --E 1 --R 1 --a 1 --model halfplane --shear 3/10 --digits 30
 printf '  load --shear, half-plane, 30 digits %6.3f s  %s\n' "$r_wall" \
   "$(awk -v t="$r_wall" 'BEGIN { print (t <= 0.1) ? "PASS" : "MISS" }')"
@@ -237,6 +238,9 @@ printf '  load --shear, (1.4), a/h = 0.1, 20 digits %6.3f s  %s\n' "$r_wall" \
   "$(awk -v t="$r_wall" 'BEGIN { print (t <= 2) ? "PASS" : "MISS" }')"
 run "$adh_lt" /dev/null "$adh" load --nu 1/3 --E 1 --h 4 --R 1 --a 1 --shear 3/10 --digits 20
 printf '  load --shear, (1.4), a/h = 0.25, 20 digits %6.3f s\n' "$r_wall"
+run "$adh_lt" /dev/null "$adh" load --nu 1/3 --E 1 --h 4 --R 1 --a 1 --model strip --shear 3/10 --digits 15
+printf '  load --shear, the strip, a/h = 0.25, 15 digits %6.3f s  %s\n' "$r_wall" \
+  "$(awk -v t="$r_wall" 'BEGIN { print (t <= 5) ? "PASS" : "MISS" }')"
 run "$adh_lt" /dev/null "$adh" stress --nu 1/3 --E 1 --R 1 --a 1 --model halfplane --shear 3/10 --points 101 --slope
 printf '  stress --shear --slope, half-plane, 101 points %6.3f s\n' "$r_wall"
 run "$adh_lt" /dev/null "$adh" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 3/10 --points 101 --slope
