@@ -136,6 +136,11 @@ typedef struct
   sv_real emax;          /* the eps nodes span [0, emax] */
   int tang;              /* the tangential family too (betat) */
   sv_real *betat;        /* its solution, as beta, b_n = beta_n or -i beta_n */
+  sv_cplx *mix;          /* _adh_sv_punch_mix_prepare's: the tangential
+                            phi, then the A and B nodes' sums */
+  sv_real *brt;          /* the tangential br */
+  sv_cplx ps1[2];        /* phi(1) - a_0 of either family */
+  sv_real mix_c;         /* the half-width prepared */
   sv_cplx *b;            /* scratch of _adh_sv_punch_kernel: N + 1 */
   sv_real *br;           /* real scratch of _adh_sv_punch_kernel: N + 1 */
   sv_real *bf;           /* scratch of _adh_sv_punch_phi: M + 1 */
@@ -156,9 +161,10 @@ void _adh_sv_punch_clear (sv_punch *p);
 sv_real _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc);
 /* The inclined load's kernel: m dv'/dP_2 at X = c + xmc > c from the
    increment of half-width c centred at 0 carrying (L + i) dP_2 (needs
-   _adh_sv_punch_init_incl). */
-sv_real _adh_sv_punch_kernel_mix (sv_punch *p, sv_real c, sv_real xmc,
-                                  sv_real L);
+   _adh_sv_punch_init_incl): prepare at c (uses p's scratch), then
+   evaluate at any xmc and L. */
+void _adh_sv_punch_mix_prepare (sv_punch *p, sv_real c);
+sv_real _adh_sv_punch_mix_eval (const sv_punch *p, sv_real xmc, sv_real L);
 
 /* One discretisation's solution (solver.c): the kernels, the punch
    family and w(c) = (m/R) c sum_j W[j] T_j(2c - 1) (a = 1), kept for the

@@ -14,7 +14,7 @@
    entered, so at each time t, at both entering ends,
      int_0^t s V(s) K(c(s), t beta(t) - s beta(s); L) ds = t beta(t),
      int_0^t s V(s) K(c(s), t - s; -L) ds = t,
-   K = _adh_sv_punch_kernel_mix (the right end is at distance t beta(t) -
+   K = _adh_sv_punch_mix_eval (the right end is at distance t beta(t) -
    s beta(s) beyond the increment's right end, the left one at t - s
    beyond its left end, where the mirror x -> -x turns L into -L and the
    sign of the normal slope).  V and beta are Chebyshev sums of N terms
@@ -144,8 +144,9 @@ residual (sv_real *F, sv_real *Jm, incl *q, const sv_real *x)
           if (c > q->cmax)
             q->cmax = c;
           xr = tms * (bt + s * db);
-          kr = _adh_sv_punch_kernel_mix (p, c, xr, q->L);
-          kl = -_adh_sv_punch_kernel_mix (p, c, tms, -q->L);
+          _adh_sv_punch_mix_prepare (p, c);
+          kr = _adh_sv_punch_mix_eval (p, xr, q->L);
+          kl = -_adh_sv_punch_mix_eval (p, tms, -q->L);
           ws = wc * s;
           fr += ws * Vs * kr;
           fl += ws * Vs * kl;
@@ -153,13 +154,11 @@ residual (sv_real *F, sv_real *Jm, incl *q, const sv_real *x)
             {
               /* forward differences: at step 1e-9 their error, about
                  1e-9 of the derivative, only slows Newton's last step */
-              sv_real hcs = INCL_FD * c, hx = INCL_FD * xr;
-              sv_real krc = (_adh_sv_punch_kernel_mix (p, c + hcs, xr, q->L)
-                             - kr) / hcs;
-              sv_real krx = (_adh_sv_punch_kernel_mix (p, c, xr + hx, q->L)
-                             - kr) / hx;
-              sv_real klc = (-_adh_sv_punch_kernel_mix (p, c + hcs, tms,
-                                                        -q->L) - kl) / hcs;
+              sv_real hcs = INCL_FD * c, hx = INCL_FD * xr, krx, krc, klc;
+              krx = (_adh_sv_punch_mix_eval (p, xr + hx, q->L) - kr) / hx;
+              _adh_sv_punch_mix_prepare (p, c + hcs);
+              krc = (_adh_sv_punch_mix_eval (p, xr, q->L) - kr) / hcs;
+              klc = (-_adh_sv_punch_mix_eval (p, tms, -q->L) - kl) / hcs;
               for (int j = 0; j < N; j++)
                 {
                   jr[j] += ws * Ts[j] * kr;
@@ -266,12 +265,14 @@ newton (sv_real *x, incl *q)
       if (!isfinite (step))
         goto out;
       /* done when the step, or what the chord's linear rate still
-         leaves after it, is below the arithmetic's 5e-20 */
+         leaves after it, is below the arithmetic's 5e-20, or when steps
+         below 1e-17 no longer shrink: the residual's rounding (a few
+         units of 1e-19 here) */
       {
         sv_real r = step / scale / prev, left = step / scale;
         if (k > 0 && r < 0.5L)
           left = step / scale * r / (1 - r);
-        if (left <= 1e-19L || step <= 1e-19L * scale)
+        if (left <= 1e-19L || (left < 1e-17L && r > 0.25L))
           {
             st = ADH_OK;
             goto out;

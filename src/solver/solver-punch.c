@@ -246,6 +246,10 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1
                    * (size_t) (tang ? 2 : 1));
   p->betat = tang ? p->beta + (size_t) (M + 1) * N1 : NULL;
+  p->mix = tang ? malloc (sizeof (sv_cplx) * ((size_t) N1 + 2 * (size_t) p->A.n
+                                              + 2 * (size_t) p->B.n))
+    : NULL;
+  p->brt = tang ? malloc (sizeof (sv_real) * (size_t) N1) : NULL;
   H = malloc (sizeof (sv_cplx) * (size_t) (N / 2 + 1) * (size_t) N1);
   In = malloc (sizeof (sv_cplx) * (size_t) N1);
   A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1);
@@ -254,7 +258,7 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n);
   st = ADH_ENOMEM;
   if (p->b == NULL || p->br == NULL || p->bf == NULL || p->eps == NULL
-      || p->beta == NULL
+      || p->beta == NULL || (tang && (p->mix == NULL || p->brt == NULL))
       || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL
       || q == NULL)
     goto done;
@@ -347,6 +351,10 @@ _adh_sv_punch_clear (sv_punch *p)
   p->br = p->bf = NULL;
   p->eps = NULL;
   p->beta = p->betat = NULL;
+  free (p->mix);
+  free (p->brt);
+  p->mix = NULL;
+  p->brt = NULL;
 }
 
 /* phi's coefficients at eps from the family beta (the tangential one's
@@ -531,55 +539,117 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
   return Khp + Ksc + Krem * p->eta;
 }
 
-/* m dv'/dP_2 at X = c + xmc > c from the increment of half-width c
-   centred at 0 (a = 1) that carries the normal unit load and L times the
-   tangential one: the inclined load's Volterra kernel on the right of the
-   increment; on its left (X -> -X) the mirror turns it into minus this
-   at -L (the normal slope's real part is odd, the tangential one's
-   even).  The same sums as _adh_sv_punch_kernel with phi = phi_n +
-   L phi_t complex: the half-plane part is Re[(1 - iL) X(y)]. */
+/* f[0], f[1] = sum over even, odd n >= n0 of u[n] T[n]; f[2], f[3] the
+   same of v: four independent sums (as cheb_pair). */
+static void
+sums4 (sv_real f[4], const sv_real *u, const sv_real *v, const sv_real *T,
+       int n0, int N1)
+{
+  sv_real ue = 0, uo = 0, ve = 0, vo = 0;
+  int n = n0;
+  if (n % 2)
+    {
+      uo += u[n] * T[n];
+      vo += v[n] * T[n];
+      n++;
+    }
+  for (; n + 1 < N1; n += 2)
+    {
+      ue += u[n] * T[n];
+      ve += v[n] * T[n];
+      uo += u[n + 1] * T[n + 1];
+      vo += v[n + 1] * T[n + 1];
+    }
+  if (n < N1)
+    {
+      ue += u[n] * T[n];
+      ve += v[n] * T[n];
+    }
+  f[0] = ue;
+  f[1] = uo;
+  f[2] = ve;
+  f[3] = vo;
+}
+
+/* The inclined load's increment of half-width c centred at 0 (a = 1),
+   prepared once for the several points at which its slope is wanted:
+   the normal (n) and tangential (t) families' phi at eps = c/h, and what
+   does not depend on the point, Q_l = E_l phi(sigma_l) at the A nodes
+   and E_l (phi(sigma_l) - phi(1)) at the B nodes, for each family. */
+void
+_adh_sv_punch_mix_prepare (sv_punch *p, sv_real c)
+{
+  int N1 = p->N + 1;
+  sv_cplx *bn = p->b, *bt = p->mix;
+  sv_cplx *QA = bt + N1, *QB = QA + 2 * (size_t) p->A.n;
+  sv_real eps = c * p->eta;
+
+  p->mix_c = c;
+  phi_at (bn, p, p->beta, 0, eps);
+  phi_at (bt, p, p->betat, 1, eps);
+  p->ps1[0] = -p->a0;
+  p->ps1[1] = -p->a0t;
+  for (int n = 0; n < N1; n++)
+    {
+      p->ps1[0] += bn[n];
+      p->ps1[1] += bt[n];
+    }
+  if (p->M == 0)
+    return;
+  /* the nonzero parts, as _adh_sv_punch_kernel's br: b_n is i beta or
+     beta (normal), beta or -i beta (tangential), so that each sum is
+     four real ones, over the even and the odd n */
+  for (int n = 0; n < N1; n++)
+    {
+      p->br[n] = (n % 2 == 0) ? cimagl (bn[n]) : creall (bn[n]);
+      p->brt[n] = (n % 2 == 0) ? creall (bt[n]) : cimagl (bt[n]);
+    }
+  for (int l = 0; l < p->A.n; l++)
+    {
+      sv_real f[4];
+      sums4 (f, p->br, p->brt, p->A.Tn + (size_t) l * N1, 0, N1);
+      QA[2 * l] = p->A.E[l] * sv_cplx_make (f[1], f[0]);
+      QA[2 * l + 1] = p->A.E[l] * sv_cplx_make (f[2], f[3]);
+    }
+  for (int l = 0; l < p->B.n; l++)
+    {
+      sv_real f[4];
+      sums4 (f, p->br, p->brt, p->B.Tm1 + (size_t) l * N1, 1, N1);
+      QB[2 * l] = p->B.E[l] * sv_cplx_make (f[1], f[0]);
+      QB[2 * l + 1] = p->B.E[l] * sv_cplx_make (f[2], f[3]);
+    }
+}
+
+/* m dv'/dP_2 at X = c + xmc > c from the prepared increment carrying
+   the normal unit load and L times the tangential one: the inclined
+   load's Volterra kernel on the right of the increment; on its left (X
+   -> -X) the mirror turns it into minus this at -L (the normal slope's
+   real part is odd, the tangential one's even).  The sums of
+   _adh_sv_punch_kernel with phi = phi_n + L phi_t complex: the
+   half-plane part is Re[(1 - iL) X(y)], the rest psi = phi - a_0 with
+   its singularity subtracted at sigma = 1, and the remainders. */
 sv_real
-_adh_sv_punch_kernel_mix (sv_punch *p, sv_real c, sv_real xmc, sv_real L)
+_adh_sv_punch_mix_eval (const sv_punch *p, sv_real xmc, sv_real L)
 {
   const sv_mat *sm = p->sm;
   int N1 = p->N + 1;
-  sv_real x = c + xmc, xpc = x + c, th = sm->tau / 2 * logl (xpc / xmc);
+  sv_real c = p->mix_c, x = c + xmc, xpc = x + c;
+  sv_real th = sm->tau / 2 * logl (xpc / xmc);
   sv_real cs = cosl (th), sn = sinl (th), Krem = 0, ym1 = xmc / c;
   sv_real Khp = (cs - L * sn) / sqrtl (xmc * xpc);
-  sv_cplx S = 0, ps1, *b = p->b, *bt = p->A.phi, X;
-  sv_real eps = c * p->eta;
+  const sv_cplx *QA = p->mix + N1, *QB = QA + 2 * (size_t) p->A.n;
+  sv_cplx S = 0, X;
 
   if (p->M == 0)
     return Khp;
-  /* b = b_n + L b_t (A.phi is free until the nodes' values below) */
-  phi_at (b, p, p->beta, 0, eps);
-  phi_at (bt, p, p->betat, 1, eps);
-  ps1 = -(p->a0 + L * p->a0t);
-  for (int n = 0; n < N1; n++)
-    {
-      b[n] += L * bt[n];
-      ps1 += b[n];
-    }
-  /* the half-plane part of psi = phi - a_0 outside, with the singularity
-     subtracted at sigma = 1 (as _adh_sv_punch_kernel) */
   for (int l = 0; l < p->B.n; l++)
-    {
-      const sv_real *Tm = p->B.Tm1 + (size_t) l * N1;
-      sv_cplx f = 0;
-      for (int n = 1; n < N1; n++)
-        f += b[n] * Tm[n];
-      S += p->B.E[l] * f / (-p->B.om[l] - ym1);
-    }
+    S += (QB[2 * l] + L * QB[2 * l + 1]) / (-p->B.om[l] - ym1);
   X = sv_cplx_make (cs, -sn) / sqrtl (ym1 * (x / c + 1));
-  S = I * S - 2 * I * sm->delta0 * X * ps1;
+  S = I * S - 2 * I * sm->delta0 * X * (p->ps1[0] + L * p->ps1[1]);
   for (int l = 0; l < p->A.n; l++)
     {
-      const sv_real *T = p->A.Tn + (size_t) l * N1;
-      sv_cplx f = 0, Q;
+      sv_cplx Q = QA[2 * l] + L * QA[2 * l + 1];
       sv_real r2, rho;
-      for (int n = 0; n < N1; n++)
-        f += b[n] * T[n];
-      Q = p->A.E[l] * f;
       _adh_sv_kernel_eval (NULL, &r2, &rho, p->k,
                            (c * p->A.sig[l] - x) * p->eta);
       Krem += -creall (Q) * rho + cimagl (Q) * r2;
