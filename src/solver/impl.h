@@ -104,6 +104,14 @@ void _adh_sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho,
 void _adh_sv_kernel_eval_int (sv_real *R2, sv_real *P, const sv_kernel *k,
                               sv_real z);
 
+/* Gaussian elimination with partial pivoting of A (n x n, row-major,
+   destroyed) x = b, x into b: ADH_OK, or ADH_EPREC for a zero pivot. */
+int _adh_sv_solve_dense (sv_real *A, sv_real *b, int n);
+
+/* G = P_2/(m a^2/(2R)) = 2 int_0^1 w(c) dc for w = (m/R) c sum_j W_j
+   T_j(2c - 1) (a = 1). */
+sv_real _adh_sv_G_of (const sv_real *W, int J);
+
 /* Gauss-Legendre nodes and weights on [-1, 1], n <= 64. */
 void _adh_sv_gauss_legendre (sv_real *x, sv_real *w, int n);
 

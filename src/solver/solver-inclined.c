@@ -182,54 +182,6 @@ residual (sv_real *F, sv_real *Jm, incl *q, const sv_real *x)
     }
 }
 
-static int
-solve_dense (sv_real *A, sv_real *b, int n)
-{
-  for (int c = 0; c < n; c++)
-    {
-      int pv = c;
-      for (int r = c + 1; r < n; r++)
-        if (fabsl (A[r * n + c]) > fabsl (A[pv * n + c]))
-          pv = r;
-      if (A[pv * n + c] == 0)
-        return ADH_EPREC;
-      if (pv != c)
-        {
-          for (int j = 0; j < n; j++)
-            {
-              sv_real t = A[c * n + j];
-              A[c * n + j] = A[pv * n + j];
-              A[pv * n + j] = t;
-            }
-          sv_real t = b[c];
-          b[c] = b[pv];
-          b[pv] = t;
-        }
-      for (int r = c + 1; r < n; r++)
-        {
-          sv_real f = A[r * n + c] / A[c * n + c];
-          for (int j = c; j < n; j++)
-            A[r * n + j] -= f * A[c * n + j];
-          b[r] -= f * b[c];
-        }
-    }
-  for (int r = n - 1; r >= 0; r--)
-    {
-      sv_real s = b[r];
-      for (int j = r + 1; j < n; j++)
-        s -= A[r * n + j] * b[j];
-      b[r] = s / A[r * n + r];
-    }
-  return ADH_OK;
-}
-
-/* int_{-1}^{1} T_j */
-static sv_real
-cheb_int (int j)
-{
-  return (j % 2) ? 0 : 2.0L / (1 - (sv_real) j * j);
-}
-
 /* Newton on x (2N), from x.  ADH_OK, ADH_EPREC (no convergence, or a
    singular Jacobian), ADH_ENOMEM. */
 static int
@@ -253,7 +205,7 @@ newton (sv_real *x, incl *q)
       for (int i = 0; i < n2; i++)
         if (!isfinite (F[i]))
           goto out;
-      if ((st = solve_dense (Jm, F, n2)) != ADH_OK)
+      if ((st = _adh_sv_solve_dense (Jm, F, n2)) != ADH_OK)
         goto out;
       for (int i = 0; i < n2; i++)
         {
@@ -349,17 +301,12 @@ incl_once (sv_real *beta, sv_real *G, sv_real *met, sv_incl_start *x0,
       st = ADH_EPREC;
       goto done;
     }
-  {
-    sv_real g = 0, b = 0;
-    for (int j = 0; j < N; j++)
-      {
-        sv_real st1 = (j == 0) ? 0 : (cheb_int (j + 1) + cheb_int (j - 1)) / 2;
-        g += x[j] * (st1 + cheb_int (j)) / 4;
-        b += x[N + j];
-      }
-    *G = 2 * g;
-    *beta = b;
-  }
+  /* w = (m/R) s V(s) as the symmetric solver's w(c); beta(1) =
+     sum beta_j */
+  *G = _adh_sv_G_of (x, N);
+  *beta = 0;
+  for (int j = 0; j < N; j++)
+    *beta += x[N + j];
   st = ADH_OK;
 done:
   free (x);

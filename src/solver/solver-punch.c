@@ -58,8 +58,8 @@
 
 #define SV_PI 3.14159265358979323846264338327950288L
 
-static int
-solve_dense (sv_real *A, sv_real *b, int n)
+int
+_adh_sv_solve_dense (sv_real *A, sv_real *b, int n)
 {
   for (int c = 0; c < n; c++)
     {
@@ -213,7 +213,7 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
       beta[2 * k - 1] = 0;
       beta[2 * k] = 0;
     }
-  return solve_dense (A, beta, N1);
+  return _adh_sv_solve_dense (A, beta, N1);
 }
 
 /* The family at eps in [0, emax] (emax = eta: the symmetric contact,

@@ -52,6 +52,19 @@ cheb_int (int j)
   return (j % 2) ? 0 : 2.0L / (1 - (sv_real) j * j);
 }
 
+sv_real
+_adh_sv_G_of (const sv_real *W, int J)
+{
+  /* int_0^1 t T_j(2t - 1) dt = (int s T_j + int T_j)/4 on [-1, 1] */
+  sv_real g = 0;
+  for (int j = 0; j < J; j++)
+    {
+      sv_real st1 = (j == 0) ? 0 : (cheb_int (j + 1) + cheb_int (j - 1)) / 2;
+      g += W[j] * (st1 + cheb_int (j)) / 4;
+    }
+  return 2 * g;
+}
+
 int
 _adh_sv_solve (sv_sol *sol, const sv_mat *sm, int model, sv_real eta,
           const sv_disc *d)
@@ -146,16 +159,7 @@ _adh_sv_solve (sv_sol *sol, const sv_mat *sm, int model, sv_real eta,
         b[r] = s / A[r * J + r];
       }
   }
-  {
-    /* int_0^1 t T_j(2t - 1) dt = (int s T_j + int T_j)/4 on [-1, 1] */
-    sv_real g = 0;
-    for (int j = 0; j < J; j++)
-      {
-        sv_real st1 = (j == 0) ? 0 : (cheb_int (j + 1) + cheb_int (j - 1)) / 2;
-        g += b[j] * (st1 + cheb_int (j)) / 4;
-      }
-    sol->G = 2 * g;
-  }
+  sol->G = _adh_sv_G_of (b, J);
   /* b (the W_j) moves to the front of A's block, which sol keeps */
   memmove (A, b, sizeof (sv_real) * (size_t) J);
   sol->W = A;
