@@ -295,11 +295,15 @@ int adh_strip_change (mpfr_t rop, const adh_ball *x, const adh_ball *y,
    unknowns (ADH_STRIP_ROUTES; where the second finds no solution, the
    first at two discretisations, ADH_STRIP_DISCRETISATIONS); the
    O((a/h)^2) model by the collocation of its entering ends' equations
-   at two discretisations (ADH_STRIP_DISCRETISATIONS).  L = 0 is the
-   symmetric load (b = a).
-   ADH_ERANGE: the strip, |L| > ADH_STRIP_SHEAR_LIMIT,
+   at two discretisations (ADH_STRIP_DISCRETISATIONS); the strip by the
+   long-double solver's increments (the stick flat punch under normal
+   and tangential load with the exact kernels) at two discretisations
+   (ADH_STRIP_DISCRETISATIONS, at most adh_solver_digits_carried
+   digits).  L = 0 is the symmetric load (b = a).
+   ADH_ERANGE: |L| > ADH_STRIP_SHEAR_LIMIT,
    a <= 0 or a/h beyond ADH_STRIP_ETA_LIMIT; ADH_ELIMIT: digits outside
-   1..ADH_STRIP_INCLINED_DIGITS_LIMIT, or more than the discretisations
+   1..ADH_STRIP_INCLINED_DIGITS_LIMIT (for the strip beyond the digits
+   its solver carries), or more than the discretisations
    confirm (res->digits says how many they do); ADH_EPREC: no solution
    found (b(a) not increasing); each with adh_message. */
 int adh_strip_inclined (adh_ball *b, adh_ball *P1, adh_ball *P2,
