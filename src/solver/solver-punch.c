@@ -245,7 +245,7 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
   p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1
                    * (size_t) (tang ? 2 : 1));
-  p->betat = tang ? p->beta + (size_t) (M + 1) * N1 : NULL;
+  p->betat = tang && p->beta ? p->beta + (size_t) (M + 1) * N1 : NULL;
   p->mix = tang ? malloc (sizeof (sv_cplx) * ((size_t) N1 + 2 * (size_t) p->A.n
                                               + 2 * (size_t) p->B.n))
     : NULL;
