@@ -79,7 +79,8 @@ typedef struct
   sv_real hc;
   sv_real *t;                   /* collocation nodes */
   sv_real *T, *D;               /* scratch: T_j(2s - 1), divided differences */
-  sv_real cmax;                 /* the largest half-width met */
+  sv_real cmax;                 /* the largest half-width met, or half
+                                   the largest reach */
 } incl;
 
 /* T_j(x) into T[0..N-1] */
@@ -141,8 +142,12 @@ residual (sv_real *F, sv_real *Jm, incl *q, const sv_real *x)
           bs = sum (bc, Ts, N);
           db = sum (bc, D, N);
           c = s * (1 + bs) / 2;
-          if (c > q->cmax)
-            q->cmax = c;
+          /* the family's eps = c/h and the remainders' reach, the
+             largest distance between a point of the increment and an
+             end, 2c + xmc (s + t beta(t) and s beta(s) + t), in units
+             of 2 cmax */
+          q->cmax = fmaxl (q->cmax, fmaxl (c, fmaxl (s + t * bt,
+                                                   s * bs + t) / 2));
           xr = tms * (bt + s * db);
           _adh_sv_punch_mix_prepare (p, c);
           kr = _adh_sv_punch_mix_eval (p, xr, q->L);
@@ -229,6 +234,11 @@ newton (sv_real *x, incl *q)
             st = ADH_OK;
             goto out;
           }
+        /* a chord that stopped converging (measured: the solved cases
+           shrink their steps at least tenfold a step from the third
+           on) finds nothing in the remaining steps but costs them */
+        if (k >= 3 && r > 0.5L)
+          goto out;
       }
       prev = step / scale;
     }
