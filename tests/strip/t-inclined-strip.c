@@ -133,10 +133,12 @@ static void
 check_mirror (void)
 {
   adh_strip *s = test_strip ("1/3", "1", "10", "1", "strip");
-  incl q = inclined (s, "3/10", "1", D), r = inclined (s, "-3/10", q.b, 13);
-  /* a' = b to 15 digits: the 13 compared stand */
-  near ("mirror: b' = a", atof (r.b), 1, 2e-13);
-  near ("mirror: P2' = P2", atof (r.P2), atof (q.P2), 2e-13);
+  incl q = inclined (s, "3/10", "1", D), r = inclined (s, "-3/10", q.b, D);
+  /* a' = b to 15 digits (within 5e-16 of b), each value to 15: the -L
+     problem is collocated in the time of its own left end, another
+     discretisation of the same states */
+  near ("mirror: b' = a", atof (r.b), 1, 3e-15);
+  near ("mirror: P2' = P2", atof (r.P2), atof (q.P2), 3e-15);
   adh_strip_free (s);
 }
 
