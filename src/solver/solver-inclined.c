@@ -344,6 +344,30 @@ level (sv_real *beta, sv_real *G, sv_incl_start *x0, const sv_mat *sm,
   return st;
 }
 
+/* The coarsest level from the half-plane's constant solution; where
+   Newton finds nothing from there (the strip's b/a far from the
+   half-plane's: nu = 0.49, a/h = 1, L = 0.3 has 1.14 against 0.996),
+   by continuation in a/h, each quarter started from the last. */
+static int
+first_level (sv_real *beta, sv_real *G, sv_incl_start *x0, const sv_mat *sm,
+             sv_real eta, sv_real L, sv_real beta0, sv_real G0)
+{
+  int st;
+  x0->N = 1;
+  x0->c[0] = G0;
+  x0->c[1] = beta0;
+  st = level (beta, G, x0, sm, eta, L, beta0, 0);
+  if (st != ADH_EPREC)
+    return st;
+  x0->N = 1;
+  x0->c[0] = G0;
+  x0->c[1] = beta0;
+  for (int j = 1; j <= 4 && st != ADH_ENOMEM; j++)
+    if ((st = level (beta, G, x0, sm, eta * j / 4, L, beta0, 0)) != ADH_OK)
+      break;
+  return st;
+}
+
 int
 _adh_solver_inclined (mpfr_t beta, mpfr_t G, int *digits_confirmed,
                       const adh_material *m, const mpq_t eta, const mpq_t L,
@@ -368,10 +392,7 @@ _adh_solver_inclined (mpfr_t beta, mpfr_t G, int *digits_confirmed,
   Ll = mpfr_get_ld (t, MPFR_RNDN);
   mpfr_clear (t);
   carried = adh_solver_digits_carried ((double) e);
-  x0.N = 1;
-  x0.c[0] = G0;
-  x0.c[1] = beta0;
-  if ((st = level (&b0, &g0, &x0, &sm, e, Ll, beta0, 0)) != ADH_OK)
+  if ((st = first_level (&b0, &g0, &x0, &sm, e, Ll, beta0, G0)) != ADH_OK)
     return st;
   for (int l = 1; l <= 3; l++)
     {
