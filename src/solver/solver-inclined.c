@@ -103,15 +103,79 @@ sum (const sv_real *c, const sv_real *T, int N)
   return r;
 }
 
+/* One node s of row t's rule (its weight wc folded with s): the
+   increment's V, half-width and the right end's distance. */
+typedef struct
+{
+  sv_real s, tms, ws, V, c, xr, kr, kl;
+} incl_node;
+
+static void
+node_at (incl_node *nd, incl *q, const sv_real *x, sv_real t, sv_real bt,
+         sv_real s, sv_real tms)
+{
+  int N = q->N;
+  const sv_real *bc = x + N;
+  sv_real *Ts = q->T + N, *D = q->D, bs, db;
+  cheb (Ts, N, 2 * s - 1);
+  /* D_j = (T_j(2t - 1) - T_j(2s - 1))/(t - s) */
+  D[0] = 0;
+  if (N > 1)
+    D[1] = 2;
+  for (int j = 1; j + 1 < N; j++)
+    D[j + 1] = 2 * (2 * t - 1) * D[j] + 4 * Ts[j] - D[j - 1];
+  nd->s = s;
+  nd->tms = tms;
+  nd->V = sum (x, Ts, N);
+  bs = sum (bc, Ts, N);
+  db = sum (bc, D, N);
+  nd->c = s * (1 + bs) / 2;
+  nd->xr = tms * (bt + s * db);
+  /* the family's eps = c/h and the remainders' reach, the largest
+     distance between a point of the increment and an end, 2c + xmc
+     (s + t beta(t) and s beta(s) + t), in units of 2 cmax */
+  q->cmax = fmaxl (q->cmax, fmaxl (nd->c, fmaxl (s + t * bt, s * bs + t) / 2));
+  _adh_sv_punch_mix_prepare (q->p, nd->c);
+  nd->kr = _adh_sv_punch_mix_eval (q->p, nd->xr, q->L);
+  nd->kl = -_adh_sv_punch_mix_eval (q->p, tms, -q->L);
+}
+
+/* The node's share of the Jacobian rows jr (right end) and jl (left). */
+static void
+node_jac (sv_real *jr, sv_real *jl, incl *q, const incl_node *nd)
+{
+  int N = q->N;
+  const sv_real *Tt = q->T, *Ts = q->T + N, *D = q->D;
+  sv_punch *p = q->p;
+  sv_real s = nd->s, c = nd->c, wv = nd->ws * nd->V;
+  /* forward differences: at step 1e-9 their error, about 1e-9 of the
+     derivative, only slows Newton's last step */
+  sv_real hc = INCL_FD * c, hx = INCL_FD * nd->xr, krx, krc, klc;
+  krx = (_adh_sv_punch_mix_eval (p, nd->xr + hx, q->L) - nd->kr) / hx;
+  _adh_sv_punch_mix_prepare (p, c + hc);
+  krc = (_adh_sv_punch_mix_eval (p, nd->xr, q->L) - nd->kr) / hc;
+  klc = (-_adh_sv_punch_mix_eval (p, nd->tms, -q->L) - nd->kl) / hc;
+  for (int j = 0; j < N; j++)
+    {
+      jr[j] += nd->ws * Ts[j] * nd->kr;
+      jl[j] += nd->ws * Ts[j] * nd->kl;
+      /* c = s (1 + beta(s))/2 and the right distance (t - s)(beta(t) +
+         s [beta]): its derivative kept as (t - s)(T_j(2t - 1) + s D_j),
+         O(t - s); its beta(t) and beta(s) parts apart would each give
+         the divergent int K_x (K ~ (t - s)^-1/2) */
+      jr[N + j] += wv * (krc * s / 2 * Ts[j]
+                         + krx * nd->tms * (Tt[j] + s * D[j]));
+      jl[N + j] += wv * klc * s / 2 * Ts[j];
+    }
+}
+
 /* The residuals F (2N: right ends, then left ends) at x = (V_j, beta_j),
-   and with J (may be NULL) their Jacobian, row-major 2N x 2N. */
+   and with Jm (may be NULL) their Jacobian, row-major 2N x 2N. */
 static void
 residual (sv_real *F, sv_real *Jm, incl *q, const sv_real *x)
 {
   int N = q->N, n2 = 2 * N;
-  const sv_real *v = x, *bc = x + N;
-  sv_real *Tt = q->T, *Ts = q->T + N, *D = q->D;
-  sv_punch *p = q->p;
+  sv_real *Tt = q->T;
 
   if (Jm)
     memset (Jm, 0, sizeof (sv_real) * (size_t) n2 * n2);
@@ -122,62 +186,22 @@ residual (sv_real *F, sv_real *Jm, incl *q, const sv_real *x)
       sv_real *jr = Jm ? Jm + (size_t) i * n2 : NULL;
       sv_real *jl = Jm ? Jm + (size_t) (N + i) * n2 : NULL;
       cheb (Tt, N, 2 * t - 1);
-      bt = sum (bc, Tt, N);
+      bt = sum (x + N, Tt, N);
       for (int l = -q->nt; l <= q->nt; l++)
         {
+          /* the symmetric solver's rule in s on (0, t) */
           sv_real u = l * q->hc, w = SV_PI / 2 * sinhl (u), ch = coshl (w);
           sv_real s = t / (1 + expl (-2 * w)), tms = t / (1 + expl (2 * w));
           sv_real wc = q->hc * SV_PI / 2 * coshl (u) * t / (2 * ch * ch);
-          sv_real Vs, bs, c, db, xr, kr, kl, ws;
+          incl_node nd;
           if (wc == 0 || s == 0 || tms == 0)
             continue;
-          cheb (Ts, N, 2 * s - 1);
-          /* D_j = (T_j(2t - 1) - T_j(2s - 1))/(t - s) */
-          D[0] = 0;
-          if (N > 1)
-            D[1] = 2;
-          for (int j = 1; j + 1 < N; j++)
-            D[j + 1] = 2 * (2 * t - 1) * D[j] + 4 * Ts[j] - D[j - 1];
-          Vs = sum (v, Ts, N);
-          bs = sum (bc, Ts, N);
-          db = sum (bc, D, N);
-          c = s * (1 + bs) / 2;
-          /* the family's eps = c/h and the remainders' reach, the
-             largest distance between a point of the increment and an
-             end, 2c + xmc (s + t beta(t) and s beta(s) + t), in units
-             of 2 cmax */
-          q->cmax = fmaxl (q->cmax, fmaxl (c, fmaxl (s + t * bt,
-                                                   s * bs + t) / 2));
-          xr = tms * (bt + s * db);
-          _adh_sv_punch_mix_prepare (p, c);
-          kr = _adh_sv_punch_mix_eval (p, xr, q->L);
-          kl = -_adh_sv_punch_mix_eval (p, tms, -q->L);
-          ws = wc * s;
-          fr += ws * Vs * kr;
-          fl += ws * Vs * kl;
+          node_at (&nd, q, x, t, bt, s, tms);
+          nd.ws = wc * s;
+          fr += nd.ws * nd.V * nd.kr;
+          fl += nd.ws * nd.V * nd.kl;
           if (Jm)
-            {
-              /* forward differences: at step 1e-9 their error, about
-                 1e-9 of the derivative, only slows Newton's last step */
-              sv_real hcs = INCL_FD * c, hx = INCL_FD * xr, krx, krc, klc;
-              krx = (_adh_sv_punch_mix_eval (p, xr + hx, q->L) - kr) / hx;
-              _adh_sv_punch_mix_prepare (p, c + hcs);
-              krc = (_adh_sv_punch_mix_eval (p, xr, q->L) - kr) / hcs;
-              klc = (-_adh_sv_punch_mix_eval (p, tms, -q->L) - kl) / hcs;
-              for (int j = 0; j < N; j++)
-                {
-                  jr[j] += ws * Ts[j] * kr;
-                  jl[j] += ws * Ts[j] * kl;
-                  /* c = s (1 + beta(s))/2 and the right distance
-                     (t - s)(beta(t) + s [beta]): its derivative kept
-                     as (t - s)(T_j(2t - 1) + s D_j), O(t - s); its
-                     beta(t) and beta(s) parts apart would each give
-                     the divergent int K_x (K ~ (t - s)^-1/2) */
-                  jr[N + j] += ws * Vs * (krc * s / 2 * Ts[j]
-                                          + krx * tms * (Tt[j] + s * D[j]));
-                  jl[N + j] += ws * Vs * klc * s / 2 * Ts[j];
-                }
-            }
+            node_jac (jr, jl, q, &nd);
         }
       F[i] = fr - t * bt;
       F[N + i] = fl + t;
