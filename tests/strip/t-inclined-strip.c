@@ -149,10 +149,11 @@ check_thick (void)
   adh_strip *st = test_strip ("1/3", "1", "100", "1", "strip");
   adh_strip *pa = test_strip ("1/3", "1", "100", "1", "paper");
   char s0[ADH_STR_SIZE (40)], p0[ADH_STR_SIZE (40)];
-  incl s = inclined (st, "3/10", "1", 12), p = inclined (pa, "3/10", "1", 12);
+  /* 8 digits: the differences compared are near 1e-5 */
+  incl s = inclined (st, "3/10", "1", 8), p = inclined (pa, "3/10", "1", 8);
   double scale;
-  test_strip_load (s0, st, ADH_STRIP_P2, "1", 12, NULL);
-  test_strip_load (p0, pa, ADH_STRIP_P2, "1", 12, NULL);
+  test_strip_load (s0, st, ADH_STRIP_P2, "1", 8, NULL);
+  test_strip_load (p0, pa, ADH_STRIP_P2, "1", 8, NULL);
   /* 8.1e-5 at nu = 1/3 */
   scale = fabs (atof (s0) / atof (p0) - 1);
   if (!(scale > 1e-5 && scale < 1e-3))
@@ -169,7 +170,7 @@ check_tau_zero (void)
 {
   adh_strip *st = test_strip ("1/2", "1", "10", "1", "strip");
   adh_strip *pa = test_strip ("1/2", "1", "10", "1", "paper");
-  incl s = inclined (st, "3/10", "1", 12), p = inclined (pa, "3/10", "1", 12);
+  incl s = inclined (st, "3/10", "1", 8), p = inclined (pa, "3/10", "1", 8);
   double ts = atof (s.b) - 1, tp = atof (p.b) - 1;
   if (!(fabs (ts) > 1e-3))
     test_fail ("tau = 0: b/a - 1 = %g, expected the tilt of chi c_12", ts);
