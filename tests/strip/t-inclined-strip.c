@@ -10,7 +10,10 @@
    3. thick strips: at h = 100a b/a and P_2 are (1.4)'s (its collocation
       and final state, in MPFR) within the size of the symmetric case's
       own strip-vs-(1.4) difference at that h, measured at L = 0; the
-      first term both models share is the O(a/h) one of chi c_12;
+      first term both models share is the O(a/h) one of chi c_12; and
+      their differences from the O((a/h)^2) model's (in MPFR) fall as
+      (a/h)^3 between h = 100a and 30a: the strip's terms through
+      (a/h)^2 are the model's;
    4. tau = 0 (nu = 1/2): b != a, as on (1.4) and for the same reason:
       chi c_12 stays finite as nu -> 1/2 (docs/math.md), so the shear
       tilts the contact; b/a - 1 is (1.4)'s to O(a/h) of itself;
@@ -160,6 +163,28 @@ check_thick (void)
     test_fail ("h = 100a: the symmetric strip-vs-(1.4) difference %g", scale);
   near ("h = 100a: b against (1.4)'s", atof (s.b), atof (p.b), scale);
   near ("h = 100a: P2 against (1.4)'s", atof (s.P2), atof (p.P2), scale);
+  {
+    /* against the O((a/h)^2) model (MPFR, its b_j terms from the
+       kernels' z^2 terms): the differences fall as (a/h)^3, so the
+       strip's O((a/h)^2) terms, the tangential punch's r_1 among them,
+       are the model's (measured: b 0.1610 and 0.1606 (a/h)^3, P2 0.206
+       and 0.218 (a/h)^3 at h = 100a and 30a) */
+    adh_strip *o = test_strip ("1/3", "1", "100", "1", "order2");
+    adh_strip *o30 = test_strip ("1/3", "1", "30", "1", "order2");
+    adh_strip *s30 = test_strip ("1/3", "1", "30", "1", "strip");
+    incl q = inclined (o, "3/10", "1", 12), q30 = inclined (o30, "3/10", "1", 12);
+    incl t = inclined (st, "3/10", "1", 12), t30 = inclined (s30, "3/10", "1",
+                                                           12);
+    double cb = (atof (q.b) - atof (t.b)) * 1e6;
+    double cb30 = (atof (q30.b) - atof (t30.b)) * 27000;
+    double cp = (atof (q.P2) / atof (t.P2) - 1) * 1e6;
+    double cp30 = (atof (q30.P2) / atof (t30.P2) - 1) * 27000;
+    near ("b: the O((a/h)^2) model's difference over (a/h)^3", cb, cb30, 0.05);
+    near ("P2: the O((a/h)^2) model's difference over (a/h)^3", cp, cp30, 0.1);
+    adh_strip_free (o);
+    adh_strip_free (o30);
+    adh_strip_free (s30);
+  }
   adh_strip_free (st);
   adh_strip_free (pa);
 }
