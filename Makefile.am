@@ -52,7 +52,7 @@ STRIP_SOURCES = src/strip/impl.h src/strip/balls.c src/strip/ts-nodes.c src/stri
 SOLVER_SOURCES = src/solver/impl.h src/solver/solver.c \
   src/solver/solver-punch.c src/solver/solver-kernel.c \
   src/solver/solver-api.c src/solver/solver-stress.c \
-  src/solver/solver-approach.c
+  src/solver/solver-approach.c src/solver/solver-inclined.c
 # Every object goes into one convenience library; the installed library
 # is made of it and exports the public API alone (adh_*; internals are
 # _adh_*, and tests/cli/t-symbols.sh compares the exports with the
@@ -146,8 +146,10 @@ tests_strip_t_approach_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-ref
 tests_strip_t_ref_LDADD = $(TESTLIBS)
 check_PROGRAMS += tests/strip/t-inclined tests/strip/t-ref-inclined \
-  tests/strip/t-stress-inclined tests/strip/t-inclined-law
+  tests/strip/t-stress-inclined tests/strip/t-inclined-law \
+  tests/strip/t-inclined-strip
 tests_strip_t_inclined_LDADD = $(TESTLIBS)
+tests_strip_t_inclined_strip_LDADD = $(TESTLIBS)
 tests_strip_t_stress_inclined_LDADD = $(TESTLIBS)
 tests_strip_t_inclined_law_LDADD = $(TESTLIBS)
 tests_strip_t_ref_inclined_LDADD = $(TESTLIBS)

@@ -104,6 +104,14 @@ void _adh_sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho,
 void _adh_sv_kernel_eval_int (sv_real *R2, sv_real *P, const sv_kernel *k,
                               sv_real z);
 
+/* Gaussian elimination with partial pivoting of A (n x n, row-major,
+   destroyed) x = b, x into b: ADH_OK, or ADH_EPREC for a zero pivot. */
+int _adh_sv_solve_dense (sv_real *A, sv_real *b, int n);
+
+/* G = P_2/(m a^2/(2R)) = 2 int_0^1 w(c) dc for w = (m/R) c sum_j W_j
+   T_j(2c - 1) (a = 1). */
+sv_real _adh_sv_G_of (const sv_real *W, int J);
+
 /* Gauss-Legendre nodes and weights on [-1, 1], n <= 64. */
 void _adh_sv_gauss_legendre (sv_real *x, sv_real *w, int n);
 
@@ -132,6 +140,15 @@ typedef struct
   sv_real *eps, *bw;     /* eps nodes, barycentric weights */
   sv_real *beta;         /* beta[m (N+1) + n]: the solution at eps_m */
   sv_cplx a0;            /* i/(2 delta_0): the half-plane traction's factor */
+  sv_cplx a0t;           /* 1/(2 delta_0): the same under a tangential load */
+  sv_real emax;          /* the eps nodes span [0, emax] */
+  int tang;              /* the tangential family too (betat) */
+  sv_real *betat;        /* its solution, as beta, b_n = beta_n or -i beta_n */
+  sv_cplx *mix;          /* _adh_sv_punch_mix_prepare's: the tangential
+                            phi, then the A and B nodes' sums */
+  sv_real *brt;          /* the tangential br */
+  sv_cplx ps1[2];        /* phi(1) - a_0 of either family */
+  sv_real mix_c;         /* the half-width prepared */
   sv_cplx *b;            /* scratch of _adh_sv_punch_kernel: N + 1 */
   sv_real *br;           /* real scratch of _adh_sv_punch_kernel: N + 1 */
   sv_real *bf;           /* scratch of _adh_sv_punch_phi: M + 1 */
@@ -139,11 +156,23 @@ typedef struct
 
 int _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
                    sv_real eta, const sv_disc *d);
+/* The family for the inclined load: eps nodes on [0, emax] (the
+   increments' half-widths reach (a + b)/2), and beside the unit normal
+   load the unit tangential one (int Q = 1, q_1 even, q_2 odd). */
+int _adh_sv_punch_init_incl (sv_punch *p, const sv_mat *sm,
+                             const sv_kernel *k, sv_real eta, sv_real emax,
+                             const sv_disc *d);
 void _adh_sv_punch_clear (sv_punch *p);
 /* m dv'/dP_2 at x from the increment of half-width c < x (a = 1), with
    xmc = x - c given accurately: the kernel of the Volterra equation.
    Uses p's scratch (one thread per sv_punch). */
 sv_real _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc);
+/* The inclined load's kernel: m dv'/dP_2 at X = c + xmc > c from the
+   increment of half-width c centred at 0 carrying (L + i) dP_2 (needs
+   _adh_sv_punch_init_incl): prepare at c (uses p's scratch), then
+   evaluate at any xmc and L. */
+void _adh_sv_punch_mix_prepare (sv_punch *p, sv_real c);
+sv_real _adh_sv_punch_mix_eval (const sv_punch *p, sv_real xmc, sv_real L);
 
 /* One discretisation's solution (solver.c): the kernels, the punch
    family and w(c) = (m/R) c sum_j W[j] T_j(2c - 1) (a = 1), kept for the
