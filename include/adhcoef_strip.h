@@ -411,9 +411,11 @@ int adh_strip_check_stress (const adh_strip *s, const mpq_t a, long points,
    contact until the point entered) and the solution formula (2.6) on
    [-a, b] with phi' from the final state's stuck slopes (the
    half-plane: the closed form and its final state), each by a rule at
-   two steps.  On each call: int q_2 = P_2, int q_1 = L P_2, and the
-   superposed normal slope is the stuck one, x/R.  Models, ranges and
-   statuses as adh_strip_inclined; ADH_ELIMIT for n outside
+   two steps; the O((a/h)^2) model (no final state): the superposition
+   at the increments' two discretisations.  On each call: int q_2 = P_2,
+   int q_1 = L P_2, and the superposed normal slope is the stuck one,
+   x/R.  Models, ranges and statuses as adh_strip_inclined (ADH_ERANGE
+   for the strip: not yet); ADH_ELIMIT for n outside
    1..ADH_STRIP_POINTS_LIMIT or digits outside
    1..ADH_STRIP_STRESS_DIGITS_LIMIT, or more digits than the routes
    confirm (res->digits says how many). */

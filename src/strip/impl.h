@@ -293,14 +293,21 @@ int _adh_incl_colloc (mpfr_t beta1, mpfr_t G, const mpfr_t tau,
 /* The solution kept for the stresses (inclined-api.c): the degrees N1
    (the increments) and N2 (the final state) and the coefficients in
    double, final = 0 where the final state found none; N1 = N2 = 0 for
-   the half-plane, whose state is hp = (beta, G, k_+, k_-). */
+   the half-plane, whose state is hp = (beta, G, k_+, k_-).  For the
+   O((a/h)^2) model (o2) fin holds the increments at N2 (V then beta),
+   and e1, e2 its beta_1 A^2, beta_2 A^2. */
 typedef struct
 {
   long N1, N2;
   double *inc, *fin;
-  int final;
-  double tau, eps, hp[4];
+  int final, o2;
+  double tau, eps, hp[4], e1, e2;
 } adh_incl_keep;
+/* The O((a/h)^2) increments' bracket p0 + p1 u + p2 u^2 (u = x/A) of the
+   increment at time s with beta(s) = bs (inclined.c, bracket2, at 64
+   bits): p[0..5] = re, im of p0, p1, p2. */
+int _adh_incl_bracket2 (double *p, double s, double bs, double tau, double L,
+                        double eps, double e1, double e2);
 void _adh_incl_keep_clear (adh_incl_keep *k);
 /* adh_strip_inclined, keeping the solution (keep may be NULL; zeroed by
    the caller, cleared by _adh_incl_keep_clear). */

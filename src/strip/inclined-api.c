@@ -372,15 +372,21 @@ paper (adh_ball *beta, adh_ball *G, adh_ball *P1s, long *degree, int *reach,
                       NULL);
       if (st == ADH_EPREC)
         {
-          /* (the stresses then have the increments alone: fin unset) */
+          /* (1.4)'s stresses then have the increments alone (fin
+             unset); the O((a/h)^2) model's keep these, its second
+             discretisation */
           *routes2 = 0;
-          st = colloc_law (b2, G2, Q2, NULL, tau, L, eps, hp,
-                           ADH_INCL_INCREMENTS, N2, steps * 1.25 + 2, p1 + 32,
-                           law, o2 ? (const mpfr_t *) eb : NULL);
+          st = colloc_law (b2, G2, Q2, keep && o2 ? keep->fin : NULL, tau,
+                           L, eps, hp, ADH_INCL_INCREMENTS, N2,
+                           steps * 1.25 + 2, p1 + 32, law,
+                           o2 ? (const mpfr_t *) eb : NULL);
         }
       if (keep)
         {
           keep->final = *routes2;
+          keep->o2 = o2;
+          keep->e1 = o2 ? mpfr_get_d (eb[0], MPFR_RNDN) : 0;
+          keep->e2 = o2 ? mpfr_get_d (eb[1], MPFR_RNDN) : 0;
           keep->eps = mpfr_get_d (eps, MPFR_RNDN);
           keep->tau = mpfr_get_d (tau, MPFR_RNDN);
           memcpy (keep->hp, hp, sizeof keep->hp);

@@ -68,7 +68,12 @@ typedef struct
   double y, ym, w;   /* node, 1 - node, weight at the fine step */
 } node;
 
-typedef struct
+/* The O((a/h)^2) bracket's p0, p1, p2 (re, im) as Chebyshev sums in the
+   time s on [0, 1] of BR_N terms, checked between their nodes. */
+#define BR_N 40
+
+typedef struct istate istate;
+struct istate
 {
   double tau, L, eps, T, beta1;
   long N1, N2;
@@ -77,7 +82,10 @@ typedef struct
   double hp[4];
   int phi_b;                       /* route A takes Phi from route B */
   node r[2 * RULE_K + 1];
-} istate;
+  int o2;                          /* the O((a/h)^2) model: its bracket */
+  double e1, e2, pc[6][BR_N];
+  const istate *alt;               /* o2: the other discretisation, route A */
+};
 
 static void
 rule (node *r)
@@ -171,10 +179,18 @@ weight (double tau, double da, double db)
 }
 
 /* The increments' bracket 1 + eps tau s (1 + beta)/2 - i eps (u - s (beta
-   - 1)/2). */
+   - 1)/2); the O((a/h)^2) model's p0 + p1 u + p2 u^2 (inclined.c). */
 static double complex
 bracket (const istate *q, double s, double b, double u)
 {
+  if (q->o2)
+    {
+      double complex p[3];
+      for (int k = 0; k < 3; k++)
+        p[k] = cheb (q->pc[2 * k], BR_N, s, s, NULL, NULL)
+          + I * cheb (q->pc[2 * k + 1], BR_N, s, s, NULL, NULL);
+      return p[0] + u * (p[1] + u * p[2]);
+    }
   return 1 + q->eps * q->tau * s * (1 + b) / 2
     - I * q->eps * (u - s * (b - 1) / 2);
 }
@@ -421,6 +437,47 @@ check_rule (double *u, double *w, double beta1)
     }
 }
 
+/* The O((a/h)^2) bracket's Chebyshev sums from its values at BR_N
+   Chebyshev points of [0, 1], and their check at the BR_N + 1 points
+   between (the ends included): ADH_EPREC if the sums miss the bracket
+   by more than 1e-14 of its size there. */
+static int
+bracket_table (istate *q)
+{
+  double f[BR_N][6], big = 0, miss = 0;
+  for (int j = 0; j < BR_N; j++)
+    {
+      double s = (1 + cos (ADH_PI * (j + 0.5) / BR_N)) / 2;
+      int st = _adh_incl_bracket2 (f[j], s, beta_at (q, q->B, q->N1, s),
+                                   q->tau, q->L, q->eps, q->e1, q->e2);
+      if (st != ADH_OK)
+        return st;
+    }
+  for (int m = 0; m < 6; m++)
+    for (int k = 0; k < BR_N; k++)
+      {
+        double c = 0;
+        for (int j = 0; j < BR_N; j++)
+          c += f[j][m] * cos (ADH_PI * k * (j + 0.5) / BR_N);
+        q->pc[m][k] = (k ? 2.0 : 1.0) * c / BR_N;
+      }
+  for (int j = 0; j <= BR_N; j++)
+    {
+      double s = (1 + cos (ADH_PI * j / BR_N)) / 2, p[6];
+      int st = _adh_incl_bracket2 (p, s, beta_at (q, q->B, q->N1, s),
+                                   q->tau, q->L, q->eps, q->e1, q->e2);
+      if (st != ADH_OK)
+        return st;
+      for (int m = 0; m < 6; m++)
+        {
+          big = fmax (big, fabs (p[m]));
+          miss = fmax (miss, fabs (p[m] - cheb (q->pc[m], BR_N, s, s, NULL,
+                                                NULL)));
+        }
+    }
+  return miss <= 1e-14 * big ? ADH_OK : ADH_EPREC;
+}
+
 /* The state of the stresses from the kept solution. */
 static void
 state_of (istate *q, const adh_incl_keep *k, double L)
@@ -442,6 +499,28 @@ state_of (istate *q, const adh_incl_keep *k, double L)
   rule (q->r);
 }
 
+/* The O((a/h)^2) model's two states, each the increments of one
+   discretisation with its bracket (q at N1, q2 at N2): q->alt = q2 takes
+   route A's place. */
+static int
+state_o2 (istate *q, istate *q2, const adh_incl_keep *k, double L)
+{
+  int st;
+  state_of (q, k, L);
+  q->Kp = q->Km = q->BF = NULL;
+  q->phi_b = 0;
+  q->o2 = 1, q->e1 = k->e1, q->e2 = k->e2;
+  *q2 = *q;
+  q2->N1 = k->N2;
+  q2->V = k->fin, q2->B = k->fin + k->N2;
+  q2->beta1 = beta_at (q2, q2->B, q2->N1, 1);
+  q2->N2 = 0;
+  q->alt = q2;
+  if ((st = bracket_table (q)) != ADH_OK)
+    return st;
+  return bracket_table (q2);
+}
+
 /* u on [-1, beta1] of the grid's v in [-1, 1] */
 static double
 at (double v, double beta1)
@@ -456,10 +535,10 @@ check_args (const adh_strip *s, const mpq_t L, const mpq_t a, int digits)
   int st = adh_strip_check_inclined (s, L, a, 1);
   if (st != ADH_OK)
     return st;
-  if (s->model == ADH_STRIP_ORDER2 || s->model == ADH_STRIP_STRIP)
+  if (s->model == ADH_STRIP_STRIP)
     return _adh_fail (ADH_ERANGE,
-                      "the inclined stresses: solved for the half-plane "
-                      "and (1.4), not yet for %s",
+                      "the inclined stresses: solved for the half-plane, "
+                      "(1.4) and the O((a/h)^2) model, not yet for %s",
                       _adh_strip_model_words (s->model));
   if (digits < 1 || digits > ADH_STRIP_STRESS_DIGITS_LIMIT)
     return _adh_fail (ADH_ELIMIT, "digits: %d is beyond the limit of the "
@@ -489,6 +568,15 @@ evaluate (ipoint *p, const istate *q, double uB, double uA, double beta1A)
 {
   p->u = uB;
   route_superposition (p->QB, p->FB, q, uB);
+  if (q->alt)
+    {
+      /* the O((a/h)^2) model: the superposition of the other
+         discretisation in route A's place */
+      double complex F[2];
+      route_superposition (p->QA, F, q->alt, uA);
+      p->FA = F[0];
+      return;
+    }
   route_formula (p->QA, q, uA, beta1A);
   p->FA = F_final (q, uA);
 }
@@ -559,7 +647,7 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
   adh_strip_result dummy, r;
   adh_incl_keep keep;
   adh_ball b, P1, P2;
-  istate *q = NULL;
+  istate *q = NULL, *q2 = NULL;
   ipoint *pt = NULL;
   double rw[CHECK_N], ru[CHECK_N], E = 0, Ep = 0, Eint = 0, slip = 0,
     beta1A, G;
@@ -590,13 +678,28 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
                     _adh_strip_where (w, sizeof w, s, a), r.digits,
                     r.digits > 1 ? "ask for fewer digits" : "no digit stands");
   q = malloc (sizeof *q);
+  q2 = malloc (sizeof *q2);
   pt = malloc ((size_t) (n + CHECK_N) * sizeof *pt);
-  if (st == ADH_OK && (q == NULL || pt == NULL))
+  if (st == ADH_OK && (q == NULL || q2 == NULL || pt == NULL))
     st = _adh_fail (ADH_ENOMEM, "stress: out of memory");
   if (st != ADH_OK)
     goto out;
-  state_of (q, &keep, mpq_get_d (L));
-  beta1A = q->BF ? beta_at (q, q->BF, q->N2, 1) : q->beta1;
+  if (keep.o2)
+    {
+      if ((st = state_o2 (q, q2, &keep, mpq_get_d (L))) != ADH_OK)
+        {
+          st = _adh_fail (st, "the inclined stresses at %s: the "
+                          "O((a/h)^2) bracket is not resolved in double",
+                          _adh_strip_where (w, sizeof w, s, a));
+          goto out;
+        }
+      beta1A = q2->beta1;
+    }
+  else
+    {
+      state_of (q, &keep, mpq_get_d (L));
+      beta1A = q->BF ? beta_at (q, q->BF, q->N2, 1) : q->beta1;
+    }
   {
     /* G = P_2/(m a^2/(2R)): the scale from the exact inputs */
     adh_ball f;
@@ -612,7 +715,7 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
      basis says so) */
   st = errors (&res->digits, &E, &Ep, &Eint, &slip, pt, q, u, n, ru, rw,
                beta1A, digits);
-  if (st == ADH_OK && res->digits < digits && !q->phi_b
+  if (st == ADH_OK && res->digits < digits && !q->phi_b && !q->alt
       && routes_limit (pt, n, E))
     {
       q->phi_b = 1;
@@ -635,8 +738,10 @@ adh_strip_stress_inclined (double *X, double *Q1, double *Q2, double *Phi,
   if (q->BF)
     res->routes |= ADH_STRIP_ROUTE_FINAL_STATE;
   /* with Phi from route B the formula checks the tractions, not the
-     solution: two discretisations of one solution */
-  res->basis = q->phi_b ? ADH_STRIP_DISCRETISATIONS : ADH_STRIP_ROUTES;
+     solution: two discretisations of one solution (and the O((a/h)^2)
+     model's two are the superposition's alone) */
+  res->basis = q->phi_b || q->alt ? ADH_STRIP_DISCRETISATIONS
+    : ADH_STRIP_ROUTES;
   res->degree = r.degree;
   if (res->digits < digits)
     {
@@ -706,6 +811,7 @@ out:
   adh_ball_clear (&P1);
   adh_ball_clear (&P2);
   free (q);
+  free (q2);
   free (pt);
   return st;
 }

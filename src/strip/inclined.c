@@ -842,6 +842,37 @@ bracket2_d (scratch *w, const colloc *c, jac_node *n, double t, double u)
     }
 }
 
+int
+_adh_incl_bracket2 (double *p, double s, double bs, double tau, double L,
+                    double eps, double e1, double e2)
+{
+  colloc c;
+  scratch w;
+  if (scratch_init (&w, 1, JAC_PREC) != ADH_OK)
+    return ADH_ENOMEM;
+  mpfr_inits2 (JAC_PREC, c.tau, c.eps, c.e1, c.e2, (mpfr_ptr) 0);
+  mpfr_set_d (c.tau, tau, MPFR_RNDN);
+  mpfr_set_d (c.eps, eps, MPFR_RNDN);
+  mpfr_set_d (c.e1, e1, MPFR_RNDN);
+  mpfr_set_d (c.e2, e2, MPFR_RNDN);
+  moments_of_tau (&c, JAC_PREC);
+  mpfr_set_d (w.s, s, MPFR_RNDN);
+  mpfr_set_d (w.bs, bs, MPFR_RNDN);
+  mpfr_set_d (w.ell, L, MPFR_RNDN);
+  bracket2 (&w, &c);
+  for (int k = 0; k < 2; k++)
+    {
+      p[k] = mpfr_get_d (w.o[O2_P0 + k], MPFR_RNDN);
+      p[2 + k] = mpfr_get_d (w.o[O2_P1 + k], MPFR_RNDN);
+      p[4 + k] = mpfr_get_d (w.o[O2_P2 + k], MPFR_RNDN);
+    }
+  for (int k = 0; k < 6; k++)
+    mpfr_clear (c.ab[k]);
+  mpfr_clears (c.tau, c.eps, c.e1, c.e2, (mpfr_ptr) 0);
+  scratch_clear (&w, 1);
+  return ADH_OK;
+}
+
 /* F = the residuals of (R) (rows 0..N-1) and (L) (rows N..2N-1) at c->x;
    J (2N x 2N, row-major, may be NULL) their Jacobian in double. */
 static int

@@ -4,7 +4,8 @@
 # E and the lengths, the half-plane's mirror b(L) b(-L) = a^2), L = 0 is
 # the symmetric load, and bad requests get one line and exit 2.
 # The digits themselves are checked in tests/strip/t-inclined.
-# load --order 2 --shear 0 is the O((a/h)^2) model's symmetric load.
+# load --order 2 --shear 0 is the O((a/h)^2) model's symmetric load, and
+# stress --order 2 --shear 0 its symmetric stresses.
 # stress --shear: the first row at x = -a, the last at x = b (load's b),
 # zero stresses there, the scaling q ~ E a/R, x ~ a, phi ~ a/R, and the
 # refusals; its digits are checked in tests/strip/t-stress-inclined.
@@ -106,6 +107,17 @@ run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --order 2 --digits 12
 grep -F 'collocation,two discretisations' "$T/o2" >/dev/null || bad "--order 2 --shear: basis is not two discretisations"
 verdict "load --order 2 --shear 0 is the O((a/h)^2) model's symmetric load"
 
+# stress --order 2 --shear 0: the O((a/h)^2) model's superposition at two
+# discretisations gives its symmetric stresses (the series' psi in
+# (2.6)) on every printed digit, at a/h = 1/2 where they differ from
+# (1.4)'s in the third
+run stress --nu 0 --E 1 --h 2 --R 1 --a 1 --order 2 --shear 0 --points 9 --digits 8
+expect_rc 0
+cut -d, -f1-3 "$T/out" >"$T/o2s"
+run stress --nu 0 --E 1 --h 2 --R 1 --a 1 --order 2 --points 9 --digits 8
+cut -d, -f1-3 "$T/out" | cmp -s - "$T/o2s" || bad "stress --order 2 --shear 0 differs from stress --order 2: $(cut -d, -f1-3 "$T/out" | diff - "$T/o2s" | head -n 2 | tr '\n' ';')"
+verdict "stress --order 2 --shear 0 is the O((a/h)^2) model's symmetric stresses"
+
 # the strip: --shear 0 is the symmetric strip's load (its own solver's
 # Volterra equation), and the mirror (-L at a' = b) gives b' = a, the same P2
 run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --shear 0 --digits 15
@@ -146,7 +158,6 @@ refuse "digits" load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --digits 51
 
 refuse "beyond the range" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 31/100
 refuse "not yet for the strip" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --model strip
-refuse "not yet for the O((a/h)^2) model" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --order 2
 refuse "--slope goes with --shear" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --slope
 refuse "digits" stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --shear 1/10 --digits 13
 

@@ -152,13 +152,17 @@ tau_of (adh_strip *s)
   return t;
 }
 
-/* (3) and (4) for one case */
+/* (3) and (4) for one case of model (NULL: (1.4), or the half-plane
+   without h); (3) is (1.4)'s operator, so the O((a/h)^2) model has (4)
+   alone */
 static void
-check_case (const char *nu, const char *h, const char *Ls, const char *as)
+check_case (const char *nu, const char *h, const char *Ls, const char *as,
+            const char *model)
 {
   static const double v0s[] = { -0.7, -0.2, 0.35, 0.8 };
   enum { P = 4 };
-  adh_strip *s = test_strip (nu, "1", h, "1", h ? "paper" : "halfplane");
+  adh_strip *s = test_strip (nu, "1", h, "1",
+                             model ? model : h ? "paper" : "halfplane");
   mpq_t L, a;
   double beta1, G, eps, tau, chi, vz, qmax = 0;
   double *w;
@@ -212,7 +216,7 @@ check_case (const char *nu, const char *h, const char *Ls, const char *as)
   }
 
   /* (3) (1.4) at the interior points */
-  for (int i = 0; i < P; i++)
+  for (int i = 0; i < P && !model; i++)
     {
       double complex Qu = g.Q1[i] + I * g.Q2[i], pv = 0, lhs, F;
       double u = g.X[i];
@@ -289,11 +293,13 @@ check_hertz (void)
   mpq_clears (L, a, (mpq_ptr) 0);
 }
 
-/* (2) L = 0 against the symmetric stresses */
+/* (2) L = 0 against the symmetric stresses (model NULL: (1.4), or the
+   half-plane without h) */
 static void
-check_symmetric (const char *h)
+check_symmetric (const char *nu, const char *h, const char *model)
 {
-  adh_strip *s = test_strip ("1/3", "1", h, "1", h ? "paper" : "halfplane");
+  adh_strip *s = test_strip (nu, "1", h, "1",
+                             model ? model : h ? "paper" : "halfplane");
   mpq_t L, a;
   double Q1[11], Q2[11];
   int d1[11], d2[11];
@@ -320,10 +326,17 @@ int
 main (void)
 {
   check_hertz ();
-  check_symmetric (NULL);
-  check_symmetric ("10");
-  check_case ("1/3", NULL, "3/10", "1");
-  check_case ("1/3", "10", "3/10", "1");
-  check_case ("0", "4", "-1/10", "1");
+  check_symmetric ("1/3", NULL, NULL);
+  check_symmetric ("1/3", "10", NULL);
+  /* the O((a/h)^2) model's (its two discretisations of the
+     superposition) against its symmetric stresses (the series' psi in
+     (2.6)), at h = 10a and at a/h = 1/2, where its q_2(0) = 0.75587
+     differs from (1.4)'s in the third digit */
+  check_symmetric ("1/3", "10", "order2");
+  check_symmetric ("0", "2", "order2");
+  check_case ("1/3", NULL, "3/10", "1", NULL);
+  check_case ("1/3", "10", "3/10", "1", NULL);
+  check_case ("0", "4", "-1/10", "1", NULL);
+  check_case ("1/3", "10", "3/10", "1", "order2");
   return test_exit ();
 }
