@@ -35,7 +35,7 @@ LC_ALL=C
 export LC_ALL
 
 tree=$(mktemp) || exit 1
-trap 'rm -f "$tree"' 0
+trap 'rm -f "$tree" "$tree.left"' 0
 # the source tree's files (a distribution has no git: find)
 find . -path ./.git -prune -o -type f -print | sed 's|^\./||' > "$tree"
 
@@ -43,24 +43,51 @@ find . -path ./.git -prune -o -type f -print | sed 's|^\./||' > "$tree"
 built='src/adhcoef src/libadhcoef.la src/libadhcoef-objs.la tests/libtests.la
 src/emit/eval-kernel.c doc/x.1'   # doc/x.1: a scratch file of t-licence.sh
 
-scanned=0
+# The files scanned, and in one grep the paths each names (FILE:PATH;
+# neither a path nor the character before it holds a colon).  One awk
+# then drops, for each file's distinct paths, those that exist as
+# strings: a build product above, src/.libs, a path through "..", a
+# placeholder in upper case (bench/NAME, gen/adh_nu_NU.h), and a path
+# that a line of the tree starts with ("grep ^PATH": PATH as a basic
+# regular expression, whose "." is any character and "+" itself -- so
+# also the program built from PATH.c); the shell asks the build tree only
+# about the few left.  (Each test a process per path took seconds.)
+# shellcheck disable=SC2046
+set -- $(grep -E '\.(c|h|md|sh|py|am|ac|in|1|toml)$|^bootstrap$|^\.ci/run$|^tools/' "$tree" \
+           | grep -vE '^(gen|data)/|\.(o|lo)$|/\.deps/|/\.libs/|^(config\.h\.in|aclocal\.m4|Makefile\.in|configure)$|/Makefile\.in$|^build-aux/|^m4/|^autom4te|^adhcoef-[0-9]')
+scanned=$#
 bad=0
-for f in $(grep -E '\.(c|h|md|sh|py|am|ac|in|1|toml)$|^bootstrap$|^\.ci/run$|^tools/' "$tree" \
-             | grep -vE '^(gen|data)/|\.(o|lo)$|/\.deps/|/\.libs/|^(config\.h\.in|aclocal\.m4|Makefile\.in|configure)$|/Makefile\.in$|^build-aux/|^m4/|^autom4te|^adhcoef-[0-9]'); do
-  scanned=$((scanned + 1))
-  for p in $(grep -oE '(^|[^A-Za-z0-9_./:-])(src|include|tests|docs|gen|data|bench|python|tools|doc)/[A-Za-z0-9_./+-]*[A-Za-z0-9_]' "$f" \
-               | sed -E 's/^[^a-z]//' | sort -u); do
-    case " $(echo $built) " in *" $p "*) continue ;; esac
-    case $p in src/.libs* | */../*) continue ;; esac
-    # placeholders in upper case: bench/NAME, gen/adh_nu_NU.h
-    case $p in *[A-Z][A-Z]*) echo "$p" | grep -qE '(^|[/_])[A-Z]{2,}(\.|$|/)' && continue ;; esac
-    grep -qx -e "$p" -e "$p.c" "$tree" && continue
+if [ "$scanned" -gt 0 ]; then
+  grep -oHE '(^|[^A-Za-z0-9_./:-])(src|include|tests|docs|gen|data|bench|python|tools|doc)/[A-Za-z0-9_./+-]*[A-Za-z0-9_]' "$@" \
+    | awk -v built="$built" -v tree="$tree" '
+      BEGIN {
+        nb = split(built, b, /[ \t\n]+/)
+        for (i = 1; i <= nb; i++) if (b[i] != "") isbuilt[b[i]] = 1
+        while ((getline l < tree) > 0) { nt++; t[nt] = l; intree[l] = 1 }
+      }
+      {
+        match($0, /:[^:]*$/)
+        f = substr($0, 1, RSTART - 1)
+        p = substr($0, RSTART + 1)
+        sub(/^[^a-z]/, "", p)
+        if ((f, p) in seen) next
+        seen[f, p] = 1
+        if (p in isbuilt) next
+        if (p ~ /^src\/\.libs/ || p ~ /\/\.\.\//) next
+        if (p ~ /[A-Z][A-Z]/ && p ~ /(^|[\/_])[A-Z][A-Z]+(\.|$|\/)/) next
+        if (p in intree) next
+        re = p
+        gsub(/\+/, "[+]", re)
+        re = "^" re
+        for (i = 1; i <= nt; i++) if (t[i] ~ re) next
+        print f, p
+      }' > "$tree.left"
+  while read -r f p; do
     [ -e "$build/$p" ] && continue     # a program or file the build made
-    grep -q "^$p" "$tree" && continue
     echo "FAIL $f names $p, which is not in the tree"
     bad=$((bad + 1))
-  done
-done
+  done < "$tree.left"
+fi
 echo "t-paths.sh: $scanned files scanned, $bad missing paths"
 [ "$scanned" -gt 100 ] || { echo "FAIL too few files scanned ($scanned)"; exit 1; }
 [ "$bad" -eq 0 ]
