@@ -34,10 +34,16 @@ py=${PYTHON:-python3}
 if [ "$py" = : ] || ! command -v "$py" >/dev/null 2>&1; then
   echo "skip t-progress.sh: no Python 3"; exit 77
 fi
+# the interpreter itself, found once (a version manager's shim, as
+# pyenv's, starts several shells for every call of run_pty's)
+py=$("$py" -c 'import sys; print(sys.executable or "")' 2>/dev/null | grep . || echo "$py")
 T=$(mktemp -d "${TMPDIR:-/tmp}/t-progress.XXXXXX") || exit 1
 trap 'rm -rf "$T"' 0
 fail=0
-args="values --nu 3/10 --nmax 150000 --digits 20"
+# N = 1e5, the least N that auto mode counts as a long run (values.c:
+# nmax >= 100000); the last row always draws the line, so no N above
+# the rule's is needed for it to appear
+args="values --nu 3/10 --nmax 100000 --digits 20"
 # run_pty OUT CAPTURE ARGS...: stderr on a pty, stdout to the file OUT or,
 # with OUT = -, to the same pty (a person at a terminal); everything the
 # terminal shows in CAPTURE
@@ -74,7 +80,7 @@ PY
 [ -s "$T/pipe.err" ] && { echo "FAIL stderr in a pipe got progress"; fail=1; }
 # shellcheck disable=SC2086
 if run_pty "$T/tty.csv" "$T/tty.err" $args; then
-  if ! grep -q 'adhcoef values: [0-9]*/150000 rows ([0-9]*%), .* rows/s' "$T/tty.err"; then
+  if ! grep -q 'adhcoef values: [0-9]*/100000 rows ([0-9]*%), .* rows/s' "$T/tty.err"; then
     echo "FAIL no progress line on the terminal: $(head -c 300 "$T/tty.err" | od -c | head -5)"; fail=1
   fi
   if ! tail -c 8 "$T/tty.err" | od -c | grep -q '\\r'; then
@@ -88,7 +94,7 @@ cmp -s "$T/ref.csv" "$T/tty.csv" || { echo "FAIL the table differs with progress
 # shown (the rule looks at the output, not at standard output).
 # shellcheck disable=SC2086
 if run_pty - "$T/o.tty" $args -o "$T/o.csv"; then
-  grep -q 'adhcoef values: [0-9]*/150000 rows' "$T/o.tty" \
+  grep -q 'adhcoef values: [0-9]*/100000 rows' "$T/o.tty" \
     || { echo "FAIL -o FILE at a terminal shows no progress"; fail=1; }
   cmp -s "$T/ref.csv" "$T/o.csv" || { echo "FAIL the -o table differs"; fail=1; }
 else
