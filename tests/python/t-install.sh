@@ -44,6 +44,12 @@ if [ "$py" = : ] || ! command -v "$py" >/dev/null 2>&1 || [ ! -f "$so" ]; then
   echo "skip t-install.sh: no Python 3 or no shared library"
   exit 77
 fi
+# real_py PROGRAM: the interpreter PROGRAM runs (PROGRAM if it does not
+# say): called through a version manager's shim, as pyenv's, every run
+# starts several shells first
+real_py () { "$1" -c 'import sys; print(sys.executable or "")' 2>/dev/null | grep . || echo "$1"; }
+py_cfg=$py
+py=$(real_py "$py")
 T=$(mktemp -d "${TMPDIR:-/tmp}/t-install.XXXXXX") || exit 1
 trap 'rm -rf "$T"' 0
 fail=0
@@ -94,9 +100,9 @@ else
 d = os.path.normpath(sys.argv[1])
 ds = [os.path.normpath(x) for x in site.getsitepackages() + sys.path if x]
 sys.exit(0 if d in ds else 1)' "$ADH_PYTHONDIR" ||
-      bad "$py does not read $ADH_PYTHONDIR, where make install put the package"
+      bad "$py_cfg ($py) does not read $ADH_PYTHONDIR, where make install put the package"
   else
-    echo "note: configure warned that $py reads no directory under $ADH_PREFIX: $ADH_PYTHONDIR needs PYTHONPATH"
+    echo "note: configure warned that $py_cfg reads no directory under $ADH_PREFIX: $ADH_PYTHONDIR needs PYTHONPATH"
   fi
   if out=$(cd "$T/clean" && PYTHONPATH=$T/root$ADH_PYTHONDIR \
              LD_LIBRARY_PATH=$T/root$ADH_LIBDIR "$py" "$T/use.py" "$ADH_PACKAGE_VERSION" 2>&1); then
@@ -132,11 +138,19 @@ fi
 
 # 3. pip, offline, from a copy (pip builds in the directory it installs
 # from), by the configured Python or else Debian's python3, whose pip,
-# setuptools and wheel ./bootstrap installs
+# setuptools and wheel ./bootstrap installs.  Each candidate is asked as
+# the interpreter it runs, once (python3 is often the configured one
+# again), setuptools and wheel first (the cheaper question, and what a
+# Python without ./bootstrap's packages lacks).
 pip_py=
+asked=
 for p in "$py" python3 /usr/bin/python3; do
-  if command -v "$p" >/dev/null 2>&1 && "$p" -m pip --version >/dev/null 2>&1 &&
-     "$p" -c 'import setuptools, wheel' 2>/dev/null; then
+  command -v "$p" >/dev/null 2>&1 || continue
+  [ "$p" = "$py" ] || p=$(real_py "$p")
+  case " $asked " in *" $p "*) continue ;; esac
+  asked="$asked $p"
+  if "$p" -c 'import setuptools, wheel' 2>/dev/null &&
+     "$p" -m pip --version >/dev/null 2>&1; then
     pip_py=$p
     break
   fi
