@@ -31,6 +31,9 @@ if [ "$py" = : ] || ! command -v "$py" >/dev/null 2>&1 || [ ! -f "$so" ]; then
   echo "skip t-python.sh: no Python 3 or no shared library"
   exit 77
 fi
+# the interpreter itself, found once: through a version manager's shim,
+# as pyenv's, each of the four runs below starts several shells first
+py=$("$py" -c 'import sys; print(sys.executable or "")' 2>/dev/null | grep . || echo "$py")
 ADHCOEF_LIBRARY=$so PYTHONPATH=$top_srcdir/python${PYTHONPATH:+:$PYTHONPATH} \
   PYTHONDONTWRITEBYTECODE=1
 export ADHCOEF_LIBRARY PYTHONPATH PYTHONDONTWRITEBYTECODE
