@@ -8,9 +8,10 @@
 # (ADHCOEF overrides it).  The consumer, tests/cli/header-consumer.c, is
 # compiled against each header with $CC (default: the configured
 # compiler, else cc) as C99 and with $CXX (default: the configured one,
-# else c++) as C++17, C++11 (which reads the decimal literals) and GNU
-# C++17, all with -Wall -Wextra -pedantic -Werror, and linked with the
-# built library.  Without a C++ compiler the C part still runs; the test
+# else c++) as C++11 (which reads the decimal literals), and the first
+# header, of all five types, also as C++17 and GNU C++17 (and one scaled
+# header as C++17), all with -Wall -Wextra -pedantic -Werror, and linked
+# with the built library.  Without a C++ compiler the C part still runs; the test
 # is skipped (77) only when nothing can be compiled and every other check
 # passed.
 #
@@ -139,6 +140,12 @@ for std in c++17 c++11 gnu++17; do
   fi
 done
 [ "$cxx_ok" -eq 1 ] || echo "note: no C++ compiler (CXX=$CXX): C++ checks skipped"
+# the strictest C++ that works, the one every header is compiled in (the
+# choice is explained where the headers after the first are consumed)
+CXX1=
+for std in c++11 c++17 gnu++17; do
+  case " $LANGS " in *" c++:$std "*) CXX1=c++:$std; break ;; esac
+done
 
 # scaled_flags HEADER PREFIX: -DSCALED_<table> for each scaled table.
 scaled_flags ()
@@ -160,11 +167,14 @@ mkdir "$T/pre"
 sed '/^#include HDR$/,$d' "$CONSUMER" >"$T/pre/pre.h"
 grep '^#include HDR$' "$CONSUMER" >/dev/null && use_pre=1 || use_pre=0
 # pre_flags LANG CC STD: sets pre_ to the -include flag for LANG (none
-# if the consumer has no `#include HDR` line to cut its head at)
+# if the consumer has no `#include HDR` line to cut its head at, or LANG
+# is neither C nor $CXX1: the other standards compile one or two headers,
+# and making the precompiled header costs more than it saves them)
 pre_flags ()
 {
   pre_=
   [ "$use_pre" -eq 1 ] || return 0
+  case $1 in c:*|"$CXX1") ;; *) return 0 ;; esac
   pd_=$T/pre/$(printf '%s' "$1" | tr ':+' '_p')
   if [ ! -d "$pd_" ]; then
     mkdir "$pd_"
@@ -260,10 +270,18 @@ KEEP_C=$T/vers
 consume "nu = 3/10, N = 64, all types" "$T/h1.h" adh '-DMAT_NU="3/10"' \
   "$ALL5 -DDIGITS=60 -DNMAX_EXPECT=64"
 KEEP_C=
-# the other headers without -std=gnu++17
+# The other headers in C99 and in one C++, the strictest that compiles
+# here (C++11 first).  C++11 must not see a hex literal (-pedantic
+# -Werror), so it checks each header's guard, and it alone reads the
+# decimal form beside every literal -- each header's own data, checked
+# against the library only there.  C++17 and GNU C++17 read the hex
+# literals, the same text C99 reads and checks for every header; what
+# they add is the language around them, the same generator's forms in
+# every header: h1.h above (all five types) in every standard, and s1.h
+# (every binary type, scaled) in C++17 too, carry it.
 CLANGS=
 for l in $LANGS; do
-  [ "$l" = c++:gnu++17 ] || CLANGS="$CLANGS $l"
+  case $l in c:*|"$CXX1") CLANGS="$CLANGS $l" ;; esac
 done
 
 for nu in 0 49/100; do
@@ -301,8 +319,12 @@ gen "$T/s1.h" --nu 499/1000 --nmax 2150 --type float,double,long-double,float128
 [ "$(scaled_flags "$T/s1.h" adh | wc -w)" -eq 15 ] \
   || bad "expected 15 scaled tables (A0, r, Aplus in five forms), found: $(scaled_flags "$T/s1.h" adh)"
 verdict "header --scaled: nu = 499/1000, N = 2150, every binary type scaled"
+# (and in C++17: the scaled forms of long double and binary128 in it)
+S1_CLANGS=$CLANGS
+case " $LANGS " in *" c++:c++17 "*) [ "$CXX1" = c++:c++17 ] || CLANGS="$CLANGS c++:c++17" ;; esac
 consume "nu = 499/1000, N = 2150, --scaled" "$T/s1.h" adh '-DMAT_NU="499/1000"' \
   "-DHAS_FLOAT -DHAS_DOUBLE -DHAS_LDOUBLE -DHAS_F128 -DNMAX_EXPECT=2150"
+CLANGS=$S1_CLANGS
 
 gen "$T/k.h" --kappa 7/3 --nmax 2 --type double,decimal --digits 10 --prefix Kap
 grep -F 'no entries for N = 2' "$T/k.h" >/dev/null || bad "no note of the empty r tables"
@@ -317,8 +339,9 @@ consume "nu = 1/4 plane stress, N = 9, prefix ps_" "$T/ps.h" ps_ \
 
 # The shipped headers: material, types and digits from their banners
 # (t-gen.sh checks that those are the commands `make gen` runs).  Their
-# values are checked in C and in the first C++ standard; every other
-# standard compiled the same generator's forms above, for the same types.
+# values are checked in C and in the strictest C++ (as the other headers
+# above: C++11, the decimal literals); every other standard compiled the
+# same generator's forms above, for the same types.
 SAVED_CLANGS=$CLANGS
 CLANGS=
 for l in $SAVED_CLANGS; do
