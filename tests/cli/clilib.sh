@@ -50,6 +50,25 @@ setup_program ()
   if command -v timeout >/dev/null 2>&1; then TIMEOUT="timeout $2"; else TIMEOUT=; fi
 }
 
+# have_python3: true if `python3` runs, with $PY3 the interpreter it
+# runs, found once: where `python3` is a version manager's shim (pyenv's
+# starts several shells a call) calling the interpreter itself saves that
+# on every call.  The same interpreter either way; if it does not name
+# itself, $PY3 is python3.  Call it in the test's own shell, not in
+# $(...), for the answer to be kept.
+have_python3 ()
+{
+  if [ -z "${py3_found_-}" ]; then
+    py3_found_=1
+    PY3=
+    if command -v python3 >/dev/null 2>&1; then
+      PY3=$(python3 -c 'import sys; print(sys.executable or "")' 2>/dev/null)
+      [ -n "$PY3" ] && [ -x "$PY3" ] || PY3=python3
+    fi
+  fi
+  [ -n "$PY3" ]
+}
+
 npass=0
 nfail=0
 nskip=0

@@ -68,8 +68,8 @@ expect_rc 0
 run load --nu 1/3 --E 1 --h 4 --R 1 --a 1/10:1:6 --plot "$T/c2.svg" --plot-kind curve
 cmp -s "$T/c1.svg" "$T/c2.svg" || bad "two runs differ"
 grep -F "load against approach" "$T/c1.svg" >/dev/null || bad "no title"
-if command -v python3 >/dev/null 2>&1; then
-  python3 -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$T/c1.svg" 2>/dev/null \
+if have_python3; then
+  "$PY3" -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$T/c1.svg" 2>/dev/null \
     || bad "not well-formed XML"
 fi
 no_tmp "$T"

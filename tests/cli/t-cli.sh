@@ -505,12 +505,12 @@ run values --nu 3/10 --nmax 10 --digits 30 --format json
 expect_rc 0
 expect_no_stderr
 cp "$T/out" "$T/json"
-if command -v python3 >/dev/null 2>&1; then
-  python3 -m json.tool <"$T/json" >/dev/null 2>"$T/jerr" \
+if have_python3; then
+  "$PY3" -m json.tool <"$T/json" >/dev/null 2>"$T/jerr" \
     || bad "not valid JSON: $(head -n 1 "$T/jerr")"
   verdict "json: --format json is valid JSON"
 
-  python3 -c '
+  "$PY3" -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
 print("n,gamma,delta,A0,r,Aplus")

@@ -129,10 +129,10 @@ p=$(awk -F, '
 awk -F, '$1 == "chi_c12" && $2 + 0 >= 0 { exit 1 }' "$T/c20" || bad "chi_c12 >= 0"
 verdict "csv: nu = 3/10 b1, b2, b12 as in docs/math.md, chi_c12 < 0"
 
-if command -v python3 >/dev/null 2>&1; then
+if have_python3; then
   run constants --nu 3/10 --digits 20 --format json
   [ "$rc" -eq 0 ] || bad "exit code $rc"
-  python3 -c '
+  "$PY3" -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
 names = sys.argv[2].split()
@@ -168,9 +168,9 @@ cp "$T/out" "$T/half"
 [ "$(value "$T/half" gamma0)" = "0" ] || bad "gamma0 is not 0"
 [ "$(value "$T/half" delta1)" = "1.00000000000000e+00" ] || bad "delta1 is not 1"
 case $(value "$T/half" chi_c12) in -6.37734487684989e-01) ;; *) bad "chi_c12 is '$(value "$T/half" chi_c12)'";; esac
-if command -v python3 >/dev/null 2>&1; then
+if have_python3; then
   run constants --nu 1/2 --digits 15 --format json
-  python3 -c '
+  "$PY3" -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
 if d["c12"] is not None or d["b12"] is not None or "undefined" not in d:

@@ -190,7 +190,7 @@ interrupt ()
   if [ "$1" = INT ]; then
     # a background job of a script starts with SIGINT ignored: python
     # gives it the default disposition back
-    python3 -c 'import os, signal, sys
+    "$PY3" -c 'import os, signal, sys
 signal.signal(signal.SIGINT, signal.SIG_DFL)
 os.execv(sys.argv[1], sys.argv[1:])' "$ADH" values --nu 3/10 --nmax 1000000 \
       --digits 1000 -o "$T/s/big.csv" 2>"$T/err" &
@@ -211,7 +211,7 @@ os.execv(sys.argv[1], sys.argv[1:])' "$ADH" values --nu 3/10 --nmax 1000000 \
 }
 
 for sig in TERM INT; do
-  if [ $sig = INT ] && ! command -v python3 >/dev/null 2>&1; then
+  if [ $sig = INT ] && ! have_python3; then
     skip "SIGINT during -o (no python3)"
     continue
   fi
@@ -423,10 +423,10 @@ msg=$(scaled "$T/out" -990 "$T/s2.csv") || bad "$msg"
 grep -q '^-1.000000000e-1000,' "$T/out" || bad "x = -a is not printed as -1e-1000"
 verdict "stress --a 1e-1000: the a = 1e-10 rows times 1e-990"
 
-if command -v python3 >/dev/null 2>&1; then
+if have_python3; then
   for E in 1e309 1e-310 1e1000; do
     run stress --nu 3/10 --E $E --h 100 --R 1 --a 1/2 $P --format json
-    python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$T/out" 2>/dev/null \
+    "$PY3" -c 'import json, sys; json.load(open(sys.argv[1]))' "$T/out" 2>/dev/null \
       || bad "the JSON does not parse"
     grep -qi 'nan\|inf' "$T/out" && bad "nan or inf in the JSON"
     verdict "stress --E $E --format json parses"
