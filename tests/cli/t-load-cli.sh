@@ -121,26 +121,36 @@ refuse 2 "stress --digits 13" "digits: 13 is beyond the limit (1 to 12)" -- stre
 # Past the old radius: answers (issue 11).  The library's routes and
 # basis at a/h = 1/20, 1/10, 1/4, 1/2 for these three materials are
 # t-load.c's check_rows (the same strips, 16 digits); here the command
-# line prints them, at the two ends of that range.
+# line prints them, at the two ends of that range: both ends in one run
+# per material, the range --a 1/20:1/2:2 (its rows are those of two runs
+# of one a each: the rows of a range are computed one by one).
 for nu in 0 1/3 0.49; do
+  run load --nu $nu --E 1 --h 1 --R 1 --a 1/20:1/2:2
+  expect_rc 0
+  [ "$(awk 'END { print NR }' "$T/out")" -eq 3 ] || bad "nu = $nu: not 2 rows"
+  r=0
   for eta in 1/20 1/2; do
-    run load --nu $nu --E 1 --h 1 --R 1 --a $eta
-    expect_rc 0
-    [ "$(col "$T/out" method)" = "series+closed_form" ] || bad "nu = $nu, a/h = $eta: method $(col "$T/out" method)"
-    [ "$(col "$T/out" basis)" = "two routes" ] || bad "nu = $nu, a/h = $eta: basis $(col "$T/out" basis)"
+    r=$((r + 1))
+    case $eta in 1/20) want=5.000000000000000e-02 ;; *) want=5.000000000000000e-01 ;; esac
+    [ "$(col "$T/out" eta $r)" = "$want" ] || bad "nu = $nu: row $r has eta $(col "$T/out" eta $r), not $eta"
+    [ "$(col "$T/out" method $r)" = "series+closed_form" ] || bad "nu = $nu, a/h = $eta: method $(col "$T/out" method $r)"
+    [ "$(col "$T/out" basis $r)" = "two routes" ] || bad "nu = $nu, a/h = $eta: basis $(col "$T/out" basis $r)"
   done
 done
 verdict "load answers for nu = 0, 1/3, 0.49 at a/h = 0.05 and 0.5 (series + closed form: two routes)"
 # Beyond the series: the collocation, at two discretisations, cross-checked
 # against the digits the series does fix (issue 19: nu = 0 at a/h = 0.9,
 # nu = -1/2 at a/h = 1/4 and 1/2; the values against an independent
-# solution are in tests/strip/t-ref.c)
-for case in "0 9/10" "-1/2 1/4" "-1/2 1/2"; do
+# solution are in tests/strip/t-ref.c).  nu = -1/2's two a come from one
+# run, the range --a 1/4:1/2:2 (rows 1 and 2; "-" below: no new run).
+for case in "0 9/10 9/10 1 9.0" "-1/2 1/4 1/4:1/2:2 1 2.5" "-1/2 1/2 - 2 5.0"; do
   set -- $case
-  run load --nu $1 --E 1 --h 1 --R 1 --a $2 --digits 20
+  [ "$3" = - ] || run load --nu $1 --E 1 --h 1 --R 1 --a $3 --digits 20
   expect_rc 0
-  [ "$(col "$T/out" basis)" = "two discretisations" ] || bad "nu = $1, a/h = $2: basis $(col "$T/out" basis)"
-  case "$(col "$T/out" method)" in collocation*) ;; *) bad "nu = $1, a/h = $2: method $(col "$T/out" method)" ;; esac
+  [ "$(col "$T/out" eta $4)" = "${5}000000000000000000e-01" ] \
+    || bad "nu = $1: row $4 has a/h = $(col "$T/out" eta $4), not $2"
+  [ "$(col "$T/out" basis $4)" = "two discretisations" ] || bad "nu = $1, a/h = $2: basis $(col "$T/out" basis $4)"
+  case "$(col "$T/out" method $4)" in collocation*) ;; *) bad "nu = $1, a/h = $2: method $(col "$T/out" method $4)" ;; esac
 done
 verdict "load: (1.4) to 20 digits where the series stops short (collocation)"
 run load $STRIP --a 1:2:11
@@ -244,11 +254,11 @@ verdict "load --load: P2(7/10) gives back 7/10 to 25 digits"
 # JSON.
 run load $STRIP --a 1/2:1:2 --digits 12 --format json
 expect_rc 0
-if command -v python3 >/dev/null 2>&1; then
+if have_python3; then
   printf '%s\n' "import json, sys" \
     "d = json.load(open(sys.argv[1]))" \
     "print(len(d['rows']), d['rows'][1]['P2'], d['rows'][1]['terms'])" > "$T/j.py"
-  got=$(python3 "$T/j.py" "$T/out" 2>&1)
+  got=$("$PY3" "$T/j.py" "$T/out" 2>&1)
   run load $STRIP --a 1/2:1:2 --digits 12
   want="2 $(col "$T/out" P2 2) $(col "$T/out" terms 2)"
   [ "$got" = "$want" ] || bad "json gives '$got', csv '$want'"
@@ -332,7 +342,9 @@ verdict "load warns once when model_error is not below the strip correction"
 # stress.
 
 P2=$(col "$T/l30" P2 10)   # a = 1 (the table above)
-run stress $STRIP --a 1 --points 401
+# (this run also draws the plot of "stress --plot" below: the table on
+# stdout is the same bytes with --plot as without)
+run stress $STRIP --a 1 --points 401 --plot "$T/s.svg"
 expect_rc 0
 expect_no_stderr
 [ "$(head -n 1 "$T/out")" = "x,q1,q2" ] || bad "header $(head -n 1 "$T/out")"
@@ -354,8 +366,8 @@ p=$(awk -F, 'NR > 1 { m = 3 * 3.141592653589793 / (2 * 0.75); h = m / (3.1415926
 verdict "stress: nu = 1/2 gives the Hertz pressure (m/(pi R)) sqrt(a^2 - x^2)"
 
 run stress $STRIP --a 1 --points 5 --format json
-if command -v python3 >/dev/null 2>&1; then
-  got=$(python3 -c "import json,sys; d=json.load(open('$T/out')); print(len(d['rows']), d['rows'][2]['x'])" 2>&1)
+if have_python3; then
+  got=$("$PY3" -c "import json,sys; d=json.load(open('$T/out')); print(len(d['rows']), d['rows'][2]['x'])" 2>&1)
   [ "$got" = "5 0" ] || bad "json: $got"
 fi
 verdict "stress --format json"
@@ -365,15 +377,15 @@ verdict "stress --format json"
 run load $STRIP --a 1/10:1:10 --digits 15 --plot "$T/p2.svg"
 cmp -s "$T/p1.svg" "$T/p2.svg" || bad "two runs differ"
 grep -F "P2 / P2_halfplane" "$T/p1.svg" >/dev/null || bad "no title"
-if command -v python3 >/dev/null 2>&1; then
-  python3 -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$T/p1.svg" 2>/dev/null \
+if have_python3; then
+  "$PY3" -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$T/p1.svg" 2>/dev/null \
     || bad "not well-formed XML"
 fi
 no_tmp "$T"
 verdict "load --plot: reproducible, well-formed SVG"
 
-run stress $STRIP --a 1 --plot "$T/s.svg"
-expect_rc 0
+# s.svg: drawn by the stress run of 401 points above
+[ -s "$T/s.svg" ] || bad "no plot written"
 grep -F "q2 (pressure)" "$T/s.svg" >/dev/null || bad "no q2 curve"
 verdict "stress --plot"
 
