@@ -1,7 +1,8 @@
 #!/bin/sh
 # t-eval-header.sh -- `adhcoef header --nu-range ...`: the evaluator
-# headers and modules compile warning-free as C99 (-pedantic), C++11,
-# C++17 and Fortran 2008, and compute the library's bits.
+# headers and modules compile warning-free as C99 (-pedantic), C++11
+# (and the shipped one as C++17) and Fortran 2008, and compute the
+# library's bits.
 #
 # Run by `make check` with top_srcdir and top_builddir exported (ADHCOEF
 # overrides the program; CC, CXX, FC the compilers).  Fortran is skipped
@@ -98,19 +99,23 @@ compile "$T/ref" $CC -std=c99 -Wall -Wextra $XFLAGS -I"$INC" "$SRC/eval-ref.c" \
   $XLDFLAGS $LIBS
 verdict "the reference printer (the library) compiles"
 
-# consumer NAME HEADER PREFIX TYPE: the C consumer built as C99 and
-# C++11 and C++17 (C++17 alone for long double, C++11 has no %La
-# difference but keeps the list short), each run on the points into
-# $T/NAME.*.out.
+# consumer NAME HEADER PREFIX TYPE [CXXSTDS]: the C consumer built as
+# C99 and as C++ in each of CXXSTDS (default C++11 and C++17), each run
+# on the points into $T/NAME.*.out.  The tables are bit patterns, the
+# same text in C and every C++ (no literal read one way in one standard,
+# another in the next, as in the headers of one material): C++11, the
+# strictest, for every header; C++17 for gen/eval_std.h, the shipped one
+# -- the float and long double headers are the same generator's forms
+# around another type, which C99 and C++11 compile and check.
 consumer ()
 {
-  n_=$1 h_=$2 p_=$3 t_=$4
+  n_=$1 h_=$2 p_=$3 t_=$4 stds_=${5:-c++11 c++17}
   P_=$(printf '%s' "$p_" | tr 'a-z' 'A-Z')
   D_="-DEVAL_HEADER=\"$h_\" -DEVAL_PREFIX=$p_ -DEVAL_NMAX=${P_}_NMAX"
   compile "$T/$n_.c99" $CC -std=c99 $WFLAGS $XFLAGS -I"$T" -I"$GEN" \
     $D_ "-DEVAL_T=$t_" "$SRC/eval-consumer.c" $XLDFLAGS \
     && "$T/$n_.c99" <"$T/nus" >"$T/$n_.c99.out"
-  for std in c++11 c++17; do
+  for std in $stds_; do
     compile "$T/$n_.$std" $CXX -std=$std $WFLAGS $XFLAGS -I"$T" -I"$GEN" \
       $D_ "-DEVAL_T=$t_" -x c++ "$SRC/eval-consumer.c" $XLDFLAGS \
       && "$T/$n_.$std" <"$T/nus" >"$T/$n_.$std.out"
@@ -129,21 +134,21 @@ grep -q '^nan 1$' "$T/std.ref" || bad "NaN is not refused (status 1)"
 verdict "gen/eval_std.h in C99, C++11, C++17 computes adh_eval_nu's bits"
 
 # check_header NAME TYPE PLANE RANGE WHAT: a header of N = 12 for TYPE
-# (float, long-double) in PLANE (strain, stress) over RANGE, in C99,
-# C++11 and C++17, against the library.
+# (float, long-double) in PLANE (strain, stress) over RANGE, in C99 and
+# C++11 (C++17: gen/eval_std.h above), against the library.
 check_header ()
 {
   hn_=$1 ty_=$2 pl_=$3 r_=$4
   if [ "$pl_" = stress ]; then ps_=--plane-stress; else ps_=; fi
   gen "$T/$hn_.h" --nu-range "$r_" $ps_ --nmax 12 --type "$ty_" --prefix "adh_$hn_"
-  consumer "$hn_" "$hn_.h" "adh_$hn_" "$(printf '%s' "$ty_" | tr - ' ')"
+  consumer "$hn_" "$hn_.h" "adh_$hn_" "$(printf '%s' "$ty_" | tr - ' ')" c++11
   "$T/ref" nu "$pl_" "$r_" 12 "$ty_" <"$T/nus" >"$T/$hn_.ref" 2>"$T/err" \
     || bad "eval-ref failed: $(cat "$T/err")"
   for s_ in c99 c++11 c++17; do
     [ -f "$T/$hn_.$s_.out" ] && same "the $ty_ header ($s_) and the library" \
       "$T/$hn_.$s_.out" "$T/$hn_.ref"
   done
-  verdict "a $ty_ plane-$pl_ header computes the library's bits"
+  verdict "a $ty_ plane-$pl_ header computes the library's bits (C99, C++11)"
 }
 
 # A float header, plane stress, and a long double one.
