@@ -75,11 +75,18 @@ for syn in text sympy maxima mathematica c; do
   verdict "symbolic --syntax $syn: the comment says so"
 done
 # the sympy and C forms stay valid programs with the line in them
+# (with sympy: the program is run first, and only if it fails is
+# Python asked whether sympy is there at all -- a sympy import, half a
+# second, once and not twice)
 py=${PYTHON:-python3}
-if [ "$py" != : ] && command -v "$py" >/dev/null 2>&1 && "$py" -c 'import sympy' 2>/dev/null; then
+if [ "$py" != : ] && command -v "$py" >/dev/null 2>&1; then
   run symbolic --nmax 3 --syntax sympy
-  "$py" "$T/out" >/dev/null 2>"$T/err" || bad "the sympy form no longer runs"
-  verdict "symbolic --syntax sympy: still a Python program"
+  if "$py" "$T/out" >/dev/null 2>"$T/err"; then
+    verdict "symbolic --syntax sympy: still a Python program"
+  elif "$py" -c 'import sympy' 2>/dev/null; then
+    bad "the sympy form no longer runs"
+    verdict "symbolic --syntax sympy: still a Python program"
+  fi
 fi
 
 run values $M --digits 10 --format text
