@@ -76,16 +76,13 @@ same_digits () {
   [ "$python_or_awk" = same ] || { echo "  $python_or_awk"; return 1; }
 }
 
-# sympy
-py=""
-for p in python3 /usr/bin/python3; do
-  if command -v "$p" > /dev/null 2>&1 && "$p" -c 'import sympy' 2> /dev/null; then
-    py=$p; break
-  fi
-done
-if [ -n "$py" ]; then
-  "$ADHCOEF" symbolic --nmax 12 --syntax sympy > "$tmp/sym.py" || fail "symbolic sympy"
-  cat > "$tmp/check.py" <<PY
+# sympy: the program is written first and each Python runs the check
+# itself; only if that fails is it asked whether it has sympy at all (a
+# Python without it is passed over, as before) -- one sympy import, about
+# half a second, for a Python that has it, not two.
+sym_rc=0
+"$ADHCOEF" symbolic --nmax 12 --syntax sympy > "$tmp/sym.py" || sym_rc=1
+cat > "$tmp/check.py" <<PY
 import sympy
 ns = {}
 exec(open("$tmp/sym.py").read(), ns)
@@ -99,7 +96,19 @@ sub = {tau: sympy.Rational(1, 5), g0s: sympy.Float("$g0", 50), d0s: sympy.Float(
 print(sympy.N(ns['gamma_12'].subs(sub), 40))
 print(sympy.N(ns['delta_12'].subs(sub), 40))
 PY
-  if "$py" "$tmp/check.py" > "$tmp/py.out" 2> "$tmp/py.err"; then
+py=""
+py_ok=0
+for p in python3 /usr/bin/python3; do
+  command -v "$p" > /dev/null 2>&1 || continue
+  if "$p" "$tmp/check.py" > "$tmp/py.out" 2> "$tmp/py.err"; then
+    py=$p; py_ok=1; break
+  elif "$p" -c 'import sympy' 2> /dev/null; then
+    py=$p; break
+  fi
+done
+if [ -n "$py" ]; then
+  [ "$sym_rc" -eq 0 ] || fail "symbolic sympy"
+  if [ "$py_ok" -eq 1 ]; then
     if same_digits "$(sed -n 1p "$tmp/py.out")" "$g12" 30 &&
        same_digits "$(sed -n 2p "$tmp/py.out")" "$d12" 30; then
       ok "sympy reads the output; gamma_12, delta_12 agree with the engine to 30 digits"
