@@ -196,6 +196,8 @@ for mat in "--nu 3/10" "--nu 0" "--nu 1/2" "--kappa 5" "--tau 2" "--nu 1/4 --pla
   run constants $mat --digits 30
   [ "$rc" -eq 0 ] || bad "constants exit code $rc"
   cp "$T/out" "$T/c"
+  # kept for the --tau checks below (the same command)
+  [ "$mat" = "--tau 2" ] && cp "$T/out" "$T/c_tau2"
   run values $mat --nmax 1 --digits 30 --format text
   [ "$rc" -eq 0 ] || bad "values exit code $rc"
   for pair in tau:tau delta0:delta_0 gamma0:gamma_0; do
@@ -226,8 +228,14 @@ done
 
 if command -v bc >/dev/null 2>&1; then
   for tau in 2 1/3 0.05; do
-    run constants --tau $tau --digits 30
-    [ "$rc" -eq 0 ] || bad "exit code $rc"
+    if [ "$tau" = 2 ] && [ -s "$T/c_tau2" ]; then
+      # `constants --tau 2 --digits 30` ran above (its exit status checked
+      # there): the same output, not a second run
+      cp "$T/c_tau2" "$T/out"
+    else
+      run constants --tau $tau --digits 30
+      [ "$rc" -eq 0 ] || bad "exit code $rc"
+    fi
     ref=$(printf 'scale = 80\np = 4*a(1)\nx = p*(%s)\ne(x)\n(e(x) - 1)/(e(x) + 1)\n' "$tau" \
           | bc -l 2>/dev/null | sed -e :a -e '/\\$/N' -e 's/\\\n//' -e ta)
     k=$(printf '%s\n' "$ref" | sed -n 1p | awk "$AWKLIB"'{ print round_plain($0, 30) }')
