@@ -140,8 +140,9 @@ fi
 # from), by the configured Python or else Debian's python3, whose pip,
 # setuptools and wheel ./bootstrap installs.  Each candidate is asked as
 # the interpreter it runs, once (python3 is often the configured one
-# again), setuptools and wheel first (the cheaper question, and what a
-# Python without ./bootstrap's packages lacks).
+# again), and in one process whether it has setuptools, wheel and pip
+# (an import of pip, not a run of its command line: a pip that imports
+# but does not run now fails step 3 rather than skipping it).
 pip_py=
 asked=
 for p in "$py" python3 /usr/bin/python3; do
@@ -149,8 +150,7 @@ for p in "$py" python3 /usr/bin/python3; do
   [ "$p" = "$py" ] || p=$(real_py "$p")
   case " $asked " in *" $p "*) continue ;; esac
   asked="$asked $p"
-  if "$p" -c 'import setuptools, wheel' 2>/dev/null &&
-     "$p" -m pip --version >/dev/null 2>&1; then
+  if "$p" -c 'import setuptools, wheel, pip' >/dev/null 2>&1; then
     pip_py=$p
     break
   fi
