@@ -397,10 +397,11 @@ rho=$(awk -F, '$1 == "rho" { print $2 }' "$T/out")
 [ "$rho" = "0.0353934" ] || bad "rho(3/10) = $rho, docs/convergence.md gives 0.0353934"
 lo=$(awk -v e="$eta" 'BEGIN { printf "%.6f", 30 * e * 0.999 }')
 hi=$(awk -v e="$eta" 'BEGIN { printf "%.6f", 30 * e * 1.001 }')
-run load $STRIP --a "$lo" --digits 10
-[ "$rc" -eq 0 ] || bad "a = $lo (just below eta_load h) refused"
-run load $STRIP --a "$hi" --digits 10
-[ "$rc" -eq 0 ] || bad "a = $hi (just above eta_load h) refused"
+# both sides in one run: the range LO:HI:2 has just the rows a = LO and
+# a = HI, and a range with a row refused is refused whole
+run load $STRIP --a "$lo:$hi:2" --digits 10
+[ "$rc" -eq 0 ] || bad "a = $lo (just below eta_load h) or $hi (just above) refused"
+[ "$(awk 'END { print NR }' "$T/out")" -eq 3 ] || bad "not the 2 rows a = $lo, $hi"
 verdict "radius: load answers on both sides of eta_load = $eta (the plateau)"
 
 run radius --nu 0 --nmax 2000
