@@ -11,9 +11,9 @@
 # else c++) as C++11 (which reads the decimal literals), and the first
 # header, of all five types, also as C++17 and GNU C++17 (and one scaled
 # header as C++17), all with -Wall -Wextra -pedantic -Werror, and linked
-# with the built library.  Without a C++ compiler the C part still runs; the test
-# is skipped (77) only when nothing can be compiled and every other check
-# passed.
+# with the built library.  Without a C++ compiler the C part still runs;
+# the test is skipped (77) only when nothing can be compiled and every
+# other check passed.
 #
 # The headers: nu = 3/10 with all five types; nu = 0 and 49/100 (N = 200);
 # nu = 1/2 (tau = 0, gamma_n = 0 exactly); --scaled for nu = 0 (A0 leaves
