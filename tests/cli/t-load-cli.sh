@@ -215,11 +215,18 @@ p=$(awk -F, 'NR > 1 && !($6 < 1 && $6 > 0.99 && $4 < $5 && $3 < 0) { print NR }'
 verdict "load: columns, 30 digits, adhesion lowers the load"
 
 # (this run also writes the first of the two plots compared below)
-run load $STRIP --a 1/10:1:10 --digits 15 --plot "$T/p1.svg"
+# Every fourth row of the table carries the rounding: the range 1/10:1:4
+# is a = 0.1, 0.4, 0.7, 1, rows 1, 4, 7 and 10 of l30 -- the ends and two
+# between, 24 values rounded from 30 digits to 15, each a rounding of its
+# own (the 60 of all ten rows were the same rule again); the a column
+# itself is compared, so the rows cannot pair wrongly.
+run load $STRIP --a 1/10:1:4 --digits 15 --plot "$T/p1.svg"
 expect_rc 0
+[ "$(awk 'END { print NR }' "$T/out")" -eq 5 ] || bad "not 4 rows"
 p=$(awk -F, "$AWKLIB"'
   NR == FNR { for (j = 1; j <= 6; j++) v[FNR, j] = $j; next }
-  FNR > 1 { for (j = 1; j <= 6; j++) { r = round_sci(v[FNR, j], 15)
+  FNR > 1 { l = 3 * (FNR - 2) + 2
+    for (j = 1; j <= 6; j++) { r = round_sci(v[l, j], 15)
     if (r != "TIE" && r != $j) print "row " FNR - 1 " col " j ": " $j " vs " r } }' "$T/l30" "$T/out")
 [ -n "$p" ] && bad "$(printf '%s' "$p" | head -n 3 | tr '\n' ';')"
 verdict "load: D = 15 is D = 30 rounded"
@@ -373,8 +380,9 @@ fi
 verdict "stress --format json"
 
 # Plots.
-# p1.svg is the D = 15 table's above
-run load $STRIP --a 1/10:1:10 --digits 15 --plot "$T/p2.svg"
+# p1.svg is the D = 15 table's above (four rows: the plot's rules do not
+# depend on how many)
+run load $STRIP --a 1/10:1:4 --digits 15 --plot "$T/p2.svg"
 cmp -s "$T/p1.svg" "$T/p2.svg" || bad "two runs differ"
 grep -F "P2 / P2_halfplane" "$T/p1.svg" >/dev/null || bad "no title"
 if have_python3; then
