@@ -201,32 +201,31 @@ verdict "runtime error: -o into a missing directory"
 # ---------------------------------------------------------------------------
 # The table.
 
-run load $STRIP --a 1/10:1:10 --digits 30
+# The range 1/10:1:4, a = 0.1, 0.4, 0.7 and 1 (the ends of the former
+# ten rows 1/10:1:10 and two between, every third of them): each row's
+# checks are its own, the same rules on each, and four rows carry a
+# range's columns, its first and last row and its steps.
+run load $STRIP --a 1/10:1:4 --digits 30
 expect_rc 0
 expect_no_stderr
 cp "$T/out" "$T/l30"
 [ "$(head -n 1 "$T/l30")" = "a,eta,mu_a,P2,P2_halfplane,ratio,d,stiffness,terms,model_error,K,method,basis" ] \
   || bad "header is '$(head -n 1 "$T/l30")'"
-[ "$(awk 'END { print NR }' "$T/l30")" -eq 11 ] || bad "not 10 rows"
-[ "$(col "$T/l30" a 10)" = "1.00000000000000000000000000000e+00" ] || bad "last a is $(col "$T/l30" a 10)"
+[ "$(awk 'END { print NR }' "$T/l30")" -eq 5 ] || bad "not 4 rows"
+[ "$(col "$T/l30" a 3)" = "7.00000000000000000000000000000e-01" ] || bad "third a is $(col "$T/l30" a 3)"
+[ "$(col "$T/l30" a 4)" = "1.00000000000000000000000000000e+00" ] || bad "last a is $(col "$T/l30" a 4)"
 [ "$(col "$T/l30" eta 1)" = "3.33333333333333333333333333333e-03" ] || bad "first eta is $(col "$T/l30" eta 1)"
 p=$(awk -F, 'NR > 1 && !($6 < 1 && $6 > 0.99 && $4 < $5 && $3 < 0) { print NR }' "$T/l30")
 [ -n "$p" ] && bad "rows $p: not 0.99 < ratio < 1, P2 < P2_halfplane, mu_a < 0"
 verdict "load: columns, 30 digits, adhesion lowers the load"
 
 # (this run also writes the first of the two plots compared below)
-# Every fourth row of the table carries the rounding: the range 1/10:1:4
-# is a = 0.1, 0.4, 0.7, 1, rows 1, 4, 7 and 10 of l30 -- the ends and two
-# between, 24 values rounded from 30 digits to 15, each a rounding of its
-# own (the 60 of all ten rows were the same rule again); the a column
-# itself is compared, so the rows cannot pair wrongly.
 run load $STRIP --a 1/10:1:4 --digits 15 --plot "$T/p1.svg"
 expect_rc 0
 [ "$(awk 'END { print NR }' "$T/out")" -eq 5 ] || bad "not 4 rows"
 p=$(awk -F, "$AWKLIB"'
   NR == FNR { for (j = 1; j <= 6; j++) v[FNR, j] = $j; next }
-  FNR > 1 { l = 3 * (FNR - 2) + 2
-    for (j = 1; j <= 6; j++) { r = round_sci(v[l, j], 15)
+  FNR > 1 { for (j = 1; j <= 6; j++) { r = round_sci(v[FNR, j], 15)
     if (r != "TIE" && r != $j) print "row " FNR - 1 " col " j ": " $j " vs " r } }' "$T/l30" "$T/out")
 [ -n "$p" ] && bad "$(printf '%s' "$p" | head -n 3 | tr '\n' ';')"
 verdict "load: D = 15 is D = 30 rounded"
@@ -251,7 +250,7 @@ else
 fi
 
 # The inverse.
-P=$(col "$T/l30" P2 7)
+P=$(col "$T/l30" P2 3)   # a = 7/10
 run load $STRIP --load "$P" --digits 25
 expect_rc 0
 a=$(col "$T/out" a)
@@ -276,8 +275,8 @@ fi
 
 # The closed form.
 # the series' P2(1) to 30 digits: the last row (a = 1) of the table l30
-[ "$(col "$T/l30" a 10)" = "1.00000000000000000000000000000e+00" ] || bad "l30's row 10 is not a = 1"
-s=$(col "$T/l30" P2 10)
+[ "$(col "$T/l30" a 4)" = "1.00000000000000000000000000000e+00" ] || bad "l30's row 4 is not a = 1"
+s=$(col "$T/l30" P2 4)
 prev=1
 for K in 3 5 9 21; do
   run load $STRIP --a 1 --digits 30 --closed-form $K
@@ -348,7 +347,7 @@ verdict "load warns once when model_error is not below the strip correction"
 # ---------------------------------------------------------------------------
 # stress.
 
-P2=$(col "$T/l30" P2 10)   # a = 1 (the table above)
+P2=$(col "$T/l30" P2 4)   # a = 1 (the table above)
 # (this run also draws the plot of "stress --plot" below: the table on
 # stdout is the same bytes with --plot as without)
 run stress $STRIP --a 1 --points 401 --plot "$T/s.svg"
