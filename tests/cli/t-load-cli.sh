@@ -444,8 +444,10 @@ awk -v r="$(col "$T/out" ratio)" -v p="$(col "$T/out" paper_change)" 'BEGIN { ex
 verdict "load --model strip at a/h = 1.5: (1.4) beside it, far off"
 refuse 2 "--model strip beyond a/h = 2" "a/h = 2.5) is beyond the solvers' reach" -- load --nu 1/3 --E 1 --h 2 --R 1 --a 5 --model strip
 refuse 2 "--model strip with 18 digits" "at most 16" -- load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --digits 18
-# the inverse on the strip: the load of a = 1 at h = 10 (computed above)
-# gives back a = 1 to 12 digits; and a/h = 1.02 is reached too
+# the inverse on the strip: the load of a = 1 at h = 10 (computed above,
+# given to 12 digits) gives back a = 1 to the 10 digits asked (this
+# comment claimed 12 digits and a check of a/h = 1.02 that no line here
+# makes)
 run load --nu 1/3 --E 1 --h 10 --R 1 --load 9.27840511952e-1 --model strip --digits 10
 expect_rc 0
 [ "$(col "$T/out" a)" = "1.000000000e+00" ] || bad "a = $(col "$T/out" a) for the load of a = 1"
