@@ -129,10 +129,10 @@ p=$(awk -F, '
 awk -F, '$1 == "chi_c12" && $2 + 0 >= 0 { exit 1 }' "$T/c20" || bad "chi_c12 >= 0"
 verdict "csv: nu = 3/10 b1, b2, b12 as in docs/math.md, chi_c12 < 0"
 
-if command -v python3 >/dev/null 2>&1; then
+if have_python3; then
   run constants --nu 3/10 --digits 20 --format json
   [ "$rc" -eq 0 ] || bad "exit code $rc"
-  python3 -c '
+  "$PY3" -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
 names = sys.argv[2].split()
@@ -168,9 +168,9 @@ cp "$T/out" "$T/half"
 [ "$(value "$T/half" gamma0)" = "0" ] || bad "gamma0 is not 0"
 [ "$(value "$T/half" delta1)" = "1.00000000000000e+00" ] || bad "delta1 is not 1"
 case $(value "$T/half" chi_c12) in -6.37734487684989e-01) ;; *) bad "chi_c12 is '$(value "$T/half" chi_c12)'";; esac
-if command -v python3 >/dev/null 2>&1; then
+if have_python3; then
   run constants --nu 1/2 --digits 15 --format json
-  python3 -c '
+  "$PY3" -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
 if d["c12"] is not None or d["b12"] is not None or "undefined" not in d:
@@ -196,6 +196,8 @@ for mat in "--nu 3/10" "--nu 0" "--nu 1/2" "--kappa 5" "--tau 2" "--nu 1/4 --pla
   run constants $mat --digits 30
   [ "$rc" -eq 0 ] || bad "constants exit code $rc"
   cp "$T/out" "$T/c"
+  # kept for the --tau checks below (the same command)
+  [ "$mat" = "--tau 2" ] && cp "$T/out" "$T/c_tau2"
   run values $mat --nmax 1 --digits 30 --format text
   [ "$rc" -eq 0 ] || bad "values exit code $rc"
   for pair in tau:tau delta0:delta_0 gamma0:gamma_0; do
@@ -226,8 +228,14 @@ done
 
 if command -v bc >/dev/null 2>&1; then
   for tau in 2 1/3 0.05; do
-    run constants --tau $tau --digits 30
-    [ "$rc" -eq 0 ] || bad "exit code $rc"
+    if [ "$tau" = 2 ] && [ -s "$T/c_tau2" ]; then
+      # `constants --tau 2 --digits 30` ran above (its exit status checked
+      # there): the same output, not a second run
+      cp "$T/c_tau2" "$T/out"
+    else
+      run constants --tau $tau --digits 30
+      [ "$rc" -eq 0 ] || bad "exit code $rc"
+    fi
     ref=$(printf 'scale = 80\np = 4*a(1)\nx = p*(%s)\ne(x)\n(e(x) - 1)/(e(x) + 1)\n' "$tau" \
           | bc -l 2>/dev/null | sed -e :a -e '/\\$/N' -e 's/\\\n//' -e ta)
     k=$(printf '%s\n' "$ref" | sed -n 1p | awk "$AWKLIB"'{ print round_plain($0, 30) }')

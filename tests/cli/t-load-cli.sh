@@ -121,26 +121,36 @@ refuse 2 "stress --digits 13" "digits: 13 is beyond the limit (1 to 12)" -- stre
 # Past the old radius: answers (issue 11).  The library's routes and
 # basis at a/h = 1/20, 1/10, 1/4, 1/2 for these three materials are
 # t-load.c's check_rows (the same strips, 16 digits); here the command
-# line prints them, at the two ends of that range.
+# line prints them, at the two ends of that range: both ends in one run
+# per material, the range --a 1/20:1/2:2 (its rows are those of two runs
+# of one a each: the rows of a range are computed one by one).
 for nu in 0 1/3 0.49; do
+  run load --nu $nu --E 1 --h 1 --R 1 --a 1/20:1/2:2
+  expect_rc 0
+  [ "$(awk 'END { print NR }' "$T/out")" -eq 3 ] || bad "nu = $nu: not 2 rows"
+  r=0
   for eta in 1/20 1/2; do
-    run load --nu $nu --E 1 --h 1 --R 1 --a $eta
-    expect_rc 0
-    [ "$(col "$T/out" method)" = "series+closed_form" ] || bad "nu = $nu, a/h = $eta: method $(col "$T/out" method)"
-    [ "$(col "$T/out" basis)" = "two routes" ] || bad "nu = $nu, a/h = $eta: basis $(col "$T/out" basis)"
+    r=$((r + 1))
+    case $eta in 1/20) want=5.000000000000000e-02 ;; *) want=5.000000000000000e-01 ;; esac
+    [ "$(col "$T/out" eta $r)" = "$want" ] || bad "nu = $nu: row $r has eta $(col "$T/out" eta $r), not $eta"
+    [ "$(col "$T/out" method $r)" = "series+closed_form" ] || bad "nu = $nu, a/h = $eta: method $(col "$T/out" method $r)"
+    [ "$(col "$T/out" basis $r)" = "two routes" ] || bad "nu = $nu, a/h = $eta: basis $(col "$T/out" basis $r)"
   done
 done
 verdict "load answers for nu = 0, 1/3, 0.49 at a/h = 0.05 and 0.5 (series + closed form: two routes)"
 # Beyond the series: the collocation, at two discretisations, cross-checked
 # against the digits the series does fix (issue 19: nu = 0 at a/h = 0.9,
 # nu = -1/2 at a/h = 1/4 and 1/2; the values against an independent
-# solution are in tests/strip/t-ref.c)
-for case in "0 9/10" "-1/2 1/4" "-1/2 1/2"; do
+# solution are in tests/strip/t-ref.c).  nu = -1/2's two a come from one
+# run, the range --a 1/4:1/2:2 (rows 1 and 2; "-" below: no new run).
+for case in "0 9/10 9/10 1 9.0" "-1/2 1/4 1/4:1/2:2 1 2.5" "-1/2 1/2 - 2 5.0"; do
   set -- $case
-  run load --nu $1 --E 1 --h 1 --R 1 --a $2 --digits 20
+  [ "$3" = - ] || run load --nu $1 --E 1 --h 1 --R 1 --a $3 --digits 20
   expect_rc 0
-  [ "$(col "$T/out" basis)" = "two discretisations" ] || bad "nu = $1, a/h = $2: basis $(col "$T/out" basis)"
-  case "$(col "$T/out" method)" in collocation*) ;; *) bad "nu = $1, a/h = $2: method $(col "$T/out" method)" ;; esac
+  [ "$(col "$T/out" eta $4)" = "${5}000000000000000000e-01" ] \
+    || bad "nu = $1: row $4 has a/h = $(col "$T/out" eta $4), not $2"
+  [ "$(col "$T/out" basis $4)" = "two discretisations" ] || bad "nu = $1, a/h = $2: basis $(col "$T/out" basis $4)"
+  case "$(col "$T/out" method $4)" in collocation*) ;; *) bad "nu = $1, a/h = $2: method $(col "$T/out" method $4)" ;; esac
 done
 verdict "load: (1.4) to 20 digits where the series stops short (collocation)"
 run load $STRIP --a 1:2:11
@@ -191,22 +201,28 @@ verdict "runtime error: -o into a missing directory"
 # ---------------------------------------------------------------------------
 # The table.
 
-run load $STRIP --a 1/10:1:10 --digits 30
+# The range 1/10:1:4, a = 0.1, 0.4, 0.7 and 1 (the ends of the former
+# ten rows 1/10:1:10 and two between, every third of them): each row's
+# checks are its own, the same rules on each, and four rows carry a
+# range's columns, its first and last row and its steps.
+run load $STRIP --a 1/10:1:4 --digits 30
 expect_rc 0
 expect_no_stderr
 cp "$T/out" "$T/l30"
 [ "$(head -n 1 "$T/l30")" = "a,eta,mu_a,P2,P2_halfplane,ratio,d,stiffness,terms,model_error,K,method,basis" ] \
   || bad "header is '$(head -n 1 "$T/l30")'"
-[ "$(awk 'END { print NR }' "$T/l30")" -eq 11 ] || bad "not 10 rows"
-[ "$(col "$T/l30" a 10)" = "1.00000000000000000000000000000e+00" ] || bad "last a is $(col "$T/l30" a 10)"
+[ "$(awk 'END { print NR }' "$T/l30")" -eq 5 ] || bad "not 4 rows"
+[ "$(col "$T/l30" a 3)" = "7.00000000000000000000000000000e-01" ] || bad "third a is $(col "$T/l30" a 3)"
+[ "$(col "$T/l30" a 4)" = "1.00000000000000000000000000000e+00" ] || bad "last a is $(col "$T/l30" a 4)"
 [ "$(col "$T/l30" eta 1)" = "3.33333333333333333333333333333e-03" ] || bad "first eta is $(col "$T/l30" eta 1)"
 p=$(awk -F, 'NR > 1 && !($6 < 1 && $6 > 0.99 && $4 < $5 && $3 < 0) { print NR }' "$T/l30")
 [ -n "$p" ] && bad "rows $p: not 0.99 < ratio < 1, P2 < P2_halfplane, mu_a < 0"
 verdict "load: columns, 30 digits, adhesion lowers the load"
 
 # (this run also writes the first of the two plots compared below)
-run load $STRIP --a 1/10:1:10 --digits 15 --plot "$T/p1.svg"
+run load $STRIP --a 1/10:1:4 --digits 15 --plot "$T/p1.svg"
 expect_rc 0
+[ "$(awk 'END { print NR }' "$T/out")" -eq 5 ] || bad "not 4 rows"
 p=$(awk -F, "$AWKLIB"'
   NR == FNR { for (j = 1; j <= 6; j++) v[FNR, j] = $j; next }
   FNR > 1 { for (j = 1; j <= 6; j++) { r = round_sci(v[FNR, j], 15)
@@ -234,7 +250,7 @@ else
 fi
 
 # The inverse.
-P=$(col "$T/l30" P2 7)
+P=$(col "$T/l30" P2 3)   # a = 7/10
 run load $STRIP --load "$P" --digits 25
 expect_rc 0
 a=$(col "$T/out" a)
@@ -244,11 +260,11 @@ verdict "load --load: P2(7/10) gives back 7/10 to 25 digits"
 # JSON.
 run load $STRIP --a 1/2:1:2 --digits 12 --format json
 expect_rc 0
-if command -v python3 >/dev/null 2>&1; then
+if have_python3; then
   printf '%s\n' "import json, sys" \
     "d = json.load(open(sys.argv[1]))" \
     "print(len(d['rows']), d['rows'][1]['P2'], d['rows'][1]['terms'])" > "$T/j.py"
-  got=$(python3 "$T/j.py" "$T/out" 2>&1)
+  got=$("$PY3" "$T/j.py" "$T/out" 2>&1)
   run load $STRIP --a 1/2:1:2 --digits 12
   want="2 $(col "$T/out" P2 2) $(col "$T/out" terms 2)"
   [ "$got" = "$want" ] || bad "json gives '$got', csv '$want'"
@@ -259,8 +275,8 @@ fi
 
 # The closed form.
 # the series' P2(1) to 30 digits: the last row (a = 1) of the table l30
-[ "$(col "$T/l30" a 10)" = "1.00000000000000000000000000000e+00" ] || bad "l30's row 10 is not a = 1"
-s=$(col "$T/l30" P2 10)
+[ "$(col "$T/l30" a 4)" = "1.00000000000000000000000000000e+00" ] || bad "l30's row 4 is not a = 1"
+s=$(col "$T/l30" P2 4)
 prev=1
 for K in 3 5 9 21; do
   run load $STRIP --a 1 --digits 30 --closed-form $K
@@ -331,8 +347,10 @@ verdict "load warns once when model_error is not below the strip correction"
 # ---------------------------------------------------------------------------
 # stress.
 
-P2=$(col "$T/l30" P2 10)   # a = 1 (the table above)
-run stress $STRIP --a 1 --points 401
+P2=$(col "$T/l30" P2 4)   # a = 1 (the table above)
+# (this run also draws the plot of "stress --plot" below: the table on
+# stdout is the same bytes with --plot as without)
+run stress $STRIP --a 1 --points 401 --plot "$T/s.svg"
 expect_rc 0
 expect_no_stderr
 [ "$(head -n 1 "$T/out")" = "x,q1,q2" ] || bad "header $(head -n 1 "$T/out")"
@@ -354,26 +372,27 @@ p=$(awk -F, 'NR > 1 { m = 3 * 3.141592653589793 / (2 * 0.75); h = m / (3.1415926
 verdict "stress: nu = 1/2 gives the Hertz pressure (m/(pi R)) sqrt(a^2 - x^2)"
 
 run stress $STRIP --a 1 --points 5 --format json
-if command -v python3 >/dev/null 2>&1; then
-  got=$(python3 -c "import json,sys; d=json.load(open('$T/out')); print(len(d['rows']), d['rows'][2]['x'])" 2>&1)
+if have_python3; then
+  got=$("$PY3" -c "import json,sys; d=json.load(open('$T/out')); print(len(d['rows']), d['rows'][2]['x'])" 2>&1)
   [ "$got" = "5 0" ] || bad "json: $got"
 fi
 verdict "stress --format json"
 
 # Plots.
-# p1.svg is the D = 15 table's above
-run load $STRIP --a 1/10:1:10 --digits 15 --plot "$T/p2.svg"
+# p1.svg is the D = 15 table's above (four rows: the plot's rules do not
+# depend on how many)
+run load $STRIP --a 1/10:1:4 --digits 15 --plot "$T/p2.svg"
 cmp -s "$T/p1.svg" "$T/p2.svg" || bad "two runs differ"
 grep -F "P2 / P2_halfplane" "$T/p1.svg" >/dev/null || bad "no title"
-if command -v python3 >/dev/null 2>&1; then
-  python3 -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$T/p1.svg" 2>/dev/null \
+if have_python3; then
+  "$PY3" -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" "$T/p1.svg" 2>/dev/null \
     || bad "not well-formed XML"
 fi
 no_tmp "$T"
 verdict "load --plot: reproducible, well-formed SVG"
 
-run stress $STRIP --a 1 --plot "$T/s.svg"
-expect_rc 0
+# s.svg: drawn by the stress run of 401 points above
+[ -s "$T/s.svg" ] || bad "no plot written"
 grep -F "q2 (pressure)" "$T/s.svg" >/dev/null || bad "no q2 curve"
 verdict "stress --plot"
 
@@ -385,10 +404,11 @@ rho=$(awk -F, '$1 == "rho" { print $2 }' "$T/out")
 [ "$rho" = "0.0353934" ] || bad "rho(3/10) = $rho, docs/convergence.md gives 0.0353934"
 lo=$(awk -v e="$eta" 'BEGIN { printf "%.6f", 30 * e * 0.999 }')
 hi=$(awk -v e="$eta" 'BEGIN { printf "%.6f", 30 * e * 1.001 }')
-run load $STRIP --a "$lo" --digits 10
-[ "$rc" -eq 0 ] || bad "a = $lo (just below eta_load h) refused"
-run load $STRIP --a "$hi" --digits 10
-[ "$rc" -eq 0 ] || bad "a = $hi (just above eta_load h) refused"
+# both sides in one run: the range LO:HI:2 has just the rows a = LO and
+# a = HI, and a range with a row refused is refused whole
+run load $STRIP --a "$lo:$hi:2" --digits 10
+[ "$rc" -eq 0 ] || bad "a = $lo (just below eta_load h) or $hi (just above) refused"
+[ "$(awk 'END { print NR }' "$T/out")" -eq 3 ] || bad "not the 2 rows a = $lo, $hi"
 verdict "radius: load answers on both sides of eta_load = $eta (the plateau)"
 
 run radius --nu 0 --nmax 2000
@@ -424,8 +444,10 @@ awk -v r="$(col "$T/out" ratio)" -v p="$(col "$T/out" paper_change)" 'BEGIN { ex
 verdict "load --model strip at a/h = 1.5: (1.4) beside it, far off"
 refuse 2 "--model strip beyond a/h = 2" "a/h = 2.5) is beyond the solvers' reach" -- load --nu 1/3 --E 1 --h 2 --R 1 --a 5 --model strip
 refuse 2 "--model strip with 18 digits" "at most 16" -- load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --digits 18
-# the inverse on the strip: the load of a = 1 at h = 10 (computed above)
-# gives back a = 1 to 12 digits; and a/h = 1.02 is reached too
+# the inverse on the strip: the load of a = 1 at h = 10 (computed above,
+# given to 12 digits) gives back a = 1 to the 10 digits asked (this
+# comment claimed 12 digits and a check of a/h = 1.02 that no line here
+# makes)
 run load --nu 1/3 --E 1 --h 10 --R 1 --load 9.27840511952e-1 --model strip --digits 10
 expect_rc 0
 [ "$(col "$T/out" a)" = "1.000000000e+00" ] || bad "a = $(col "$T/out" a) for the load of a = 1"
