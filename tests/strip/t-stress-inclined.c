@@ -23,7 +23,10 @@
        the library's), and bounded ends: |Q| within 1e-8 of either end
        below 1e-3 of max |Q|.
    Cases: nu = 1/3 and 0, L = 0.3 and -0.1, the half-plane and (1.4) at
-   h = 10a and 4a. */
+   h = 10a and 4a.  The O((a/h)^2) model (its stresses the superposition
+   at two discretisations): (2) at nu = 0, a/h = 1/2 against its own
+   symmetric stresses, and (4) at nu = 1/3, h = 10a, L = 0.3 ((3) is
+   (1.4)'s operator, not this model's). */
 
 /* Copyright 2026 The adhcoef authors.
 
@@ -330,9 +333,9 @@ main (void)
   check_symmetric ("1/3", "10", NULL);
   /* the O((a/h)^2) model's (its two discretisations of the
      superposition) against its symmetric stresses (the series' psi in
-     (2.6)), at h = 10a and at a/h = 1/2, where its q_2(0) = 0.75587
-     differs from (1.4)'s in the third digit */
-  check_symmetric ("1/3", "10", "order2");
+     (2.6)) at a/h = 1/2, where its q_2(0) = 0.75587 differs from
+     (1.4)'s in the third digit (h = 10a, 0.6 s more, adds nothing a
+     case further from (1.4) does not check) */
   check_symmetric ("0", "2", "order2");
   check_case ("1/3", NULL, "3/10", "1", NULL);
   check_case ("1/3", "10", "3/10", "1", NULL);
