@@ -216,10 +216,10 @@ for t in $targets; do
     printf "target: (%s, %s) ratio <= %s: %s (%s)\n", nd[1], nd[2], $2,
       ($3 + 0 <= $2 + 0) ? "PASS" : "MISS", $3 }'
 done
-echo "strip: load and stress (issue 11 targets: load < 0.5 s, stress < 1 s)"
+echo "strip: load and stress (targets: load --digits 20 <= 0.2 s (issue 19), stress < 1 s)"
 run "$adh_lt" /dev/null "$adh" load --nu 3/10 --E 1 --h 10 --R 100 --a 1 --digits 20
 printf '  load --digits 20, a/h = 0.1     %6.3f s  %s\n' "$r_wall" \
-  "$(awk -v t="$r_wall" 'BEGIN { print (t < 0.5) ? "PASS" : "MISS" }')"
+  "$(awk -v t="$r_wall" 'BEGIN { print (t <= 0.2) ? "PASS" : "MISS" }')"
 run "$adh_lt" /dev/null "$adh" load --nu 49/100 --E 1 --h 2 --R 100 --a 1 --digits 20 --order 2
 printf '  load --order 2, nu = 0.49, a/h = 0.5 %6.3f s\n' "$r_wall"
 # every row carries d and the stiffness: for the strip, from the same
