@@ -338,7 +338,10 @@ typedef int (*adh_strip_law) (mpfr_t N, mpfr_t dN, const mpfr_t P2,
    increments at two discretisations, ADH_STRIP_DISCRETISATIONS).  At
    tau = 0 on the half-plane b = a and P2 = m a^2/(2R) exactly (the law
    drops out) and P1 = N(P2), the law at P2 (ADH_STRIP_PROOF for b and
-   P2).  A linear law N = L P_2 gives the digits of adh_strip_inclined.
+   P2).  The O((a/h)^2) model: its increments at two discretisations
+   (ADH_STRIP_DISCRETISATIONS), P1 = int N'(P_2) dP_2; the strip: not
+   yet (ADH_ERANGE).  A linear law N = L P_2 gives the digits of
+   adh_strip_inclined.
    Beside adh_strip_inclined's statuses, ADH_ERANGE when N(0) != 0
    exactly (no shear without contact), when |N'(P_2)| >
    ADH_STRIP_SHEAR_LIMIT at a node of the solution's loading path (or,

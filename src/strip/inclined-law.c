@@ -113,10 +113,11 @@ adh_strip_check_inclined_law (const adh_strip *s, adh_strip_law law,
     return st;
   if (law == NULL)
     return _adh_fail (ADH_ERANGE, "the loading law: none given");
-  if (s->model == ADH_STRIP_ORDER2 || s->model == ADH_STRIP_STRIP)
+  if (s->model == ADH_STRIP_STRIP)
     return _adh_fail (ADH_ERANGE, "the loading law: solved for the "
-                      "half-plane and (1.4), not yet for %s (proportional "
-                      "loading is)", _adh_strip_model_words (s->model));
+                      "half-plane, (1.4) and the O((a/h)^2) model, not yet "
+                      "for %s (proportional loading is)",
+                      _adh_strip_model_words (s->model));
   l.f = law;
   l.data = data;
   l.st = ADH_OK;

@@ -9,7 +9,9 @@
       and at tau = 0, where the law drops out of b and P_2;
    2. a quadratic law N = L P + c P^2 against an independent mpmath
       solution (tests/strip/ref/ref_inclined_law.py, its table beside it),
-      half-plane and (1.4);
+      half-plane and (1.4); the O((a/h)^2) model's (linear: as 1., and
+      quadratic: P1 = N(P2), its difference from (1.4)'s as the
+      proportional load's);
    3. the refusals, each with its status and one message: N(0) != 0,
       |N'| beyond the limit at P_2 = 0 and further along the path, the
       law's own failure (its status returned), a NaN, no law. */
@@ -145,7 +147,8 @@ check_linear (void)
     int digits;
   } c[] = {
     { "1/3", "halfplane", "3/10", 14 }, { "1/3", "halfplane", "-1/10", 14 },
-    { "1/3", "paper", "-3/10", 10 }, { "1/2", "halfplane", "1/5", 20 }
+    { "1/3", "paper", "-3/10", 10 }, { "1/2", "halfplane", "1/5", 20 },
+    { "1/3", "order2", "3/10", 10 }
   };
   for (size_t k = 0; k < sizeof c / sizeof c[0]; k++)
     {
@@ -161,7 +164,9 @@ check_linear (void)
       test_same ("linear law: b", x.b, y.b);
       test_same ("linear law: P1", x.P1, y.P1);
       test_same ("linear law: P2", x.P2, y.P2);
-      if (x.basis != (strcmp (c[k].nu, "1/2") ? ADH_STRIP_ROUTES
+      if (x.basis != (!strcmp (c[k].model, "order2")
+                      ? ADH_STRIP_DISCRETISATIONS
+                      : strcmp (c[k].nu, "1/2") ? ADH_STRIP_ROUTES
                       : ADH_STRIP_PROOF))
         test_fail ("linear law nu = %s %s: basis %d", c[k].nu, c[k].model,
                    x.basis);
@@ -256,6 +261,46 @@ check_quadratic (void)
     }
 }
 
+/* 2b. the O((a/h)^2) model's quadratic law (its increments at two
+   discretisations, the bracket with the law's slope at each increment's
+   time): P1 = N(P2) on the printed digits (its P1 is the increments'
+   int N' dP_2, not N of the final P2), and its difference from (1.4)'s
+   (the mpmath reference) within a tenth of the proportional load's
+   difference of the two models at the same L and h. */
+static void
+check_quadratic_order2 (void)
+{
+  adh_strip *o = test_strip ("1/3", "1", "10", "1", "order2");
+  adh_strip *p = test_strip ("1/3", "1", "10", "1", "paper");
+  quad q;
+  incl x, po, pp;
+  char v[128];
+  int d;
+  quad_init (&q, "-1/10", "-1/20");
+  x = inclined (o, &q, "-1/10", "1", 10, 1);
+  po = inclined (o, &q, "-1/10", "1", 10, 0);
+  pp = inclined (p, &q, "-1/10", "1", 10, 0);
+  if (x.st != ADH_OK || po.st != ADH_OK || pp.st != ADH_OK)
+    test_fail ("order 2, quadratic law: %d %d %d: %s", x.st, po.st, pp.st,
+               adh_message ());
+  else if (ref_value (v, sizeof v, "law nu=1/3 eta=1/10 L=-1/10 c=-1/20 P2",
+                      &d) != NULL)
+    {
+      double P2 = atof (x.P2), N = -0.1 * P2 - 0.05 * P2 * P2;
+      double dprop = atof (po.P2) / atof (pp.P2) - 1;
+      double dlaw = P2 / atof (v) - 1;
+      test_near ("order 2, quadratic law: P1 = N(P2)", atof (x.P1), N, 1e-9);
+      if (!(fabs (dlaw - dprop) <= 0.1 * fabs (dprop)))
+        test_fail ("order 2, quadratic law: P2 %.3e from (1.4)'s, the "
+                   "proportional load %.3e", dlaw, dprop);
+      if (x.basis != ADH_STRIP_DISCRETISATIONS)
+        test_fail ("order 2, quadratic law: basis %d", x.basis);
+    }
+  quad_clear (&q);
+  adh_strip_free (o);
+  adh_strip_free (p);
+}
+
 /* 3. the refusals: the check alone where it sees them, else the call. */
 static void
 refuse (adh_strip *s, quad *q, int check, int want, const char *words)
@@ -319,5 +364,6 @@ main (void)
   check_refusals ();
   check_linear ();
   check_quadratic ();
+  check_quadratic_order2 ();
   return test_exit ();
 }
