@@ -319,3 +319,35 @@ test_near (const char *what, double x, double y, double tol)
   if (!(fabs (x - y) <= tol * fabs (y)))
     test_fail ("%s: %.17g, expected %.17g (tol %g)", what, x, y, tol);
 }
+
+test_incl
+test_inclined (adh_strip *s, const char *L, const char *a, int digits)
+{
+  test_incl r;
+  adh_ball b, P1, P2;
+  mpq_t qL, qa;
+  mpq_inits (qL, qa, (mpq_ptr) 0);
+  if (adh_parse_rational (qL, L) != ADH_OK
+      || adh_parse_rational (qa, a) != ADH_OK)
+    abort ();
+  adh_ball_init (&b, 64);
+  adh_ball_init (&P1, 64);
+  adh_ball_init (&P2, 64);
+  memset (&r.res, 0, sizeof r.res);
+  r.st = adh_strip_inclined (&b, &P1, &P2, &r.res, s, qL, qa, digits);
+  r.b[0] = r.P1[0] = r.P2[0] = '\0';
+  if (r.st == ADH_OK)
+    {
+      adh_ball_get_str (r.b, &b, digits);
+      adh_ball_get_str (r.P2, &P2, digits);
+      if (mpq_sgn (qL))
+        adh_ball_get_str (r.P1, &P1, digits);
+    }
+  else
+    test_fail ("inclined L = %s a = %s: %s", L, a, adh_message ());
+  adh_ball_clear (&b);
+  adh_ball_clear (&P1);
+  adh_ball_clear (&P2);
+  mpq_clears (qL, qa, (mpq_ptr) 0);
+  return r;
+}

@@ -29,6 +29,7 @@
 #include <stdlib.h>
 #include "adhcoef.h"
 #include "adhcoef_audit.h"
+#include "adhcoef_strip.h"
 
 #define TEST_SKIP 77
 
@@ -103,5 +104,17 @@ struct adh_strip *test_strip (const char *nu, const char *E, const char *h,
 FILE *test_open_ref (const char *name);
 int test_strip_load (char *buf, struct adh_strip *s, int q, const char *a,
                      int digits, void *res);
+/* The inclined load P_1 = L P_2 at a (L and a strings) to `digits`
+   digits through the public API: b, P1 (empty at L = 0, a ball about 0
+   rounds to no digit) and P2 as strings, the status and res; a failure
+   counted, with the library's message, when it does not answer. */
+typedef struct
+{
+  char b[ADH_STR_SIZE (40)], P1[ADH_STR_SIZE (40)], P2[ADH_STR_SIZE (40)];
+  int st;
+  adh_strip_result res;
+} test_incl;
+test_incl test_inclined (struct adh_strip *s, const char *L, const char *a,
+                         int digits);
 
 #endif

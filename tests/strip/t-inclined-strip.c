@@ -55,39 +55,6 @@
 
 #define D 15
 
-typedef struct
-{
-  char b[ADH_STR_SIZE (40)], P2[ADH_STR_SIZE (40)];
-  adh_strip_result res;
-} incl;
-
-static incl
-inclined (adh_strip *s, const char *L, const char *a, int digits)
-{
-  incl r;
-  adh_ball b, P1, P2;
-  mpq_t qL, qa;
-  mpq_inits (qL, qa, (mpq_ptr) 0);
-  adh_parse_rational (qL, L);
-  adh_parse_rational (qa, a);
-  adh_ball_init (&b, 64);
-  adh_ball_init (&P1, 64);
-  adh_ball_init (&P2, 64);
-  r.b[0] = r.P2[0] = '\0';
-  if (adh_strip_inclined (&b, &P1, &P2, &r.res, s, qL, qa, digits) == ADH_OK)
-    {
-      adh_ball_get_str (r.b, &b, digits);
-      adh_ball_get_str (r.P2, &P2, digits);
-    }
-  else
-    test_fail ("inclined L = %s a = %s: %s", L, a, adh_message ());
-  adh_ball_clear (&b);
-  adh_ball_clear (&P1);
-  adh_ball_clear (&P2);
-  mpq_clears (qL, qa, (mpq_ptr) 0);
-  return r;
-}
-
 static void
 between (const char *what, double x, double lo, double hi)
 {
@@ -107,7 +74,7 @@ check_symmetric (void)
 {
   adh_strip *s = test_strip ("1/3", "1", "10", "1", "strip");
   char P2[ADH_STR_SIZE (40)];
-  incl r = inclined (s, "0", "1", D);
+  test_incl r = test_inclined (s, "0", "1", D);
   if (test_strip_load (P2, s, ADH_STRIP_P2, "1", D, NULL) != ADH_OK)
     test_fail ("symmetric strip load: %s", adh_message ());
   test_same ("L = 0: P2 = the symmetric strip's", r.P2, P2);
@@ -122,7 +89,8 @@ static void
 check_mirror (void)
 {
   adh_strip *s = test_strip ("1/3", "1", "10", "1", "strip");
-  incl q = inclined (s, "3/10", "1", D), r = inclined (s, "-3/10", q.b, D);
+  test_incl q = test_inclined (s, "3/10", "1", D),
+    r = test_inclined (s, "-3/10", q.b, D);
   /* a' = b to 15 digits (within 5e-16 of b), each value to 15: the -L
      problem is collocated in the time of its own left end, another
      discretisation of the same states */
@@ -139,7 +107,8 @@ check_thick (void)
   adh_strip *pa = test_strip ("1/3", "1", "100", "1", "paper");
   char s0[ADH_STR_SIZE (40)], p0[ADH_STR_SIZE (40)];
   /* 8 digits: the differences compared are near 1e-5 */
-  incl s = inclined (st, "3/10", "1", 8), p = inclined (pa, "3/10", "1", 8);
+  test_incl s = test_inclined (st, "3/10", "1", 8),
+    p = test_inclined (pa, "3/10", "1", 8);
   double scale;
   test_strip_load (s0, st, ADH_STRIP_P2, "1", 8, NULL);
   test_strip_load (p0, pa, ADH_STRIP_P2, "1", 8, NULL);
@@ -158,8 +127,10 @@ check_thick (void)
     adh_strip *o = test_strip ("1/3", "1", "100", "1", "order2");
     adh_strip *o30 = test_strip ("1/3", "1", "30", "1", "order2");
     adh_strip *s30 = test_strip ("1/3", "1", "30", "1", "strip");
-    incl q = inclined (o, "3/10", "1", 12), q30 = inclined (o30, "3/10", "1", 12);
-    incl t = inclined (st, "3/10", "1", 12), t30 = inclined (s30, "3/10", "1",
+    test_incl q = test_inclined (o, "3/10", "1", 12),
+      q30 = test_inclined (o30, "3/10", "1", 12);
+    test_incl t = test_inclined (st, "3/10", "1", 12),
+      t30 = test_inclined (s30, "3/10", "1",
                                                            12);
     double cb = (atof (q.b) - atof (t.b)) * 1e6;
     double cb30 = (atof (q30.b) - atof (t30.b)) * 27000;
@@ -181,7 +152,8 @@ check_tau_zero (void)
 {
   adh_strip *st = test_strip ("1/2", "1", "10", "1", "strip");
   adh_strip *pa = test_strip ("1/2", "1", "10", "1", "paper");
-  incl s = inclined (st, "3/10", "1", 8), p = inclined (pa, "3/10", "1", 8);
+  test_incl s = test_inclined (st, "3/10", "1", 8),
+    p = test_inclined (pa, "3/10", "1", 8);
   double ts = atof (s.b) - 1, tp = atof (p.b) - 1;
   if (!(fabs (ts) > 1e-3))
     test_fail ("tau = 0: b/a - 1 = %g, expected the tilt of chi c_12", ts);
@@ -200,7 +172,8 @@ check_bounds (void)
     {
       adh_strip *st = test_strip (c[k][0], "1", c[k][1], "1", "strip");
       adh_strip *hp = test_strip (c[k][0], "1", c[k][1], "1", "halfplane");
-      incl s = inclined (st, c[k][2], "1", D), h = inclined (hp, c[k][2], "1",
+      test_incl s = test_inclined (st, c[k][2], "1", D),
+        h = test_inclined (hp, c[k][2], "1",
                                                            D);
       if (s.res.digits != D)
         test_fail ("nu = %s: %d digits confirmed", c[k][0], s.res.digits);
@@ -219,7 +192,7 @@ static void
 check_inverse (void)
 {
   adh_strip *st = test_strip ("1/3", "1", "10", "1", "strip");
-  incl s = inclined (st, "1/10", "1", 12);
+  test_incl s = test_inclined (st, "1/10", "1", 12);
   adh_ball a, b;
   mpq_t L, P;
   mpq_inits (L, P, (mpq_ptr) 0);

@@ -55,42 +55,6 @@
 
 #define D 16     /* the half-plane's digits, and (1.4)'s where the value is compared */
 
-typedef struct
-{
-  char b[ADH_STR_SIZE (40)], P1[ADH_STR_SIZE (40)], P2[ADH_STR_SIZE (40)];
-  int st;
-} incl;
-
-static incl
-inclined (adh_strip *s, const char *L, const char *a, int digits)
-{
-  incl r;
-  adh_ball b, P1, P2;
-  mpq_t qL, qa;
-  mpq_inits (qL, qa, (mpq_ptr) 0);
-  adh_parse_rational (qL, L);
-  adh_parse_rational (qa, a);
-  adh_ball_init (&b, 64);
-  adh_ball_init (&P1, 64);
-  adh_ball_init (&P2, 64);
-  r.st = adh_strip_inclined (&b, &P1, &P2, NULL, s, qL, qa, digits);
-  r.b[0] = r.P1[0] = r.P2[0] = '\0';
-  if (r.st == ADH_OK)
-    {
-      adh_ball_get_str (r.b, &b, digits);
-      adh_ball_get_str (r.P2, &P2, digits);
-      if (mpq_sgn (qL))
-        adh_ball_get_str (r.P1, &P1, digits);
-    }
-  else
-    test_fail ("inclined L = %s a = %s: %s", L, a, adh_message ());
-  adh_ball_clear (&b);
-  adh_ball_clear (&P1);
-  adh_ball_clear (&P2);
-  mpq_clears (qL, qa, (mpq_ptr) 0);
-  return r;
-}
-
 /* 1. L = 0 against the symmetric routes. */
 static void
 check_symmetric (void)
@@ -100,7 +64,7 @@ check_symmetric (void)
     {
       adh_strip *s = test_strip ("1/3", "1", "10", "1", models[k]);
       char P2[ADH_STR_SIZE (40)];
-      incl r = inclined (s, "0", "1", D);
+      test_incl r = test_inclined (s, "0", "1", D);
       if (test_strip_load (P2, s, ADH_STRIP_P2, "1", D, NULL) != ADH_OK)
         test_fail ("symmetric load %s: %s", models[k], adh_message ());
       test_same ("L = 0: P2 = the symmetric load", r.P2, P2);
@@ -115,12 +79,13 @@ check_tau_zero (void)
 {
   adh_strip *s = test_strip ("1/2", "1", "4", "1", "halfplane");
   adh_strip *p = test_strip ("1/2", "1", "4", "1", "paper");
-  incl r = inclined (s, "3/10", "1", D), q = inclined (p, "3/10", "1", D);
+  test_incl r = test_inclined (s, "3/10", "1", D),
+    q = test_inclined (p, "3/10", "1", D);
   test_same ("tau = 0: b = a", r.b, "1.000000000000000e+00");
   {
     /* beyond the 19 digits of a 64-bit ball: the exact shortcut at the
        precision asked */
-    incl t = inclined (s, "3/10", "1", 25);
+    test_incl t = test_inclined (s, "3/10", "1", 25);
     test_same ("tau = 0 at 25 digits: b = a", t.b,
           "1.000000000000000000000000e+00");
   }
@@ -129,7 +94,7 @@ check_tau_zero (void)
        (nu = 0.4999, tau = 8e-5): b and P2 within O(tau) of b = a and of
        the tau = 0 load, b < a (the shear pulls the right end in) */
     adh_strip *n = test_strip ("4999/10000", "1", "4", "1", "halfplane");
-    incl c = inclined (n, "3/10", "1", D);
+    test_incl c = test_inclined (n, "3/10", "1", D);
     double bc = atof (c.b);
     if (!(bc < 1 && bc > 1 - 1e-3))
       test_fail ("nu = 0.4999: b = %s, expected just below a", c.b);
@@ -150,16 +115,17 @@ check_mirror (void)
 {
   adh_strip *hp = test_strip ("1/3", "1", "10", "1", "halfplane");
   adh_strip *pa = test_strip ("0", "1", "10", "1", "paper");
-  incl p = inclined (hp, "1/10", "1", 30), m = inclined (hp, "-1/10", "1", 30);
+  test_incl p = test_inclined (hp, "1/10", "1", 30),
+    m = test_inclined (hp, "-1/10", "1", 30);
   double bp = atof (p.b), bm = atof (m.b);
-  incl q, r;
+  test_incl q, r;
   char a2[ADH_STR_SIZE (40)];
   test_near ("half-plane beta(L) beta(-L)", bp * bm, 1, 1e-15);
   test_near ("half-plane G(-L) beta^2", atof (m.P2) * bp * bp, atof (p.P2), 1e-15);
   /* (1.4): -L at a' = b (b to 15 digits: the 12 compared stand) */
-  q = inclined (pa, "3/10", "1", 15);
+  q = test_inclined (pa, "3/10", "1", 15);
   snprintf (a2, sizeof a2, "%s", q.b);
-  r = inclined (pa, "-3/10", a2, 12);
+  r = test_inclined (pa, "-3/10", a2, 12);
   test_near ("(1.4) mirror: b' = a", atof (r.b), 1, 1e-11);
   test_near ("(1.4) mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-11);
   adh_strip_free (hp);
@@ -172,8 +138,9 @@ check_sizes (void)
 {
   adh_strip *hp = test_strip ("1/3", "1", "10", "1", "halfplane");
   adh_strip *pa = test_strip ("1/3", "1", "10", "1", "paper");
-  incl h1 = inclined (hp, "1/10", "1", D), h3 = inclined (hp, "3/10", "1", D);
-  incl p1 = inclined (pa, "1/10", "1", D);
+  test_incl h1 = test_inclined (hp, "1/10", "1", D),
+    h3 = test_inclined (hp, "3/10", "1", D);
+  test_incl p1 = test_inclined (pa, "1/10", "1", D);
   test_near ("half-plane beta(0.1)", atof (h1.b), 0.967, 5e-4);
   test_near ("half-plane beta(0.3)", atof (h3.b), 0.904, 5e-4);
   if (!(atof (p1.b) > atof (h1.b) && atof (p1.b) < 1))
@@ -196,7 +163,7 @@ check_inverse (void)
     {
       adh_strip *s = test_strip ("1/3", "1", "10", "1", models[k]);
       int Di = k ? 10 : 16;         /* (1.4): fewer, for the suite's time */
-      incl r = inclined (s, "3/10", "1", Di + 4);
+      test_incl r = test_inclined (s, "3/10", "1", Di + 4);
       adh_ball a, b;
       mpq_t L, P;
       char as[ADH_STR_SIZE (16)], bs[ADH_STR_SIZE (16)], one[32];
@@ -236,7 +203,7 @@ static void
 check_fold (void)
 {
   adh_strip *hp = test_strip ("-4/5", "1", "10", "1", "halfplane");
-  incl r = inclined (hp, "3/10", "1", D);
+  test_incl r = test_inclined (hp, "3/10", "1", D);
   test_near ("nu = -4/5: beta", atof (r.b), 0.547572059093651314640042122753,
         1e-15);
   /* m a^2/(2R) = pi/(4 (1 - nu^2)) = pi/1.44 */
@@ -289,7 +256,7 @@ check_order2 (void)
       adh_strip *o = test_strip (c[k][0], "1", c[k][1], "1", "order2");
       char sym[ADH_STR_SIZE (40)];
       int d = atoi (c[k][2]);
-      incl z = inclined (o, "0", "1", d);
+      test_incl z = test_inclined (o, "0", "1", d);
       test_strip_load (sym, o, ADH_STRIP_P2, "1", d, NULL);
       if (strcmp (z.P2, sym) != 0)
         test_fail ("order 2, nu = %s, h = %s: L = 0 gives P2 = %s, the "
@@ -298,10 +265,10 @@ check_order2 (void)
     }
   {
     adh_strip *o = test_strip ("1/3", "1", "10", "1", "order2");
-    incl q = inclined (o, "3/10", "1", 15), r;
+    test_incl q = test_inclined (o, "3/10", "1", 15), r;
     char a2[ADH_STR_SIZE (40)];
     snprintf (a2, sizeof a2, "%s", q.b);
-    r = inclined (o, "-3/10", a2, 12);
+    r = test_inclined (o, "-3/10", a2, 12);
     test_near ("order 2 mirror: b' = a", atof (r.b), 1, 1e-11);
     test_near ("order 2 mirror: P2' = P2", atof (r.P2), atof (q.P2), 1e-11);
     adh_strip_free (o);
@@ -314,7 +281,8 @@ check_negative_nu (void)
 {
   adh_strip *pa = test_strip ("-1/2", "1", "10", "1", "paper");
   adh_strip *hp = test_strip ("-1/2", "1", "10", "1", "halfplane");
-  incl r = inclined (pa, "1/100", "1", 6), h = inclined (hp, "1/100", "1", 6);
+  test_incl r = test_inclined (pa, "1/100", "1", 6),
+    h = test_inclined (hp, "1/100", "1", 6);
   if (r.st == ADH_OK && h.st == ADH_OK
       && !(atof (r.b) < 1 && atof (r.b) > atof (h.b)))
     test_fail ("nu = -1/2, L = 1/100: b = %s, expected between the "
