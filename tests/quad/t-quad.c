@@ -545,6 +545,7 @@ static void *
 shared_thread (void *c)
 {
   shared_run ((shared_case *) c);
+  mpfr_free_cache ();                   /* MPFR's per-thread constants */
   return NULL;
 }
 
