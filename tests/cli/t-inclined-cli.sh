@@ -109,17 +109,19 @@ verdict "load --order 2 --shear 0 is the O((a/h)^2) model's symmetric load"
 
 # stress --order 2 --shear 0: the O((a/h)^2) model's superposition at two
 # discretisations gives its symmetric stresses (the series' psi in
-# (2.6)) on every printed digit, at a/h = 1/2 where they differ from
-# (1.4)'s in the third
-run stress --nu 0 --E 1 --h 2 --R 1 --a 1 --order 2 --shear 0 --points 9 --digits 8
+# (2.6)) on every printed digit through the command line (the library's
+# at a/h = 1/2, where the models differ in the third digit, are
+# t-stress-inclined's)
+run stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --order 2 --shear 0 --points 9 --digits 8
 expect_rc 0
 cut -d, -f1-3 "$T/out" >"$T/o2s"
-run stress --nu 0 --E 1 --h 2 --R 1 --a 1 --order 2 --points 9 --digits 8
+run stress --nu 1/3 --E 1 --h 10 --R 1 --a 1 --order 2 --points 9 --digits 8
 cut -d, -f1-3 "$T/out" | cmp -s - "$T/o2s" || bad "stress --order 2 --shear 0 differs from stress --order 2: $(cut -d, -f1-3 "$T/out" | diff - "$T/o2s" | head -n 2 | tr '\n' ';')"
 verdict "stress --order 2 --shear 0 is the O((a/h)^2) model's symmetric stresses"
 
 # the strip: --shear 0 is the symmetric strip's load (its own solver's
-# Volterra equation), and the mirror (-L at a' = b) gives b' = a, the same P2
+# Volterra equation), and --shear its columns and basis (the mirror, b'
+# = a at a' = b with -L, is t-inclined-strip's, on the library's digits)
 run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --shear 0 --digits 15
 expect_rc 0
 cp "$T/out" "$T/s0"
@@ -130,13 +132,8 @@ run load --nu 1/3 --E 1 --h 10 --R 1 --a 1 --model strip --shear 3/10 --digits 1
 expect_rc 0
 cp "$T/out" "$T/s3"
 grep -F 'superposition,two discretisations' "$T/s3" >/dev/null || bad "--model strip --shear: basis is not two discretisations"
-run load --nu 1/3 --E 1 --h 10 --R 1 --a "$(col "$T/s3" b)" --model strip --shear -3/10 --digits 13
-expect_rc 0
-p=$(awk -v b="$(col "$T/out" b)" -v P="$(col "$T/out" P2)" -v Q="$(col "$T/s3" P2)" 'BEGIN {
-    if (b - 1 > 2e-13 || 1 - b > 2e-13) print "mirror: b = " b
-    if (P / Q - 1 > 2e-13 || 1 - P / Q > 2e-13) print "mirror: P2 = " P " against " Q }')
-[ -n "$p" ] && bad "$(printf '%s' "$p" | tr '\n' ';')"
-verdict "load --model strip --shear: L = 0 is the symmetric strip load, the mirror"
+[ "$(head -n 1 "$T/s3")" = "a,b,eta,mu_a,P1,P2,method,basis" ] || bad "--model strip --shear: columns $(head -n 1 "$T/s3")"
+verdict "load --model strip --shear: L = 0 is the symmetric strip load; the columns"
 
 refuse ()
 {
