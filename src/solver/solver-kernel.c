@@ -442,27 +442,56 @@ strip_eval (sv_real *r1, sv_real *r2, sv_real *rho, const sv_kernel *k,
 {
   sv_real x = z / k->zmax, y = 2 * x * x - 1, y2 = 2 * y, t;
   sv_real a1 = 0, b1 = 0, a2 = 0, b2 = 0, a3 = 0, b3 = 0;
-  int no = k->nodd, ne = k->neven;
-  for (int j = (no > ne ? no : ne) - 1; j >= 1; j--)
+  const sv_real *c1o = k->c1o, *c2o = k->c2o, *c12e = k->c12e;
+  int no = k->nodd, ne = k->neven, j = (no > ne ? no : ne) - 1;
+  /* the top terms that only one of the sums has (ne - no is 0 or 1) */
+  for (; j >= 1 && (j >= no || j >= ne); j--)
     {
       if (j < no)
         {
           if (r1)
             {
-              t = y2 * a1 - b1 + k->c1o[j]; b1 = a1; a1 = t;
+              t = y2 * a1 - b1 + c1o[j]; b1 = a1; a1 = t;
             }
-          t = y2 * a2 - b2 + k->c2o[j]; b2 = a2; a2 = t;
+          t = y2 * a2 - b2 + c2o[j]; b2 = a2; a2 = t;
         }
       if (j < ne)
         {
-          t = y2 * a3 - b3 + k->c12e[j]; b3 = a3; a3 = t;
+          t = y2 * a3 - b3 + c12e[j]; b3 = a3; a3 = t;
+        }
+    }
+  /* the terms all sums have, without the tests: the same operations in
+     the same order.  Without r_1 (the Volterra kernel, most calls) two
+     steps at a time, the two registers of each recurrence trading roles
+     instead of moving (b := y2 a - b + c, then a := y2 b - a + c is the
+     pair of steps t = y2 a - b + c, b = a, a = t) */
+  if (r1)
+    for (; j >= 1; j--)
+      {
+        t = y2 * a1 - b1 + c1o[j]; b1 = a1; a1 = t;
+        t = y2 * a2 - b2 + c2o[j]; b2 = a2; a2 = t;
+        t = y2 * a3 - b3 + c12e[j]; b3 = a3; a3 = t;
+      }
+  else
+    {
+      for (; j >= 2; j -= 2)
+        {
+          b2 = y2 * a2 - b2 + c2o[j];
+          b3 = y2 * a3 - b3 + c12e[j];
+          a2 = y2 * b2 - a2 + c2o[j - 1];
+          a3 = y2 * b3 - a3 + c12e[j - 1];
+        }
+      if (j == 1)
+        {
+          t = y2 * a2 - b2 + c2o[1]; b2 = a2; a2 = t;
+          t = y2 * a3 - b3 + c12e[1]; b3 = a3; a3 = t;
         }
     }
   /* W: b_0 - b_1 with b_0 = c_0 + 2y b_1 - b_2; T: b_0 - y b_1 */
   if (r1)
-    *r1 = x * (y2 * a1 - b1 + k->c1o[0] - a1);
-  *r2 = x * (y2 * a2 - b2 + k->c2o[0] - a2);
-  *rho = y * a3 - b3 + k->c12e[0];
+    *r1 = x * (y2 * a1 - b1 + c1o[0] - a1);
+  *r2 = x * (y2 * a2 - b2 + c2o[0] - a2);
+  *rho = y * a3 - b3 + c12e[0];
 }
 
 void
