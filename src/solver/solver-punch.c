@@ -446,13 +446,17 @@ cheb_pair (sv_real f[4], const sv_real *br, const sv_real *T, int n0, int N1,
   int n = n0;
   if (two)
     {
+      /* one coefficient held at a time: with the four sums it fits the
+         x87 stack without exchanges (each sum's terms in the same
+         order) */
       for (; n + 1 < N1; n += 2)
         {
-          sv_real e = br[n], o = br[n + 1];
+          sv_real e = br[n];
           f0 += e * T[n];
           f2 += e * U[n];
-          f1 += o * T[n + 1];
-          f3 += o * U[n + 1];
+          e = br[n + 1];
+          f1 += e * T[n + 1];
+          f3 += e * U[n + 1];
         }
       if (n < N1)
         {
