@@ -461,17 +461,29 @@ strip_eval (sv_real *r1, sv_real *r2, sv_real *rho, const sv_kernel *k,
         }
     }
   /* the terms all sums have, without the tests: the same operations in
-     the same order.  Without r_1 (the Volterra kernel, most calls) two
-     steps at a time, the two registers of each recurrence trading roles
-     instead of moving (b := y2 a - b + c, then a := y2 b - a + c is the
-     pair of steps t = y2 a - b + c, b = a, a = t) */
+     the same order, two steps at a time, the two registers of each
+     recurrence trading roles instead of moving (b := y2 a - b + c, then
+     a := y2 b - a + c is the pair of steps t = y2 a - b + c, b = a,
+     a = t); r_1's sum beside the others or not at all (the Volterra
+     kernel, most calls) */
   if (r1)
-    for (; j >= 1; j--)
-      {
-        t = y2 * a1 - b1 + c1o[j]; b1 = a1; a1 = t;
-        t = y2 * a2 - b2 + c2o[j]; b2 = a2; a2 = t;
-        t = y2 * a3 - b3 + c12e[j]; b3 = a3; a3 = t;
-      }
+    {
+      for (; j >= 2; j -= 2)
+        {
+          b1 = y2 * a1 - b1 + c1o[j];
+          b2 = y2 * a2 - b2 + c2o[j];
+          b3 = y2 * a3 - b3 + c12e[j];
+          a1 = y2 * b1 - a1 + c1o[j - 1];
+          a2 = y2 * b2 - a2 + c2o[j - 1];
+          a3 = y2 * b3 - a3 + c12e[j - 1];
+        }
+      if (j == 1)
+        {
+          t = y2 * a1 - b1 + c1o[1]; b1 = a1; a1 = t;
+          t = y2 * a2 - b2 + c2o[1]; b2 = a2; a2 = t;
+          t = y2 * a3 - b3 + c12e[1]; b3 = a3; a3 = t;
+        }
+    }
   else
     {
       for (; j >= 2; j -= 2)

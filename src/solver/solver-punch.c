@@ -166,8 +166,10 @@ nodes_clear (sv_nodes *q)
 }
 
 /* The punch at eps: beta[0..N].  q[2 (n ns + l)], q[2 (n ns + l) + 1]
-   are the real and imaginary parts of coef (n) E_l T_n(sigma_l), which
-   do not depend on eps. */
+   are q_1 and q_2 of the family's n-th term at sigma_l: the real and
+   imaginary parts of coef (n) E_l T_n(sigma_l) (for the tangential
+   family the imaginary part and minus the real one), which do not
+   depend on eps. */
 static int
 solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
            const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r,
@@ -200,8 +202,7 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
           const sv_real *qn = q + (size_t) 2 * n * ns;
           for (int l = 0; l < ns; l++)
             {
-              sv_real q1 = tang ? qn[2 * l + 1] : qn[2 * l];
-              sv_real q2 = tang ? -qn[2 * l] : qn[2 * l + 1];
+              sv_real q1 = qn[2 * l], q2 = qn[2 * l + 1];
               const sv_real *rr = r + 3 * l;
               sr += -q1 * rr[2] + q2 * rr[1];
               si -= q2 * rr[2] + q1 * rr[0];
@@ -255,7 +256,8 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1);
   r = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
   D = malloc (sizeof (sv_real) * 2 * (size_t) N1);
-  q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n);
+  q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n
+              * (size_t) (tang ? 2 : 1));
   st = ADH_ENOMEM;
   if (p->b == NULL || p->br == NULL || p->bf == NULL || p->eps == NULL
       || p->beta == NULL || (tang && (p->mix == NULL || p->brt == NULL))
@@ -266,8 +268,17 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
     for (int l = 0; l < p->A.n; l++)
       {
         sv_cplx Q = coef (n) * p->A.E[l] * p->A.Tn[(size_t) l * N1 + n];
-        q[2 * ((size_t) n * p->A.n + l)] = creall (Q);
-        q[2 * ((size_t) n * p->A.n + l) + 1] = cimagl (Q);
+        size_t i = 2 * ((size_t) n * p->A.n + l);
+        q[i] = creall (Q);
+        q[i + 1] = cimagl (Q);
+        /* the tangential family's q is (q_2, -q_1) (solve_eps): its own
+           array, so that solve_eps's sums choose nothing per term */
+        if (tang)
+          {
+            sv_real *qt = q + 2 * (size_t) N1 * p->A.n;
+            qt[i] = cimagl (Q);
+            qt[i + 1] = -creall (Q);
+          }
       }
   p->bw = p->eps + M;
   /* I_n = int W T_n, H_{k,n} = int W D_n(., y_k) */
@@ -307,7 +318,9 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
       if ((st = solve_eps (p->beta + (size_t) m * N1, p, H, In, p->eps[m], A,
                            r, q, 0)) != ADH_OK
           || (tang && (st = solve_eps (p->betat + (size_t) m * N1, p, H, In,
-                                       p->eps[m], A, r, q, 1)) != ADH_OK))
+                                       p->eps[m], A, r,
+                                       q + 2 * (size_t) N1 * p->A.n, 1))
+              != ADH_OK))
         goto done;
     }
   st = ADH_OK;
