@@ -100,6 +100,11 @@ void _adh_sv_kernel_clear (sv_kernel *k);
 void _adh_sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho,
                      const sv_kernel *k, sv_real z);
 
+/* The same at the n points z[l]: r_1, r_2, rho into r[3 l], r[3 l + 1],
+   r[3 l + 2], or without r_1 r_2, rho into r[2 l], r[2 l + 1]. */
+void _adh_sv_kernel_eval_n (sv_real *r, int with_r1, const sv_kernel *k,
+                            const sv_real *z, int n);
+
 /* R_2(z) and P(z) (above). */
 void _adh_sv_kernel_eval_int (sv_real *R2, sv_real *P, const sv_kernel *k,
                               sv_real z);
@@ -152,6 +157,8 @@ typedef struct
   sv_cplx *b;            /* scratch of _adh_sv_punch_kernel: N + 1 */
   sv_real *br;           /* real scratch of _adh_sv_punch_kernel: N + 1 */
   sv_real *bf;           /* scratch of _adh_sv_punch_phi: M + 1 */
+  sv_real *kz, *kr;      /* scratch of the kernels' remainders at the A
+                            nodes: their z, then r_2, rho (2 A.n) */
 } sv_punch;
 
 int _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,
@@ -169,10 +176,10 @@ void _adh_sv_punch_clear (sv_punch *p);
 sv_real _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc);
 /* The inclined load's kernel: m dv'/dP_2 at X = c + xmc > c from the
    increment of half-width c centred at 0 carrying (L + i) dP_2 (needs
-   _adh_sv_punch_init_incl): prepare at c (uses p's scratch), then
-   evaluate at any xmc and L. */
+   _adh_sv_punch_init_incl): prepare at c, then evaluate at any xmc and
+   L (both use p's scratch). */
 void _adh_sv_punch_mix_prepare (sv_punch *p, sv_real c);
-sv_real _adh_sv_punch_mix_eval (const sv_punch *p, sv_real xmc, sv_real L);
+sv_real _adh_sv_punch_mix_eval (sv_punch *p, sv_real xmc, sv_real L);
 
 /* One discretisation's solution (solver.c): the kernels, the punch
    family and w(c) = (m/R) c sum_j W[j] T_j(2c - 1) (a = 1), kept for the

@@ -434,76 +434,84 @@ _adh_sv_kernel_clear (sv_kernel *k)
        sum_k c_(2k) T_(2k)(x) = sum_k c_(2k) T_k(y),
        sum_k c_(2k+1) T_(2k+1)(x) = x sum_k c_(2k+1) W_k(y),
    W_0 = 1, W_1 = 2y - 1 and the same recurrence as T (T_(2k+1)/x): half
-   the terms of the plain rule.  r1 may be NULL (the Volterra kernel needs
-   r_2 and rho only). */
+   the terms of the plain rule.  At the n points z[l], into r as
+   _adh_sv_kernel_eval_n: the loop over the points here, so that the
+   coefficients' addresses and counts are loaded once for them all (the
+   Volterra kernel needs r_2 and rho alone, at every node of the punch's
+   rule). */
 static void
-strip_eval (sv_real *r1, sv_real *r2, sv_real *rho, const sv_kernel *k,
-            sv_real z)
+strip_eval (sv_real *r, int with_r1, const sv_kernel *k, const sv_real *z,
+            int n)
 {
-  sv_real x = z / k->zmax, y = 2 * x * x - 1, y2 = 2 * y, t;
-  sv_real a1 = 0, b1 = 0, a2 = 0, b2 = 0, a3 = 0, b3 = 0;
   const sv_real *c1o = k->c1o, *c2o = k->c2o, *c12e = k->c12e;
-  int no = k->nodd, ne = k->neven, j = (no > ne ? no : ne) - 1;
-  /* the top terms that only one of the sums has (ne - no is 0 or 1) */
-  for (; j >= 1 && (j >= no || j >= ne); j--)
+  int no = k->nodd, ne = k->neven, top = (no > ne ? no : ne) - 1;
+  for (int l = 0; l < n; l++)
     {
-      if (j < no)
+      sv_real x = z[l] / k->zmax, y = 2 * x * x - 1, y2 = 2 * y, t;
+      sv_real a1 = 0, b1 = 0, a2 = 0, b2 = 0, a3 = 0, b3 = 0;
+      int j = top;
+      /* the top terms that only one of the sums has (ne - no is 0 or
+         1) */
+      for (; j >= 1 && (j >= no || j >= ne); j--)
         {
-          if (r1)
+          if (j < no)
             {
-              t = y2 * a1 - b1 + c1o[j]; b1 = a1; a1 = t;
+              if (with_r1)
+                {
+                  t = y2 * a1 - b1 + c1o[j]; b1 = a1; a1 = t;
+                }
+              t = y2 * a2 - b2 + c2o[j]; b2 = a2; a2 = t;
             }
-          t = y2 * a2 - b2 + c2o[j]; b2 = a2; a2 = t;
+          if (j < ne)
+            {
+              t = y2 * a3 - b3 + c12e[j]; b3 = a3; a3 = t;
+            }
         }
-      if (j < ne)
+      /* the terms all sums have, without the tests: the same operations
+         in the same order, two steps at a time, the two registers of
+         each recurrence trading roles instead of moving (b := y2 a - b
+         + c, then a := y2 b - a + c is the pair of steps t = y2 a - b +
+         c, b = a, a = t); r_1's sum beside the others or not at all */
+      if (with_r1)
         {
-          t = y2 * a3 - b3 + c12e[j]; b3 = a3; a3 = t;
+          for (; j >= 2; j -= 2)
+            {
+              b1 = y2 * a1 - b1 + c1o[j];
+              b2 = y2 * a2 - b2 + c2o[j];
+              b3 = y2 * a3 - b3 + c12e[j];
+              a1 = y2 * b1 - a1 + c1o[j - 1];
+              a2 = y2 * b2 - a2 + c2o[j - 1];
+              a3 = y2 * b3 - a3 + c12e[j - 1];
+            }
+          if (j == 1)
+            {
+              t = y2 * a1 - b1 + c1o[1]; b1 = a1; a1 = t;
+              t = y2 * a2 - b2 + c2o[1]; b2 = a2; a2 = t;
+              t = y2 * a3 - b3 + c12e[1]; b3 = a3; a3 = t;
+            }
+          /* W: b_0 - b_1 with b_0 = c_0 + 2y b_1 - b_2; T: b_0 - y b_1 */
+          r[3 * l] = x * (y2 * a1 - b1 + c1o[0] - a1);
+          r[3 * l + 1] = x * (y2 * a2 - b2 + c2o[0] - a2);
+          r[3 * l + 2] = y * a3 - b3 + c12e[0];
+        }
+      else
+        {
+          for (; j >= 2; j -= 2)
+            {
+              b2 = y2 * a2 - b2 + c2o[j];
+              b3 = y2 * a3 - b3 + c12e[j];
+              a2 = y2 * b2 - a2 + c2o[j - 1];
+              a3 = y2 * b3 - a3 + c12e[j - 1];
+            }
+          if (j == 1)
+            {
+              t = y2 * a2 - b2 + c2o[1]; b2 = a2; a2 = t;
+              t = y2 * a3 - b3 + c12e[1]; b3 = a3; a3 = t;
+            }
+          r[2 * l] = x * (y2 * a2 - b2 + c2o[0] - a2);
+          r[2 * l + 1] = y * a3 - b3 + c12e[0];
         }
     }
-  /* the terms all sums have, without the tests: the same operations in
-     the same order, two steps at a time, the two registers of each
-     recurrence trading roles instead of moving (b := y2 a - b + c, then
-     a := y2 b - a + c is the pair of steps t = y2 a - b + c, b = a,
-     a = t); r_1's sum beside the others or not at all (the Volterra
-     kernel, most calls) */
-  if (r1)
-    {
-      for (; j >= 2; j -= 2)
-        {
-          b1 = y2 * a1 - b1 + c1o[j];
-          b2 = y2 * a2 - b2 + c2o[j];
-          b3 = y2 * a3 - b3 + c12e[j];
-          a1 = y2 * b1 - a1 + c1o[j - 1];
-          a2 = y2 * b2 - a2 + c2o[j - 1];
-          a3 = y2 * b3 - a3 + c12e[j - 1];
-        }
-      if (j == 1)
-        {
-          t = y2 * a1 - b1 + c1o[1]; b1 = a1; a1 = t;
-          t = y2 * a2 - b2 + c2o[1]; b2 = a2; a2 = t;
-          t = y2 * a3 - b3 + c12e[1]; b3 = a3; a3 = t;
-        }
-    }
-  else
-    {
-      for (; j >= 2; j -= 2)
-        {
-          b2 = y2 * a2 - b2 + c2o[j];
-          b3 = y2 * a3 - b3 + c12e[j];
-          a2 = y2 * b2 - a2 + c2o[j - 1];
-          a3 = y2 * b3 - a3 + c12e[j - 1];
-        }
-      if (j == 1)
-        {
-          t = y2 * a2 - b2 + c2o[1]; b2 = a2; a2 = t;
-          t = y2 * a3 - b3 + c12e[1]; b3 = a3; a3 = t;
-        }
-    }
-  /* W: b_0 - b_1 with b_0 = c_0 + 2y b_1 - b_2; T: b_0 - y b_1 */
-  if (r1)
-    *r1 = x * (y2 * a1 - b1 + c1o[0] - a1);
-  *r2 = x * (y2 * a2 - b2 + c2o[0] - a2);
-  *rho = y * a3 - b3 + c12e[0];
 }
 
 void
@@ -530,8 +538,36 @@ _adh_sv_kernel_eval (sv_real *r1, sv_real *r2, sv_real *rho, const sv_kernel *k,
       *rho = k->chi_c12;
       return;
     default:
-      strip_eval (r1, r2, rho, k, z);
+      {
+        sv_real r[3];
+        strip_eval (r, r1 != NULL, k, &z, 1);
+        if (r1)
+          {
+            *r1 = r[0];
+            *r2 = r[1];
+            *rho = r[2];
+          }
+        else
+          {
+            *r2 = r[0];
+            *rho = r[1];
+          }
+      }
     }
+}
+
+void
+_adh_sv_kernel_eval_n (sv_real *r, int with_r1, const sv_kernel *k,
+                       const sv_real *z, int n)
+{
+  if (k->model == ADH_SOLVER_STRIP)
+    strip_eval (r, with_r1, k, z, n);
+  else if (with_r1)
+    for (int l = 0; l < n; l++)
+      _adh_sv_kernel_eval (&r[3 * l], &r[3 * l + 1], &r[3 * l + 2], k, z[l]);
+  else
+    for (int l = 0; l < n; l++)
+      _adh_sv_kernel_eval (NULL, &r[2 * l], &r[2 * l + 1], k, z[l]);
 }
 
 /* Even and odd Chebyshev sums in y = 2 x^2 - 1, as strip_eval. */

@@ -187,8 +187,8 @@ solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
       sv_real *re = A + (size_t) (2 * k - 1) * N1, *im = re + N1;
       /* the remainders at the nodes */
       for (int l = 0; l < ns; l++)
-        _adh_sv_kernel_eval (&r[3 * l], &r[3 * l + 1], &r[3 * l + 2], p->k,
-                        eps * (p->A.sig[l] - y));
+        p->kz[l] = eps * (p->A.sig[l] - y);
+      _adh_sv_kernel_eval_n (r, 1, p->k, p->kz, ns);
       for (int n = 0; n < N1; n++)
         {
           /* the tangential family's b_n are -i times the normal one's
@@ -243,6 +243,8 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   p->b = malloc (sizeof (sv_cplx) * (size_t) N1);
   p->br = malloc (sizeof (sv_real) * (size_t) N1);
   p->bf = malloc (sizeof (sv_real) * (size_t) (M + 1));
+  p->kz = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
+  p->kr = p->kz ? p->kz + p->A.n : NULL;
   p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
   p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1
                    * (size_t) (tang ? 2 : 1));
@@ -259,7 +261,8 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n
               * (size_t) (tang ? 2 : 1));
   st = ADH_ENOMEM;
-  if (p->b == NULL || p->br == NULL || p->bf == NULL || p->eps == NULL
+  if (p->b == NULL || p->br == NULL || p->bf == NULL || p->kz == NULL
+      || p->eps == NULL
       || p->beta == NULL || (tang && (p->mix == NULL || p->brt == NULL))
       || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL
       || q == NULL)
@@ -358,6 +361,8 @@ _adh_sv_punch_clear (sv_punch *p)
   free (p->b);
   free (p->br);
   free (p->bf);
+  free (p->kz);
+  p->kz = p->kr = NULL;
   free (p->eps);
   free (p->beta);
   p->b = NULL;
@@ -547,11 +552,12 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
   }
   Ksc = creall (S) / c;
   for (int l = 0; l < p->A.n; l++)
+    p->kz[l] = (c * p->A.sig[l] - x) * p->eta;
+  _adh_sv_kernel_eval_n (p->kr, 0, p->k, p->kz, p->A.n);
+  for (int l = 0; l < p->A.n; l++)
     {
-      sv_real r2, rho;
       sv_cplx Q = p->A.E[l] * p->A.phi[l];
-      _adh_sv_kernel_eval (NULL, &r2, &rho, p->k, (c * p->A.sig[l] - x) * p->eta);
-      Krem += -creall (Q) * rho + cimagl (Q) * r2;
+      Krem += -creall (Q) * p->kr[2 * l + 1] + cimagl (Q) * p->kr[2 * l];
     }
   return Khp + Ksc + Krem * p->eta;
 }
@@ -646,7 +652,7 @@ _adh_sv_punch_mix_prepare (sv_punch *p, sv_real c)
    half-plane part is Re[(1 - iL) X(y)], the rest psi = phi - a_0 with
    its singularity subtracted at sigma = 1, and the remainders. */
 sv_real
-_adh_sv_punch_mix_eval (const sv_punch *p, sv_real xmc, sv_real L)
+_adh_sv_punch_mix_eval (sv_punch *p, sv_real xmc, sv_real L)
 {
   const sv_mat *sm = p->sm;
   int N1 = p->N + 1;
@@ -664,12 +670,12 @@ _adh_sv_punch_mix_eval (const sv_punch *p, sv_real xmc, sv_real L)
   X = sv_cplx_make (cs, -sn) / sqrtl (ym1 * (x / c + 1));
   S = I * S - 2 * I * sm->delta0 * X * (p->ps1[0] + L * p->ps1[1]);
   for (int l = 0; l < p->A.n; l++)
+    p->kz[l] = (c * p->A.sig[l] - x) * p->eta;
+  _adh_sv_kernel_eval_n (p->kr, 0, p->k, p->kz, p->A.n);
+  for (int l = 0; l < p->A.n; l++)
     {
       sv_cplx Q = QA[2 * l] + L * QA[2 * l + 1];
-      sv_real r2, rho;
-      _adh_sv_kernel_eval (NULL, &r2, &rho, p->k,
-                           (c * p->A.sig[l] - x) * p->eta);
-      Krem += -creall (Q) * rho + cimagl (Q) * r2;
+      Krem += -creall (Q) * p->kr[2 * l + 1] + cimagl (Q) * p->kr[2 * l];
     }
   return Khp + creall (S) / c + Krem * p->eta;
 }
