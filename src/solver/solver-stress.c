@@ -132,15 +132,38 @@ _adh_sv_traction (const sv_sol *s, sv_real xi)
   return Q;
 }
 
-/* Q at n points for one level; *qmax = max |Q|. */
+/* |u| and its index, for the order by |u| */
+typedef struct
+{
+  double au;
+  long i;
+} sv_pt;
+
+static int
+pt_cmp (const void *a, const void *b)
+{
+  const sv_pt *x = a, *y = b;
+  if (x->au != y->au)
+    return x->au < y->au ? -1 : 1;
+  return (x->i > y->i) - (x->i < y->i);
+}
+
+/* Q at n points for one level; *qmax = max |Q|.  The traction is found
+   at |u| and mirrored, so u and -u (the CLI's points are symmetric) need
+   it once: ord, the points in the order of |u| (made once for both
+   levels), gives each |u| its computation, shared by the points that
+   have it.  The values are those of one computation per point. */
 static void
 at_points (sv_cplx *Q, sv_real *qmax, const sv_sol *s, const double *u,
-           long n)
+           const sv_pt *ord, long n)
 {
   *qmax = 0;
+  for (long k = 0; k < n; k++)
+    Q[ord[k].i] = (k > 0 && ord[k].au == ord[k - 1].au)
+      ? Q[ord[k - 1].i] : _adh_sv_traction (s, fabsl ((sv_real) u[ord[k].i]));
   for (long i = 0; i < n; i++)
     {
-      sv_cplx q = _adh_sv_traction (s, fabsl ((sv_real) u[i]));
+      sv_cplx q = Q[i];
       /* q_1 is odd: 0 at the centre, not the rule's 1e-22 */
       if (u[i] == 0)
         q = cimagl (q) * I;
@@ -162,6 +185,7 @@ adh_solver_stress_Q (double *q1, double *q2, int *digits_confirmed,
   sv_disc d;
   sv_sol s0, s1;
   sv_cplx *buf, *Q0, *Q1, *t;
+  sv_pt *ord;
   int st, conf = 0, L;
 
   if (digits < 1 || digits > ADH_SOLVER_STRESS_DIGITS_LIMIT || n < 1)
@@ -172,24 +196,36 @@ adh_solver_stress_Q (double *q1, double *q2, int *digits_confirmed,
   if ((st = _adh_sv_args (&sm, &e, &model, m, model, eta)) != ADH_OK)
     return st;
   buf = malloc (sizeof (sv_cplx) * 2 * (size_t) n);
-  if (buf == NULL)
-    return ADH_ENOMEM;
+  ord = malloc (sizeof (sv_pt) * (size_t) n);
+  if (buf == NULL || ord == NULL)
+    {
+      free (buf);
+      free (ord);
+      return ADH_ENOMEM;
+    }
+  for (long i = 0; i < n; i++)
+    {
+      ord[i].au = fabs (u[i]);
+      ord[i].i = i;
+    }
+  qsort (ord, (size_t) n, sizeof *ord, pt_cmp);
   Q0 = buf;
   Q1 = buf + n;
   _adh_sv_disc_level (&d, model, e, 0);
   if ((st = _adh_sv_solve (&s0, &sm, model, e, &d)) != ADH_OK)
     {
       free (buf);
+      free (ord);
       return st;
     }
-  at_points (Q0, &qmax, &s0, u, n);
+  at_points (Q0, &qmax, &s0, u, ord, n);
   for (L = 1; L <= 3; L++)
     {
       sv_real dmax = 0, r;
       _adh_sv_disc_level (&d, model, e, L);
       if ((st = _adh_sv_solve (&s1, &sm, model, e, &d)) != ADH_OK)
         break;
-      at_points (Q1, &qmax, &s1, u, n);
+      at_points (Q1, &qmax, &s1, u, ord, n);
       for (long i = 0; i < n; i++)
         if (cabsl (Q1[i] - Q0[i]) > dmax)
           dmax = cabsl (Q1[i] - Q0[i]);
@@ -222,5 +258,6 @@ adh_solver_stress_Q (double *q1, double *q2, int *digits_confirmed,
         st = ADH_EPREC;
     }
   free (buf);
+  free (ord);
   return st;
 }
