@@ -159,6 +159,8 @@ typedef struct
   sv_real *bf;           /* scratch of _adh_sv_punch_phi: M + 1 */
   sv_real *kz, *kr;      /* scratch of the kernels' remainders at the A
                             nodes: their z, then r_2, rho (2 A.n) */
+  sv_real *cf;           /* scratch of phi's sums at the A or B nodes
+                            (2 B.n) */
 } sv_punch;
 
 int _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,

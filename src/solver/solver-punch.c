@@ -245,6 +245,7 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   p->bf = malloc (sizeof (sv_real) * (size_t) (M + 1));
   p->kz = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
   p->kr = p->kz ? p->kz + p->A.n : NULL;
+  p->cf = malloc (sizeof (sv_real) * 2 * (size_t) p->B.n);
   p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
   p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1
                    * (size_t) (tang ? 2 : 1));
@@ -262,6 +263,7 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
               * (size_t) (tang ? 2 : 1));
   st = ADH_ENOMEM;
   if (p->b == NULL || p->br == NULL || p->bf == NULL || p->kz == NULL
+      || p->cf == NULL
       || p->eps == NULL
       || p->beta == NULL || (tang && (p->mix == NULL || p->brt == NULL))
       || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL
@@ -363,6 +365,8 @@ _adh_sv_punch_clear (sv_punch *p)
   free (p->bf);
   free (p->kz);
   p->kz = p->kr = NULL;
+  free (p->cf);
+  p->cf = NULL;
   free (p->eps);
   free (p->beta);
   p->b = NULL;
@@ -451,51 +455,54 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
   phi_at (b, p, p->beta, 0, eps);
 }
 
-/* f[0] = sum br[n] T[n] over n = n0, n0 + 2, ... < N1 and f[1] over
-   n0 + 1, n0 + 3, ..., for the row T and (two) the next row T + N1 into
-   f[2], f[3]: four independent sums, in the order of n each, keep the
-   floating-point unit busy where two would wait on each addition. */
+/* For each of the rows T + l N1, l < nrows: f[2 l] = sum br[n] T[n] over
+   n = n0, n0 + 2, ... < N1 and f[2 l + 1] over n0 + 1, n0 + 3, ....  Two
+   rows at a time: four independent sums, in the order of n each, keep
+   the floating-point unit busy where two would wait on each addition;
+   all the rows in one call, not a call per pair. */
 static void
-cheb_pair (sv_real f[4], const sv_real *br, const sv_real *T, int n0, int N1,
-           int two)
+cheb_rows (sv_real *f, const sv_real *br, const sv_real *T, int nrows,
+           int n0, int N1)
 {
-  sv_real f0 = 0, f1 = 0, f2 = 0, f3 = 0;
-  const sv_real *U = T + N1;
-  int n = n0;
-  if (two)
+  for (int l = 0; l < nrows; l += 2, T += 2 * (size_t) N1)
     {
-      /* one coefficient held at a time: with the four sums it fits the
-         x87 stack without exchanges (each sum's terms in the same
-         order) */
-      for (; n + 1 < N1; n += 2)
+      sv_real f0 = 0, f1 = 0, f2 = 0, f3 = 0;
+      const sv_real *U = T + N1;
+      int n = n0;
+      if (l + 1 < nrows)
         {
-          sv_real e = br[n];
-          f0 += e * T[n];
-          f2 += e * U[n];
-          e = br[n + 1];
-          f1 += e * T[n + 1];
-          f3 += e * U[n + 1];
+          /* one coefficient held at a time: with the four sums it fits
+             the x87 stack without exchanges */
+          for (; n + 1 < N1; n += 2)
+            {
+              sv_real e = br[n];
+              f0 += e * T[n];
+              f2 += e * U[n];
+              e = br[n + 1];
+              f1 += e * T[n + 1];
+              f3 += e * U[n + 1];
+            }
+          if (n < N1)
+            {
+              f0 += br[n] * T[n];
+              f2 += br[n] * U[n];
+            }
+          f[2 * l + 2] = f2;
+          f[2 * l + 3] = f3;
         }
-      if (n < N1)
+      else
         {
-          f0 += br[n] * T[n];
-          f2 += br[n] * U[n];
+          for (; n + 1 < N1; n += 2)
+            {
+              f0 += br[n] * T[n];
+              f1 += br[n + 1] * T[n + 1];
+            }
+          if (n < N1)
+            f0 += br[n] * T[n];
         }
+      f[2 * l] = f0;
+      f[2 * l + 1] = f1;
     }
-  else
-    {
-      for (; n + 1 < N1; n += 2)
-        {
-          f0 += br[n] * T[n];
-          f1 += br[n + 1] * T[n + 1];
-        }
-      if (n < N1)
-        f0 += br[n] * T[n];
-    }
-  f[0] = f0;
-  f[1] = f1;
-  f[2] = f2;
-  f[3] = f3;
 }
 
 sv_real
@@ -517,15 +524,9 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
      multiplications); br[n] holds the nonzero part of b_n */
   for (int n = 0; n < N1; n++)
     p->br[n] = (n % 2 == 0) ? cimagl (p->b[n]) : creall (p->b[n]);
-  for (int l = 0; l < p->A.n; l += 2)
-    {
-      sv_real f[4];
-      cheb_pair (f, p->br, p->A.Tn + (size_t) l * N1, 0, N1,
-                 l + 1 < p->A.n);
-      p->A.phi[l] = sv_cplx_make (f[1], f[0]);
-      if (l + 1 < p->A.n)
-        p->A.phi[l + 1] = sv_cplx_make (f[3], f[2]);
-    }
+  cheb_rows (p->cf, p->br, p->A.Tn, p->A.n, 0, N1);
+  for (int l = 0; l < p->A.n; l++)
+    p->A.phi[l] = sv_cplx_make (p->cf[2 * l + 1], p->cf[2 * l]);
   {
     /* i int W psi/(sigma - y) = i [psi(1) int W/(sigma - y)
        + int W (psi(sigma) - psi(1))/(sigma - y)], psi = phi - a_0: in
@@ -537,16 +538,10 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
     sv_cplx ps1 = -p->a0, X;
     for (int n = 0; n < N1; n++)
       ps1 += p->b[n];
-    for (int l = 0; l < p->B.n; l += 2)
-      {
-        sv_real f[4];
-        int two = (l + 1 < p->B.n);
-        cheb_pair (f, p->br, p->B.Tm1 + (size_t) l * N1, 1, N1, two);
-        S += p->B.E[l] * sv_cplx_make (f[0], f[1]) / (-p->B.om[l] - ym1);
-        if (two)
-          S += p->B.E[l + 1] * sv_cplx_make (f[2], f[3])
-               / (-p->B.om[l + 1] - ym1);
-      }
+    cheb_rows (p->cf, p->br, p->B.Tm1, p->B.n, 1, N1);
+    for (int l = 0; l < p->B.n; l++)
+      S += p->B.E[l] * sv_cplx_make (p->cf[2 * l], p->cf[2 * l + 1])
+           / (-p->B.om[l] - ym1);
     X = (cosl (th) - I * sinl (th)) / sqrtl (ym1 * (x / c + 1));
     S = I * S - 2 * I * sm->delta0 * X * ps1;
   }
@@ -563,7 +558,7 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
 }
 
 /* f[0], f[1] = sum over even, odd n >= n0 of u[n] T[n]; f[2], f[3] the
-   same of v: four independent sums (as cheb_pair). */
+   same of v: four independent sums (as cheb_rows). */
 static void
 sums4 (sv_real f[4], const sv_real *u, const sv_real *v, const sv_real *T,
        int n0, int N1)
