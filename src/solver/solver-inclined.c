@@ -54,6 +54,7 @@
    <https://www.gnu.org/licenses/>.  */
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include "solver/impl.h"
@@ -392,6 +393,76 @@ first_level (sv_real *beta, sv_real *G, sv_incl_start *x0, const sv_mat *sm,
   return st;
 }
 
+/* The levels solved last, as solver-api.c's memo of the symmetric
+   ones.  A level's result depends on the material, eta, L, the
+   half-plane's start (beta0, G0) and the level, and on the coarser
+   levels only through the start they hand on, which those same inputs
+   fix: so the entry keeps beta, G and the start after the level, and a
+   caller that asks again (the inverse, the mirror check, a digit more)
+   gets, bit for bit, what a new solve would give, without solving any
+   level twice.  Shared by threads under a lock. */
+#define SV_IMEMO 32
+typedef struct
+{
+  int used, lev;
+  sv_real tau, chi, kappa, km1sq, delta0, eta, L, beta0, G0;
+  sv_real beta, G;
+  sv_incl_start x0;
+} sv_imemo;
+static sv_imemo imemo[SV_IMEMO];
+static int imemo_next;
+static pthread_mutex_t imemo_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static int
+imemo_get (sv_real *beta, sv_real *G, sv_incl_start *x0, const sv_mat *sm,
+           sv_real eta, sv_real L, sv_real beta0, sv_real G0, int lev)
+{
+  int found = 0;
+  pthread_mutex_lock (&imemo_lock);
+  for (int i = 0; i < SV_IMEMO && !found; i++)
+    {
+      const sv_imemo *e = &imemo[i];
+      if (e->used && e->lev == lev && e->eta == eta && e->L == L
+          && e->beta0 == beta0 && e->G0 == G0 && e->tau == sm->tau
+          && e->chi == sm->chi && e->kappa == sm->kappa
+          && e->km1sq == sm->km1sq && e->delta0 == sm->delta0)
+        {
+          *beta = e->beta;
+          *G = e->G;
+          *x0 = e->x0;
+          found = 1;
+        }
+    }
+  pthread_mutex_unlock (&imemo_lock);
+  return found;
+}
+
+static void
+imemo_put (sv_real beta, sv_real G, const sv_incl_start *x0,
+           const sv_mat *sm, sv_real eta, sv_real L, sv_real beta0,
+           sv_real G0, int lev)
+{
+  sv_imemo *e;
+  pthread_mutex_lock (&imemo_lock);
+  e = &imemo[imemo_next];
+  imemo_next = (imemo_next + 1) % SV_IMEMO;
+  e->used = 1;
+  e->lev = lev;
+  e->tau = sm->tau;
+  e->chi = sm->chi;
+  e->kappa = sm->kappa;
+  e->km1sq = sm->km1sq;
+  e->delta0 = sm->delta0;
+  e->eta = eta;
+  e->L = L;
+  e->beta0 = beta0;
+  e->G0 = G0;
+  e->beta = beta;
+  e->G = G;
+  e->x0 = *x0;
+  pthread_mutex_unlock (&imemo_lock);
+}
+
 int
 _adh_solver_inclined (mpfr_t beta, mpfr_t G, int *digits_confirmed,
                       const adh_material *m, const mpq_t eta, const mpq_t L,
@@ -416,13 +487,22 @@ _adh_solver_inclined (mpfr_t beta, mpfr_t G, int *digits_confirmed,
   Ll = mpfr_get_ld (t, MPFR_RNDN);
   mpfr_clear (t);
   carried = adh_solver_digits_carried ((double) e);
-  if ((st = first_level (&b0, &g0, &x0, &sm, e, Ll, beta0, G0)) != ADH_OK)
-    return st;
+  if (!imemo_get (&b0, &g0, &x0, &sm, e, Ll, beta0, G0, 0))
+    {
+      if ((st = first_level (&b0, &g0, &x0, &sm, e, Ll, beta0, G0))
+          != ADH_OK)
+        return st;
+      imemo_put (b0, g0, &x0, &sm, e, Ll, beta0, G0, 0);
+    }
   for (int l = 1; l <= 3; l++)
     {
       int cb, cg;
-      if ((st = level (&b1, &g1, &x0, &sm, e, Ll, beta0, l)) != ADH_OK)
-        return st;
+      if (!imemo_get (&b1, &g1, &x0, &sm, e, Ll, beta0, G0, l))
+        {
+          if ((st = level (&b1, &g1, &x0, &sm, e, Ll, beta0, l)) != ADH_OK)
+            return st;
+          imemo_put (b1, g1, &x0, &sm, e, Ll, beta0, G0, l);
+        }
       cb = _adh_sv_agree (b0, b1);
       cg = _adh_sv_agree (g0, g1);
       conf = cb < cg ? cb : cg;
