@@ -160,7 +160,7 @@ typedef struct
   sv_real *kz, *kr;      /* scratch of the kernels' remainders at the A
                             nodes: their z, then r_2, rho (2 A.n) */
   sv_real *cf;           /* scratch of phi's sums at the A or B nodes
-                            (2 B.n) */
+                            (4 B.n: the inclined load's two families) */
 } sv_punch;
 
 int _adh_sv_punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k,

@@ -245,7 +245,7 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   p->bf = malloc (sizeof (sv_real) * (size_t) (M + 1));
   p->kz = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
   p->kr = p->kz ? p->kz + p->A.n : NULL;
-  p->cf = malloc (sizeof (sv_real) * 2 * (size_t) p->B.n);
+  p->cf = malloc (sizeof (sv_real) * 4 * (size_t) p->B.n);
   p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
   p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1
                    * (size_t) (tang ? 2 : 1));
@@ -557,36 +557,40 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
   return Khp + Ksc + Krem * p->eta;
 }
 
-/* f[0], f[1] = sum over even, odd n >= n0 of u[n] T[n]; f[2], f[3] the
-   same of v: four independent sums (as cheb_rows). */
+/* For each of the rows T + l N1, l < nrows: f[4 l], f[4 l + 1] = sum over
+   even, odd n >= n0 of u[n] T[n]; f[4 l + 2], f[4 l + 3] the same of v:
+   four independent sums (as cheb_rows), all the rows in one call. */
 static void
-sums4 (sv_real f[4], const sv_real *u, const sv_real *v, const sv_real *T,
-       int n0, int N1)
+sums4_rows (sv_real *f, const sv_real *u, const sv_real *v, const sv_real *T,
+            int nrows, int n0, int N1)
 {
-  sv_real ue = 0, uo = 0, ve = 0, vo = 0;
-  int n = n0;
-  if (n % 2)
+  for (int l = 0; l < nrows; l++, T += N1)
     {
-      uo += u[n] * T[n];
-      vo += v[n] * T[n];
-      n++;
+      sv_real ue = 0, uo = 0, ve = 0, vo = 0;
+      int n = n0;
+      if (n % 2)
+        {
+          uo += u[n] * T[n];
+          vo += v[n] * T[n];
+          n++;
+        }
+      for (; n + 1 < N1; n += 2)
+        {
+          ue += u[n] * T[n];
+          ve += v[n] * T[n];
+          uo += u[n + 1] * T[n + 1];
+          vo += v[n + 1] * T[n + 1];
+        }
+      if (n < N1)
+        {
+          ue += u[n] * T[n];
+          ve += v[n] * T[n];
+        }
+      f[4 * l] = ue;
+      f[4 * l + 1] = uo;
+      f[4 * l + 2] = ve;
+      f[4 * l + 3] = vo;
     }
-  for (; n + 1 < N1; n += 2)
-    {
-      ue += u[n] * T[n];
-      ve += v[n] * T[n];
-      uo += u[n + 1] * T[n + 1];
-      vo += v[n + 1] * T[n + 1];
-    }
-  if (n < N1)
-    {
-      ue += u[n] * T[n];
-      ve += v[n] * T[n];
-    }
-  f[0] = ue;
-  f[1] = uo;
-  f[2] = ve;
-  f[3] = vo;
 }
 
 /* The inclined load's increment of half-width c centred at 0 (a = 1),
@@ -622,17 +626,17 @@ _adh_sv_punch_mix_prepare (sv_punch *p, sv_real c)
       p->br[n] = (n % 2 == 0) ? cimagl (bn[n]) : creall (bn[n]);
       p->brt[n] = (n % 2 == 0) ? creall (bt[n]) : cimagl (bt[n]);
     }
+  sums4_rows (p->cf, p->br, p->brt, p->A.Tn, p->A.n, 0, N1);
   for (int l = 0; l < p->A.n; l++)
     {
-      sv_real f[4];
-      sums4 (f, p->br, p->brt, p->A.Tn + (size_t) l * N1, 0, N1);
+      const sv_real *f = p->cf + 4 * (size_t) l;
       QA[2 * l] = p->A.E[l] * sv_cplx_make (f[1], f[0]);
       QA[2 * l + 1] = p->A.E[l] * sv_cplx_make (f[2], f[3]);
     }
+  sums4_rows (p->cf, p->br, p->brt, p->B.Tm1, p->B.n, 1, N1);
   for (int l = 0; l < p->B.n; l++)
     {
-      sv_real f[4];
-      sums4 (f, p->br, p->brt, p->B.Tm1 + (size_t) l * N1, 1, N1);
+      const sv_real *f = p->cf + 4 * (size_t) l;
       QB[2 * l] = p->B.E[l] * sv_cplx_make (f[1], f[0]);
       QB[2 * l + 1] = p->B.E[l] * sv_cplx_make (f[2], f[3]);
     }
