@@ -165,56 +165,72 @@ nodes_clear (sv_nodes *q)
   q->E = NULL;
 }
 
-/* The punch at eps: beta[0..N].  q[2 (n ns + l)], q[2 (n ns + l) + 1]
-   are q_1 and q_2 of the family's n-th term at sigma_l: the real and
-   imaginary parts of coef (n) E_l T_n(sigma_l) (for the tangential
-   family the imaginary part and minus the real one), which do not
-   depend on eps. */
+/* The punch at eps: beta[0..N], and with betat (not NULL) the
+   tangential family's beside it, on the same remainders (computed once
+   for both; A then holds two matrices).  q[2 (n ns + l)],
+   q[2 (n ns + l) + 1] are q_1 and q_2 of the family's n-th term at
+   sigma_l: the real and imaginary parts of coef (n) E_l T_n(sigma_l),
+   and from q + 2 N1 ns on the tangential family's (the imaginary part
+   and minus the real one), which do not depend on eps. */
 static int
-solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
-           const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r,
-           const sv_real *q, int tang)
+solve_eps (sv_real *beta, sv_real *betat, const sv_punch *p,
+           const sv_cplx *H, const sv_cplx *In, sv_real eps, sv_real *A,
+           sv_real *r, const sv_real *q)
 {
-  int N = p->N, N1 = N + 1, ns = p->A.n;
+  int N = p->N, N1 = N + 1, ns = p->A.n, nf = betat ? 2 : 1, st;
   /* Im int W phi = 1; for the tangential family Re int W phi' = 1 with
      phi' = -i phi, the same row */
-  for (int n = 0; n < N1; n++)
-    A[n] = cimagl (coef (n) * In[n]);
-  beta[0] = 1;
+  for (int f = 0; f < nf; f++)
+    for (int n = 0; n < N1; n++)
+      A[(size_t) f * N1 * N1 + n] = cimagl (coef (n) * In[n]);
   for (int k = 1; k <= N / 2; k++)
     {
       sv_real y = cosl ((2 * k - 1) * SV_PI / (2 * N));
-      sv_real *re = A + (size_t) (2 * k - 1) * N1, *im = re + N1;
-      /* the remainders at the nodes */
+      /* the remainders at the nodes, once for both families */
       for (int l = 0; l < ns; l++)
         p->kz[l] = eps * (p->A.sig[l] - y);
       _adh_sv_kernel_eval_n (r, 1, p->k, p->kz, ns);
-      for (int n = 0; n < N1; n++)
+      for (int f = 0; f < nf; f++)
         {
-          /* the tangential family's b_n are -i times the normal one's
-             (coef_t = -i coef): its q is (q_2, -q_1) */
-          sv_cplx e = tang ? coef (n) * H[(size_t) (k - 1) * N1 + n]
-            : coef (n) * I * H[(size_t) (k - 1) * N1 + n];
-          /* the real and imaginary parts of
-             sum (-q1 r_2 + q2 r_1) - i (q2 rho + q1 r_1), in the order of
-             l: the complex sum's own operations, less its zero parts */
-          sv_real sr = 0, si = 0;
-          const sv_real *qn = q + (size_t) 2 * n * ns;
-          for (int l = 0; l < ns; l++)
+          sv_real *re = A + (size_t) f * N1 * N1 + (size_t) (2 * k - 1) * N1;
+          sv_real *im = re + N1;
+          for (int n = 0; n < N1; n++)
             {
-              sv_real q1 = qn[2 * l], q2 = qn[2 * l + 1];
-              const sv_real *rr = r + 3 * l;
-              sr += -q1 * rr[2] + q2 * rr[1];
-              si -= q2 * rr[2] + q1 * rr[0];
+              /* the tangential family's b_n are -i times the normal
+                 one's (coef_t = -i coef): its q is (q_2, -q_1) */
+              sv_cplx e = f ? coef (n) * H[(size_t) (k - 1) * N1 + n]
+                : coef (n) * I * H[(size_t) (k - 1) * N1 + n];
+              /* the real and imaginary parts of
+                 sum (-q1 r_2 + q2 r_1) - i (q2 rho + q1 r_1), in the
+                 order of l: the complex sum's own operations, less its
+                 zero parts */
+              sv_real sr = 0, si = 0;
+              const sv_real *qn = q + (size_t) 2 * N1 * ns * f
+                                  + (size_t) 2 * n * ns;
+              for (int l = 0; l < ns; l++)
+                {
+                  sv_real q1 = qn[2 * l], q2 = qn[2 * l + 1];
+                  const sv_real *rr = r + 3 * l;
+                  sr += -q1 * rr[2] + q2 * rr[1];
+                  si -= q2 * rr[2] + q1 * rr[0];
+                }
+              e += eps * sv_cplx_make (sr, si);
+              re[n] = creall (e);
+              im[n] = cimagl (e);
             }
-          e += eps * sv_cplx_make (sr, si);
-          re[n] = creall (e);
-          im[n] = cimagl (e);
         }
-      beta[2 * k - 1] = 0;
-      beta[2 * k] = 0;
     }
-  return _adh_sv_solve_dense (A, beta, N1);
+  for (int f = 0; f < nf; f++)
+    {
+      sv_real *bf = f ? betat : beta;
+      bf[0] = 1;
+      for (int n = 1; n < N1; n++)
+        bf[n] = 0;
+      if ((st = _adh_sv_solve_dense (A + (size_t) f * N1 * N1, bf, N1))
+          != ADH_OK)
+        return st;
+    }
+  return ADH_OK;
 }
 
 /* The family at eps in [0, emax] (emax = eta: the symmetric contact,
@@ -256,7 +272,8 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   p->brt = tang ? malloc (sizeof (sv_real) * (size_t) N1) : NULL;
   H = malloc (sizeof (sv_cplx) * (size_t) (N / 2 + 1) * (size_t) N1);
   In = malloc (sizeof (sv_cplx) * (size_t) N1);
-  A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1);
+  A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1
+              * (size_t) (tang ? 2 : 1));
   r = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
   D = malloc (sizeof (sv_real) * 2 * (size_t) N1);
   q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n
@@ -320,12 +337,9 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
       sv_real th = SV_PI * (m + 0.5L) / p->M;
       p->eps[m] = emax * (1 + cosl (th)) / 2;
       p->bw[m] = ((m % 2) ? -1 : 1) * sinl (th);
-      if ((st = solve_eps (p->beta + (size_t) m * N1, p, H, In, p->eps[m], A,
-                           r, q, 0)) != ADH_OK
-          || (tang && (st = solve_eps (p->betat + (size_t) m * N1, p, H, In,
-                                       p->eps[m], A, r,
-                                       q + 2 * (size_t) N1 * p->A.n, 1))
-              != ADH_OK))
+      if ((st = solve_eps (p->beta + (size_t) m * N1,
+                           tang ? p->betat + (size_t) m * N1 : NULL, p, H,
+                           In, p->eps[m], A, r, q)) != ADH_OK)
         goto done;
     }
   st = ADH_OK;
