@@ -280,8 +280,7 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
               * (size_t) (tang ? 2 : 1));
   st = ADH_ENOMEM;
   if (p->b == NULL || p->br == NULL || p->bf == NULL || p->kz == NULL
-      || p->cf == NULL
-      || p->eps == NULL
+      || p->cf == NULL || p->eps == NULL
       || p->beta == NULL || (tang && (p->mix == NULL || p->brt == NULL))
       || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL
       || q == NULL)
