@@ -165,55 +165,72 @@ nodes_clear (sv_nodes *q)
   q->E = NULL;
 }
 
-/* The punch at eps: beta[0..N].  q[2 (n ns + l)], q[2 (n ns + l) + 1]
-   are the real and imaginary parts of coef (n) E_l T_n(sigma_l), which
-   do not depend on eps. */
+/* The punch at eps: beta[0..N], and with betat (not NULL) the
+   tangential family's beside it, on the same remainders (computed once
+   for both; A then holds two matrices).  q[2 (n ns + l)],
+   q[2 (n ns + l) + 1] are q_1 and q_2 of the family's n-th term at
+   sigma_l: the real and imaginary parts of coef (n) E_l T_n(sigma_l),
+   and from q + 2 N1 ns on the tangential family's (the imaginary part
+   and minus the real one), which do not depend on eps. */
 static int
-solve_eps (sv_real *beta, const sv_punch *p, const sv_cplx *H,
-           const sv_cplx *In, sv_real eps, sv_real *A, sv_real *r,
-           const sv_real *q, int tang)
+solve_eps (sv_real *beta, sv_real *betat, const sv_punch *p,
+           const sv_cplx *H, const sv_cplx *In, sv_real eps, sv_real *A,
+           sv_real *r, const sv_real *q)
 {
-  int N = p->N, N1 = N + 1, ns = p->A.n;
+  int N = p->N, N1 = N + 1, ns = p->A.n, nf = betat ? 2 : 1, st;
   /* Im int W phi = 1; for the tangential family Re int W phi' = 1 with
      phi' = -i phi, the same row */
-  for (int n = 0; n < N1; n++)
-    A[n] = cimagl (coef (n) * In[n]);
-  beta[0] = 1;
+  for (int f = 0; f < nf; f++)
+    for (int n = 0; n < N1; n++)
+      A[(size_t) f * N1 * N1 + n] = cimagl (coef (n) * In[n]);
   for (int k = 1; k <= N / 2; k++)
     {
       sv_real y = cosl ((2 * k - 1) * SV_PI / (2 * N));
-      sv_real *re = A + (size_t) (2 * k - 1) * N1, *im = re + N1;
-      /* the remainders at the nodes */
+      /* the remainders at the nodes, once for both families */
       for (int l = 0; l < ns; l++)
-        _adh_sv_kernel_eval (&r[3 * l], &r[3 * l + 1], &r[3 * l + 2], p->k,
-                        eps * (p->A.sig[l] - y));
-      for (int n = 0; n < N1; n++)
+        p->kz[l] = eps * (p->A.sig[l] - y);
+      _adh_sv_kernel_eval_n (r, 1, p->k, p->kz, ns);
+      for (int f = 0; f < nf; f++)
         {
-          /* the tangential family's b_n are -i times the normal one's
-             (coef_t = -i coef): its q is (q_2, -q_1) */
-          sv_cplx e = tang ? coef (n) * H[(size_t) (k - 1) * N1 + n]
-            : coef (n) * I * H[(size_t) (k - 1) * N1 + n];
-          /* the real and imaginary parts of
-             sum (-q1 r_2 + q2 r_1) - i (q2 rho + q1 r_1), in the order of
-             l: the complex sum's own operations, less its zero parts */
-          sv_real sr = 0, si = 0;
-          const sv_real *qn = q + (size_t) 2 * n * ns;
-          for (int l = 0; l < ns; l++)
+          sv_real *re = A + (size_t) f * N1 * N1 + (size_t) (2 * k - 1) * N1;
+          sv_real *im = re + N1;
+          for (int n = 0; n < N1; n++)
             {
-              sv_real q1 = tang ? qn[2 * l + 1] : qn[2 * l];
-              sv_real q2 = tang ? -qn[2 * l] : qn[2 * l + 1];
-              const sv_real *rr = r + 3 * l;
-              sr += -q1 * rr[2] + q2 * rr[1];
-              si -= q2 * rr[2] + q1 * rr[0];
+              /* the tangential family's b_n are -i times the normal
+                 one's (coef_t = -i coef): its q is (q_2, -q_1) */
+              sv_cplx e = f ? coef (n) * H[(size_t) (k - 1) * N1 + n]
+                : coef (n) * I * H[(size_t) (k - 1) * N1 + n];
+              /* the real and imaginary parts of
+                 sum (-q1 r_2 + q2 r_1) - i (q2 rho + q1 r_1), in the
+                 order of l: the complex sum's own operations, less its
+                 zero parts */
+              sv_real sr = 0, si = 0;
+              const sv_real *qn = q + (size_t) 2 * N1 * ns * f
+                                  + (size_t) 2 * n * ns;
+              for (int l = 0; l < ns; l++)
+                {
+                  sv_real q1 = qn[2 * l], q2 = qn[2 * l + 1];
+                  const sv_real *rr = r + 3 * l;
+                  sr += -q1 * rr[2] + q2 * rr[1];
+                  si -= q2 * rr[2] + q1 * rr[0];
+                }
+              e += eps * sv_cplx_make (sr, si);
+              re[n] = creall (e);
+              im[n] = cimagl (e);
             }
-          e += eps * sv_cplx_make (sr, si);
-          re[n] = creall (e);
-          im[n] = cimagl (e);
         }
-      beta[2 * k - 1] = 0;
-      beta[2 * k] = 0;
     }
-  return _adh_sv_solve_dense (A, beta, N1);
+  for (int f = 0; f < nf; f++)
+    {
+      sv_real *bf = f ? betat : beta;
+      bf[0] = 1;
+      for (int n = 1; n < N1; n++)
+        bf[n] = 0;
+      if ((st = _adh_sv_solve_dense (A + (size_t) f * N1 * N1, bf, N1))
+          != ADH_OK)
+        return st;
+    }
+  return ADH_OK;
 }
 
 /* The family at eps in [0, emax] (emax = eta: the symmetric contact,
@@ -242,6 +259,9 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   p->b = malloc (sizeof (sv_cplx) * (size_t) N1);
   p->br = malloc (sizeof (sv_real) * (size_t) N1);
   p->bf = malloc (sizeof (sv_real) * (size_t) (M + 1));
+  p->kz = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
+  p->kr = p->kz ? p->kz + p->A.n : NULL;
+  p->cf = malloc (sizeof (sv_real) * 4 * (size_t) p->B.n);
   p->eps = malloc (sizeof (sv_real) * (size_t) (2 * M + 1));
   p->beta = malloc (sizeof (sv_real) * (size_t) (M + 1) * (size_t) N1
                    * (size_t) (tang ? 2 : 1));
@@ -252,12 +272,15 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
   p->brt = tang ? malloc (sizeof (sv_real) * (size_t) N1) : NULL;
   H = malloc (sizeof (sv_cplx) * (size_t) (N / 2 + 1) * (size_t) N1);
   In = malloc (sizeof (sv_cplx) * (size_t) N1);
-  A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1);
+  A = malloc (sizeof (sv_real) * (size_t) N1 * (size_t) N1
+              * (size_t) (tang ? 2 : 1));
   r = malloc (sizeof (sv_real) * 3 * (size_t) p->A.n);
   D = malloc (sizeof (sv_real) * 2 * (size_t) N1);
-  q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n);
+  q = malloc (sizeof (sv_real) * 2 * (size_t) N1 * (size_t) p->A.n
+              * (size_t) (tang ? 2 : 1));
   st = ADH_ENOMEM;
-  if (p->b == NULL || p->br == NULL || p->bf == NULL || p->eps == NULL
+  if (p->b == NULL || p->br == NULL || p->bf == NULL || p->kz == NULL
+      || p->cf == NULL || p->eps == NULL
       || p->beta == NULL || (tang && (p->mix == NULL || p->brt == NULL))
       || H == NULL || In == NULL || A == NULL || r == NULL || D == NULL
       || q == NULL)
@@ -266,8 +289,17 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
     for (int l = 0; l < p->A.n; l++)
       {
         sv_cplx Q = coef (n) * p->A.E[l] * p->A.Tn[(size_t) l * N1 + n];
-        q[2 * ((size_t) n * p->A.n + l)] = creall (Q);
-        q[2 * ((size_t) n * p->A.n + l) + 1] = cimagl (Q);
+        size_t i = 2 * ((size_t) n * p->A.n + l);
+        q[i] = creall (Q);
+        q[i + 1] = cimagl (Q);
+        /* the tangential family's q is (q_2, -q_1) (solve_eps): its own
+           array, so that solve_eps's sums choose nothing per term */
+        if (tang)
+          {
+            sv_real *qt = q + 2 * (size_t) N1 * p->A.n;
+            qt[i] = cimagl (Q);
+            qt[i + 1] = -creall (Q);
+          }
       }
   p->bw = p->eps + M;
   /* I_n = int W T_n, H_{k,n} = int W D_n(., y_k) */
@@ -304,10 +336,9 @@ punch_init (sv_punch *p, const sv_mat *sm, const sv_kernel *k, sv_real eta,
       sv_real th = SV_PI * (m + 0.5L) / p->M;
       p->eps[m] = emax * (1 + cosl (th)) / 2;
       p->bw[m] = ((m % 2) ? -1 : 1) * sinl (th);
-      if ((st = solve_eps (p->beta + (size_t) m * N1, p, H, In, p->eps[m], A,
-                           r, q, 0)) != ADH_OK
-          || (tang && (st = solve_eps (p->betat + (size_t) m * N1, p, H, In,
-                                       p->eps[m], A, r, q, 1)) != ADH_OK))
+      if ((st = solve_eps (p->beta + (size_t) m * N1,
+                           tang ? p->betat + (size_t) m * N1 : NULL, p, H,
+                           In, p->eps[m], A, r, q)) != ADH_OK)
         goto done;
     }
   st = ADH_OK;
@@ -345,6 +376,10 @@ _adh_sv_punch_clear (sv_punch *p)
   free (p->b);
   free (p->br);
   free (p->bf);
+  free (p->kz);
+  p->kz = p->kr = NULL;
+  free (p->cf);
+  p->cf = NULL;
   free (p->eps);
   free (p->beta);
   p->b = NULL;
@@ -433,47 +468,54 @@ _adh_sv_punch_phi (sv_cplx *b, const sv_punch *p, sv_real eps)
   phi_at (b, p, p->beta, 0, eps);
 }
 
-/* f[0] = sum br[n] T[n] over n = n0, n0 + 2, ... < N1 and f[1] over
-   n0 + 1, n0 + 3, ..., for the row T and (two) the next row T + N1 into
-   f[2], f[3]: four independent sums, in the order of n each, keep the
-   floating-point unit busy where two would wait on each addition. */
+/* For each of the rows T + l N1, l < nrows: f[2 l] = sum br[n] T[n] over
+   n = n0, n0 + 2, ... < N1 and f[2 l + 1] over n0 + 1, n0 + 3, ....  Two
+   rows at a time: four independent sums, in the order of n each, keep
+   the floating-point unit busy where two would wait on each addition;
+   all the rows in one call, not a call per pair. */
 static void
-cheb_pair (sv_real f[4], const sv_real *br, const sv_real *T, int n0, int N1,
-           int two)
+cheb_rows (sv_real *f, const sv_real *br, const sv_real *T, int nrows,
+           int n0, int N1)
 {
-  sv_real f0 = 0, f1 = 0, f2 = 0, f3 = 0;
-  const sv_real *U = T + N1;
-  int n = n0;
-  if (two)
+  for (int l = 0; l < nrows; l += 2, T += 2 * (size_t) N1)
     {
-      for (; n + 1 < N1; n += 2)
+      sv_real f0 = 0, f1 = 0, f2 = 0, f3 = 0;
+      const sv_real *U = T + N1;
+      int n = n0;
+      if (l + 1 < nrows)
         {
-          sv_real e = br[n], o = br[n + 1];
-          f0 += e * T[n];
-          f2 += e * U[n];
-          f1 += o * T[n + 1];
-          f3 += o * U[n + 1];
+          /* one coefficient held at a time: with the four sums it fits
+             the x87 stack without exchanges */
+          for (; n + 1 < N1; n += 2)
+            {
+              sv_real e = br[n];
+              f0 += e * T[n];
+              f2 += e * U[n];
+              e = br[n + 1];
+              f1 += e * T[n + 1];
+              f3 += e * U[n + 1];
+            }
+          if (n < N1)
+            {
+              f0 += br[n] * T[n];
+              f2 += br[n] * U[n];
+            }
+          f[2 * l + 2] = f2;
+          f[2 * l + 3] = f3;
         }
-      if (n < N1)
+      else
         {
-          f0 += br[n] * T[n];
-          f2 += br[n] * U[n];
+          for (; n + 1 < N1; n += 2)
+            {
+              f0 += br[n] * T[n];
+              f1 += br[n + 1] * T[n + 1];
+            }
+          if (n < N1)
+            f0 += br[n] * T[n];
         }
+      f[2 * l] = f0;
+      f[2 * l + 1] = f1;
     }
-  else
-    {
-      for (; n + 1 < N1; n += 2)
-        {
-          f0 += br[n] * T[n];
-          f1 += br[n + 1] * T[n + 1];
-        }
-      if (n < N1)
-        f0 += br[n] * T[n];
-    }
-  f[0] = f0;
-  f[1] = f1;
-  f[2] = f2;
-  f[3] = f3;
 }
 
 sv_real
@@ -495,15 +537,9 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
      multiplications); br[n] holds the nonzero part of b_n */
   for (int n = 0; n < N1; n++)
     p->br[n] = (n % 2 == 0) ? cimagl (p->b[n]) : creall (p->b[n]);
-  for (int l = 0; l < p->A.n; l += 2)
-    {
-      sv_real f[4];
-      cheb_pair (f, p->br, p->A.Tn + (size_t) l * N1, 0, N1,
-                 l + 1 < p->A.n);
-      p->A.phi[l] = sv_cplx_make (f[1], f[0]);
-      if (l + 1 < p->A.n)
-        p->A.phi[l + 1] = sv_cplx_make (f[3], f[2]);
-    }
+  cheb_rows (p->cf, p->br, p->A.Tn, p->A.n, 0, N1);
+  for (int l = 0; l < p->A.n; l++)
+    p->A.phi[l] = sv_cplx_make (p->cf[2 * l + 1], p->cf[2 * l]);
   {
     /* i int W psi/(sigma - y) = i [psi(1) int W/(sigma - y)
        + int W (psi(sigma) - psi(1))/(sigma - y)], psi = phi - a_0: in
@@ -515,60 +551,59 @@ _adh_sv_punch_kernel (sv_punch *p, sv_real x, sv_real c, sv_real xmc)
     sv_cplx ps1 = -p->a0, X;
     for (int n = 0; n < N1; n++)
       ps1 += p->b[n];
-    for (int l = 0; l < p->B.n; l += 2)
-      {
-        sv_real f[4];
-        int two = (l + 1 < p->B.n);
-        cheb_pair (f, p->br, p->B.Tm1 + (size_t) l * N1, 1, N1, two);
-        S += p->B.E[l] * sv_cplx_make (f[0], f[1]) / (-p->B.om[l] - ym1);
-        if (two)
-          S += p->B.E[l + 1] * sv_cplx_make (f[2], f[3])
-               / (-p->B.om[l + 1] - ym1);
-      }
+    cheb_rows (p->cf, p->br, p->B.Tm1, p->B.n, 1, N1);
+    for (int l = 0; l < p->B.n; l++)
+      S += p->B.E[l] * sv_cplx_make (p->cf[2 * l], p->cf[2 * l + 1])
+           / (-p->B.om[l] - ym1);
     X = (cosl (th) - I * sinl (th)) / sqrtl (ym1 * (x / c + 1));
     S = I * S - 2 * I * sm->delta0 * X * ps1;
   }
   Ksc = creall (S) / c;
   for (int l = 0; l < p->A.n; l++)
+    p->kz[l] = (c * p->A.sig[l] - x) * p->eta;
+  _adh_sv_kernel_eval_n (p->kr, 0, p->k, p->kz, p->A.n);
+  for (int l = 0; l < p->A.n; l++)
     {
-      sv_real r2, rho;
       sv_cplx Q = p->A.E[l] * p->A.phi[l];
-      _adh_sv_kernel_eval (NULL, &r2, &rho, p->k, (c * p->A.sig[l] - x) * p->eta);
-      Krem += -creall (Q) * rho + cimagl (Q) * r2;
+      Krem += -creall (Q) * p->kr[2 * l + 1] + cimagl (Q) * p->kr[2 * l];
     }
   return Khp + Ksc + Krem * p->eta;
 }
 
-/* f[0], f[1] = sum over even, odd n >= n0 of u[n] T[n]; f[2], f[3] the
-   same of v: four independent sums (as cheb_pair). */
+/* For each of the rows T + l N1, l < nrows: f[4 l], f[4 l + 1] = sum over
+   even, odd n >= n0 of u[n] T[n]; f[4 l + 2], f[4 l + 3] the same of v:
+   four independent sums (as cheb_rows), all the rows in one call. */
 static void
-sums4 (sv_real f[4], const sv_real *u, const sv_real *v, const sv_real *T,
-       int n0, int N1)
+sums4_rows (sv_real *f, const sv_real *u, const sv_real *v, const sv_real *T,
+            int nrows, int n0, int N1)
 {
-  sv_real ue = 0, uo = 0, ve = 0, vo = 0;
-  int n = n0;
-  if (n % 2)
+  for (int l = 0; l < nrows; l++, T += N1)
     {
-      uo += u[n] * T[n];
-      vo += v[n] * T[n];
-      n++;
+      sv_real ue = 0, uo = 0, ve = 0, vo = 0;
+      int n = n0;
+      if (n % 2)
+        {
+          uo += u[n] * T[n];
+          vo += v[n] * T[n];
+          n++;
+        }
+      for (; n + 1 < N1; n += 2)
+        {
+          ue += u[n] * T[n];
+          ve += v[n] * T[n];
+          uo += u[n + 1] * T[n + 1];
+          vo += v[n + 1] * T[n + 1];
+        }
+      if (n < N1)
+        {
+          ue += u[n] * T[n];
+          ve += v[n] * T[n];
+        }
+      f[4 * l] = ue;
+      f[4 * l + 1] = uo;
+      f[4 * l + 2] = ve;
+      f[4 * l + 3] = vo;
     }
-  for (; n + 1 < N1; n += 2)
-    {
-      ue += u[n] * T[n];
-      ve += v[n] * T[n];
-      uo += u[n + 1] * T[n + 1];
-      vo += v[n + 1] * T[n + 1];
-    }
-  if (n < N1)
-    {
-      ue += u[n] * T[n];
-      ve += v[n] * T[n];
-    }
-  f[0] = ue;
-  f[1] = uo;
-  f[2] = ve;
-  f[3] = vo;
 }
 
 /* The inclined load's increment of half-width c centred at 0 (a = 1),
@@ -604,17 +639,17 @@ _adh_sv_punch_mix_prepare (sv_punch *p, sv_real c)
       p->br[n] = (n % 2 == 0) ? cimagl (bn[n]) : creall (bn[n]);
       p->brt[n] = (n % 2 == 0) ? creall (bt[n]) : cimagl (bt[n]);
     }
+  sums4_rows (p->cf, p->br, p->brt, p->A.Tn, p->A.n, 0, N1);
   for (int l = 0; l < p->A.n; l++)
     {
-      sv_real f[4];
-      sums4 (f, p->br, p->brt, p->A.Tn + (size_t) l * N1, 0, N1);
+      const sv_real *f = p->cf + 4 * (size_t) l;
       QA[2 * l] = p->A.E[l] * sv_cplx_make (f[1], f[0]);
       QA[2 * l + 1] = p->A.E[l] * sv_cplx_make (f[2], f[3]);
     }
+  sums4_rows (p->cf, p->br, p->brt, p->B.Tm1, p->B.n, 1, N1);
   for (int l = 0; l < p->B.n; l++)
     {
-      sv_real f[4];
-      sums4 (f, p->br, p->brt, p->B.Tm1 + (size_t) l * N1, 1, N1);
+      const sv_real *f = p->cf + 4 * (size_t) l;
       QB[2 * l] = p->B.E[l] * sv_cplx_make (f[1], f[0]);
       QB[2 * l + 1] = p->B.E[l] * sv_cplx_make (f[2], f[3]);
     }
@@ -629,7 +664,7 @@ _adh_sv_punch_mix_prepare (sv_punch *p, sv_real c)
    half-plane part is Re[(1 - iL) X(y)], the rest psi = phi - a_0 with
    its singularity subtracted at sigma = 1, and the remainders. */
 sv_real
-_adh_sv_punch_mix_eval (const sv_punch *p, sv_real xmc, sv_real L)
+_adh_sv_punch_mix_eval (sv_punch *p, sv_real xmc, sv_real L)
 {
   const sv_mat *sm = p->sm;
   int N1 = p->N + 1;
@@ -647,12 +682,12 @@ _adh_sv_punch_mix_eval (const sv_punch *p, sv_real xmc, sv_real L)
   X = sv_cplx_make (cs, -sn) / sqrtl (ym1 * (x / c + 1));
   S = I * S - 2 * I * sm->delta0 * X * (p->ps1[0] + L * p->ps1[1]);
   for (int l = 0; l < p->A.n; l++)
+    p->kz[l] = (c * p->A.sig[l] - x) * p->eta;
+  _adh_sv_kernel_eval_n (p->kr, 0, p->k, p->kz, p->A.n);
+  for (int l = 0; l < p->A.n; l++)
     {
       sv_cplx Q = QA[2 * l] + L * QA[2 * l + 1];
-      sv_real r2, rho;
-      _adh_sv_kernel_eval (NULL, &r2, &rho, p->k,
-                           (c * p->A.sig[l] - x) * p->eta);
-      Krem += -creall (Q) * rho + cimagl (Q) * r2;
+      Krem += -creall (Q) * p->kr[2 * l + 1] + cimagl (Q) * p->kr[2 * l];
     }
   return Khp + creall (S) / c + Krem * p->eta;
 }
