@@ -63,14 +63,15 @@ struct quad_rule
   mpfr_t len, pi, e, u;     /* b - a, pi and scratch */
 };
 
-/* The nodes in the order the levels make them, for one interval and
-   working precision: the order is fixed by the range, itself fixed by
-   the interval's length and the precision. */
+/* The nodes in the order the levels make them, for one interval (none:
+   the half line) and working precision: the order is fixed by the range,
+   itself fixed by the interval's length and the precision. */
 typedef struct quad_nodes quad_nodes;
 struct quad_nodes
 {
-  mpfr_prec_t wp;              /* 0: empty */
-  mpfr_t a, b;
+  mpfr_prec_t wp;
+  int finite;
+  mpfr_t a, b;                 /* finite only */
   long n, cap;
   mpfr_t *s, *w;
 };
@@ -81,8 +82,8 @@ typedef struct
   adh_quad_fn fn;
   void *ctx;
   quad_rule *rule;
-  quad_nodes *kept;         /* NULL, or the nodes so far and the next one's index */
-  long next;
+  quad_nodes *kept;         /* NULL, or the nodes so far */
+  long next;                /* the next node's index in them */
   mpfr_t *f, *tot, *add;
   mpfr_t s, w, t;
   mpfr_t absum, edge;       /* 53 bits, rounded up */
@@ -153,26 +154,25 @@ finite_range (quad_rule *r, mpfr_prec_t prec)
   r->klo = -k;
 }
 
+/* An empty list for [a, b] (a NULL: the half line) at wp. */
 static quad_nodes *
-nodes_new (void)
+nodes_new (const mpfr_t a, const mpfr_t b, mpfr_prec_t wp)
 {
   quad_nodes *k = malloc (sizeof *k);
   if (k == NULL)
     return NULL;
-  k->wp = 0;
+  k->wp = wp;
+  k->finite = a != NULL;
   k->n = k->cap = 0;
   k->s = k->w = NULL;
-  mpfr_inits2 (MPFR_PREC_MIN, k->a, k->b, (mpfr_ptr) 0);
+  if (k->finite)
+    {
+      mpfr_init2 (k->a, mpfr_get_prec (a));
+      mpfr_init2 (k->b, mpfr_get_prec (b));
+      mpfr_set (k->a, a, MPFR_RNDN);
+      mpfr_set (k->b, b, MPFR_RNDN);
+    }
   return k;
-}
-
-static void
-nodes_empty (quad_nodes *k)
-{
-  for (long j = 0; j < k->n; j++)
-    mpfr_clears (k->s[j], k->w[j], (mpfr_ptr) 0);
-  k->n = 0;
-  k->wp = 0;
 }
 
 static void
@@ -180,27 +180,13 @@ nodes_free (quad_nodes *k)
 {
   if (k == NULL)
     return;
-  nodes_empty (k);
+  for (long j = 0; j < k->n; j++)
+    mpfr_clears (k->s[j], k->w[j], (mpfr_ptr) 0);
   free (k->s);
   free (k->w);
-  mpfr_clears (k->a, k->b, (mpfr_ptr) 0);
+  if (k->finite)
+    mpfr_clears (k->a, k->b, (mpfr_ptr) 0);
   free (k);
-}
-
-/* Make k the store of [a, b] at wp: kept as it is when it already is,
-   emptied otherwise. */
-static void
-nodes_for (quad_nodes *k, const mpfr_t a, const mpfr_t b,
-           mpfr_prec_t wp)
-{
-  if (k->wp == wp && mpfr_equal_p (k->a, a) && mpfr_equal_p (k->b, b))
-    return;
-  nodes_empty (k);
-  mpfr_set_prec (k->a, mpfr_get_prec (a));
-  mpfr_set_prec (k->b, mpfr_get_prec (b));
-  mpfr_set (k->a, a, MPFR_RNDN);
-  mpfr_set (k->b, b, MPFR_RNDN);
-  k->wp = wp;
 }
 
 static int
@@ -240,30 +226,29 @@ nodes_keep (quad_nodes *k, const mpfr_t s, const mpfr_t w)
 static struct
 {
   quad_nodes *nodes;      /* NULL: free */
-  int finite;
   unsigned long used;
 } shared[QUAD_SHARED];
 static unsigned long shared_clock;
 static pthread_mutex_t shared_lock = PTHREAD_MUTEX_INITIALIZER;
 
+/* Is shared list i kept's interval and precision? */
 static int
-shared_match (int i, int finite, const mpfr_t a, const mpfr_t b,
-              mpfr_prec_t wp)
+shared_match (int i, const quad_nodes *kept)
 {
   const quad_nodes *k = shared[i].nodes;
-  return k && shared[i].finite == finite && k->wp == wp
-    && (!finite || (mpfr_equal_p (k->a, a) && mpfr_equal_p (k->b, b)));
+  return k && k->finite == kept->finite && k->wp == kept->wp
+    && (!k->finite || (mpfr_equal_p (k->a, kept->a)
+                       && mpfr_equal_p (k->b, kept->b)));
 }
 
-/* kept (empty, for [a, b] at wp) gets a copy of the shared list's
-   nodes; out of memory it just stays shorter. */
+/* kept (empty) gets a copy of the shared list's nodes; out of memory it
+   just stays shorter. */
 static void
-shared_take (quad_nodes *kept, int finite, const mpfr_t a,
-             const mpfr_t b)
+shared_take (quad_nodes *kept)
 {
   pthread_mutex_lock (&shared_lock);
   for (int i = 0; i < QUAD_SHARED; i++)
-    if (shared_match (i, finite, a, b, kept->wp))
+    if (shared_match (i, kept))
       {
         const quad_nodes *k = shared[i].nodes;
         for (long j = 0; j < k->n; j++)
@@ -278,13 +263,12 @@ shared_take (quad_nodes *kept, int finite, const mpfr_t a,
 /* kept (heap) into the shared lists when it is longer than the one it
    matches, or new; freed otherwise. */
 static void
-shared_give (quad_nodes *kept, int finite, const mpfr_t a,
-             const mpfr_t b)
+shared_give (quad_nodes *kept)
 {
   int slot = -1, old = 0;
   pthread_mutex_lock (&shared_lock);
   for (int i = 0; i < QUAD_SHARED && slot < 0; i++)
-    if (shared_match (i, finite, a, b, kept->wp))
+    if (shared_match (i, kept))
       slot = i;
   if (slot >= 0 && shared[slot].nodes->n >= kept->n)
     slot = -2;                          /* nothing new */
@@ -302,7 +286,6 @@ shared_give (quad_nodes *kept, int finite, const mpfr_t a,
     {
       quad_nodes *out = shared[slot].nodes;
       shared[slot].nodes = kept;
-      shared[slot].finite = finite;
       shared[slot].used = ++shared_clock;
       kept = out;
     }
@@ -498,18 +481,13 @@ quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
           quad_rule *rule, mpfr_prec_t prec)
 {
   mpfr_prec_t wp = quad_wp (prec);
-  int maxlevel = ADH_QUAD_MINLEVEL, level = 0, ret, finite = rule->a != NULL;
-  quad_nodes *own = nodes_new ();
+  int maxlevel = ADH_QUAD_MINLEVEL, level = 0, ret;
+  quad_nodes *own = nodes_new (rule->a, rule->b, wp);
   quad_state st;
   mpfr_t diff, big, est;
 
   if (own)
-    {
-      /* the half line has no ends: its key is the precision alone */
-      nodes_for (own, finite ? rule->a : rule->len,
-                 finite ? rule->b : rule->len, wp);
-      shared_take (own, finite, own->a, own->b);
-    }
+    shared_take (own);
 
   while ((mpfr_prec_t) 1 << (maxlevel - ADH_QUAD_MINLEVEL) < prec)
     maxlevel++;
@@ -550,7 +528,7 @@ quad_run (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn, void *ctx,
   mpfr_clears (diff, big, est, (mpfr_ptr) 0);
   quad_free (&st);
   if (own)
-    shared_give (own, finite, own->a, own->b);
+    shared_give (own);
   return ret;
 }
 
@@ -570,10 +548,9 @@ adh_quad_halfline (mpfr_t *result, mpfr_t err, size_t m, adh_quad_fn fn,
   r.a = r.b = NULL;
   /* the range of the working precision: it, not prec, orders the nodes */
   halfline_range (&r, quad_wp (prec) - ADH_QUAD_GUARD);
-  mpfr_inits2 (quad_wp (prec), r.e, r.len, (mpfr_ptr) 0);
-  mpfr_set_zero (r.len, 1);             /* the shared nodes' key */
+  mpfr_init2 (r.e, quad_wp (prec));
   ret = quad_run (result, err, m, fn, ctx, &r, prec);
-  mpfr_clears (r.e, r.len, (mpfr_ptr) 0);
+  mpfr_clear (r.e);
   return ret;
 }
 
