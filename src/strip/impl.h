@@ -239,9 +239,9 @@ void _adh_order2_state (double *psi, double *M1, double *c, double *rho,
    err an estimate of the larger error of the two: by the increments
    (the closed form in 2F1) and by the final state (the paper's (2.7)).
    ADH_EPREC when the iteration fails.  The final state's secants start
-   from start (NULL: from its own pilot at 64 bits): the closed form's
-   root saves the pilot and the first steps, and the root found is still
-   the final state's own (the start only picks which). */
+   from start, the closed form's root: no pilot of its own and fewer
+   steps, and the root found is still the final state's own (the start
+   only picks which). */
 int _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
                          const mpfr_t L, mpfr_prec_t p);
 int _adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
@@ -547,10 +547,11 @@ typedef struct
 
 void _adh_approach_coefs_init (adh_approach_coefs *a, mpfr_prec_t p);
 void _adh_approach_coefs_clear (adh_approach_coefs *a);
-/* kc: c_2 and chi c_12 (kc[0], kc[1]) as balls to about 2^-bits when
+/* c2, chi_c12: those kernel constants as balls to about 2^-bits when
    the caller has them (the series' state), NULL to make them. */
 int _adh_approach_coefs (adh_approach_coefs *a, const adh_material *m,
-                         mpfr_prec_t bits, const adh_ball *kc);
+                         mpfr_prec_t bits, const adh_ball *c2,
+                         const adh_ball *chi_c12);
 /* The eight kernel constants (adh_strip_constants without the
    approach's), val[0 .. ADH_KERNEL_N - 1]. */
 int _adh_kernel_constants (adh_ball *val, const adh_material *m,

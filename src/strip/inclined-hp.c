@@ -170,42 +170,23 @@ converged (const mpfr_t d, const mpfr_t x, mpfr_prec_t p)
 
 static int closed_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
                         const mpfr_t L, mpfr_prec_t p, const mpfr_t start);
-static int static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
-                        const mpfr_t L, mpfr_prec_t p, const mpfr_t start);
 
-/* Either route: at 64 bits from its own start, then at p from there. */
-static int
-piloted (int (*route) (mpfr_t, mpfr_t, mpfr_t, const mpfr_t, const mpfr_t,
-                       mpfr_prec_t, const mpfr_t),
-         mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau, const mpfr_t L,
-         mpfr_prec_t p)
-{
-  mpfr_t b0;
-  int st;
-  if (p <= HP_PILOT_PREC + 16)
-    return route (beta, G, err, tau, L, p, NULL);
-  mpfr_init2 (b0, HP_PILOT_PREC);
-  st = route (b0, G, err, tau, L, HP_PILOT_PREC, NULL);
-  if (st == ADH_OK)
-    st = route (beta, G, err, tau, L, p, b0);
-  mpfr_clear (b0);
-  return st;
-}
-
+/* The closed form at 64 bits from its own start, then at p from there
+   (the final state starts from its root instead). */
 int
 _adh_incl_hp_closed (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
                      const mpfr_t L, mpfr_prec_t p)
 {
-  return piloted (closed_from, beta, G, err, tau, L, p);
-}
-
-int
-_adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
-                     const mpfr_t L, mpfr_prec_t p, const mpfr_t start)
-{
-  if (start)
-    return static_from (beta, G, err, tau, L, p, start);
-  return piloted (static_from, beta, G, err, tau, L, p);
+  mpfr_t b0;
+  int st;
+  if (p <= HP_PILOT_PREC + 16)
+    return closed_from (beta, G, err, tau, L, p, NULL);
+  mpfr_init2 (b0, HP_PILOT_PREC);
+  st = closed_from (b0, G, err, tau, L, HP_PILOT_PREC, NULL);
+  if (st == ADH_OK)
+    st = closed_from (beta, G, err, tau, L, p, b0);
+  mpfr_clear (b0);
+  return st;
 }
 
 static int
@@ -381,9 +362,9 @@ static_at (mpfr_t fval, mpfr_t ReQ, mpfr_t qerr, hp_ctx *c, const mpfr_t L,
   return st;
 }
 
-static int
-static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
-             const mpfr_t L, mpfr_prec_t p, const mpfr_t start)
+int
+_adh_incl_hp_static (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
+                     const mpfr_t L, mpfr_prec_t p, const mpfr_t start)
 {
   mpfr_t b0, f0, f1, ReQ, Q0, Q1, qerr, d, t;
   hp_ctx c;
@@ -395,22 +376,10 @@ static_from (mpfr_t beta, mpfr_t G, mpfr_t err, const mpfr_t tau,
   mpfr_init2 (qerr, 53);
   hp_ctx_init (&c, tau, beta, p);
   mpfr_inits2 (p + ADH_QUAD_GUARD, c.lb, c.sb, (mpfr_ptr) 0);
-  /* secants from 1 and 1 - L tau/3 (1 - 2^-8 when that is 1) */
-  mpfr_set_ui (b0, 1, MPFR_RNDN);
-  mpfr_mul (beta, L, tau, MPFR_RNDN);
-  mpfr_div_ui (beta, beta, 3, MPFR_RNDN);
-  mpfr_ui_sub (beta, 1, beta, MPFR_RNDN);
-  if (mpfr_equal_p (beta, b0))
-    mpfr_set_d (beta, 1 - 1.0 / 256, MPFR_RNDN);
-  if (mpfr_cmp_d (beta, 0.25) < 0)
-    mpfr_set_d (beta, 0.25, MPFR_RNDN);
-  if (start)
-    {
-      /* from the pilot's root and a point 2^-48 beside it */
-      mpfr_set (b0, start, MPFR_RNDN);
-      mpfr_mul_2si (beta, start, -48, MPFR_RNDN);
-      mpfr_add (beta, beta, start, MPFR_RNDN);
-    }
+  /* secants from the start and a point 2^-48 beside it */
+  mpfr_set (b0, start, MPFR_RNDN);
+  mpfr_mul_2si (beta, start, -48, MPFR_RNDN);
+  mpfr_add (beta, beta, start, MPFR_RNDN);
   c.beta = b0;
   st = static_at (f0, Q0, qerr, &c, L, p, NULL);
   c.beta = beta;
