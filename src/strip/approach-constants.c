@@ -270,7 +270,8 @@ tau_T (adh_ball *tau, adh_ball *T, const adh_material *m, mpfr_prec_t p)
    Lambda_1s to about 2^-(bits + 32): their own loop adds its guard. */
 int
 _adh_approach_coefs (adh_approach_coefs *a, const adh_material *m,
-                     mpfr_prec_t bits, const adh_ball *kc)
+                     mpfr_prec_t bits, const adh_ball *c2,
+                     const adh_ball *chi_c12)
 {
   mpfr_prec_t p = bits + 32;
   int D = (int) ((double) bits * 0.30103) + 1, st;
@@ -287,12 +288,12 @@ _adh_approach_coefs (adh_approach_coefs *a, const adh_material *m,
   st = tau_T (&a->tau, &T, m, p);
   if (st == ADH_OK)
     st = adh_strip_engine_constants (e, m, D);
-  if (st == ADH_OK && kc)
+  if (st == ADH_OK && c2)
     {
-      mpfr_set_prec (k[ADH_STRIP_C2].mid, mpfr_get_prec (kc[0].mid));
-      mpfr_set_prec (k[ADH_STRIP_CHI_C12].mid, mpfr_get_prec (kc[1].mid));
-      adh_ball_set (&k[ADH_STRIP_C2], &kc[0]);
-      adh_ball_set (&k[ADH_STRIP_CHI_C12], &kc[1]);
+      mpfr_set_prec (k[ADH_STRIP_C2].mid, mpfr_get_prec (c2->mid));
+      mpfr_set_prec (k[ADH_STRIP_CHI_C12].mid, mpfr_get_prec (chi_c12->mid));
+      adh_ball_set (&k[ADH_STRIP_C2], c2);
+      adh_ball_set (&k[ADH_STRIP_CHI_C12], chi_c12);
     }
   else if (st == ADH_OK)
     st = _adh_kernel_constants (k, m, D);
@@ -365,7 +366,7 @@ approach_at (adh_ball *out, const adh_material *m, mpfr_prec_t bits)
   adh_ball_init (&rho, p);
   adh_ball_init (&t, p);
   adh_ball_init (&one, 2);
-  st = _adh_approach_coefs (&a, m, bits, NULL);
+  st = _adh_approach_coefs (&a, m, bits, NULL, NULL);
   if (st == ADH_OK)
     {
       for (int i = 0; i < 4; i++)

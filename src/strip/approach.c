@@ -51,7 +51,6 @@
 static int
 coefs_at (adh_strip *s, mpfr_prec_t bits)
 {
-  adh_ball kc[2];
   int st, have = s->ser && s->ser->prec >= bits;
   if (s->ac && s->ac_bits >= bits)
     return ADH_OK;
@@ -61,12 +60,9 @@ coefs_at (adh_strip *s, mpfr_prec_t bits)
         return ADH_ENOMEM;
       _adh_approach_coefs_init (s->ac, bits + 32);
     }
-  if (have)
-    {
-      kc[0] = s->ser->c2x;
-      kc[1] = s->ser->chi_c12;
-    }
-  st = _adh_approach_coefs (s->ac, &s->mat, bits, have ? kc : NULL);
+  st = _adh_approach_coefs (s->ac, &s->mat, bits,
+                            have ? &s->ser->c2x : NULL,
+                            have ? &s->ser->chi_c12 : NULL);
   if (st != ADH_OK)
     {
       _adh_approach_coefs_clear (s->ac);
